@@ -1,0 +1,31 @@
+#pragma once
+// Reading and writing the CSV files of the sequence format: a fixed header line, one
+// record per line, errors that name the file and the line.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace triact {
+
+struct CsvReadOptions {
+  bool allow_comments = false;  // lines starting with '#' are skipped (labels.csv)
+};
+
+// Reads `path`, checks that its header is exactly `header` (field names, comma separated),
+// and calls `row(line_number, fields)` for every non-empty record line. Every record must
+// have as many fields as the header. Throws triact::Error otherwise.
+void readCsv(const std::string& path, const std::vector<std::string>& header,
+             const std::function<void(int line, const std::vector<std::string>& fields)>& row,
+             const CsvReadOptions& options = {});
+
+// Writes `content` to `path` atomically: a temporary file in the same folder, then a rename,
+// so a crash never leaves a half-written file. With keep_backup the previous file is kept
+// as `path`.bak.
+void writeFileAtomic(const std::string& path, const std::string& content, bool keep_backup = false);
+
+std::string joinCsv(const std::vector<std::string>& fields);
+// Shortest text that reads back as the same double ("" for NaN: an unknown field).
+std::string formatNumber(double value);
+
+}  // namespace triact

@@ -1,0 +1,1 @@
+triact_core_library(triact_util error.cpp strings.cpp)

@@ -1,0 +1,19 @@
+include(GoogleTest)
+
+# triact_test(NAME SOURCES... LIBS ...): one test binary, its tests registered with ctest.
+function(triact_test name)
+  cmake_parse_arguments(T "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${T_SOURCES})
+  target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest GTest::gtest_main)
+  target_compile_definitions(${name} PRIVATE TRIACT_SOURCE_DIR="${CMAKE_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+add_library(triact_test_support STATIC support/temp_dir.cpp support/tiny_sequence.cpp)
+target_link_libraries(triact_test_support PUBLIC triact_io)
+
+triact_test(geometry_test SOURCES geometry/camera_test.cpp geometry/rig_test.cpp geometry/ellipsoid_test.cpp
+            LIBS triact_geometry ${OpenCV_LIBS})
+triact_test(io_test SOURCES io/csv_test.cpp io/rig_io_test.cpp io/task_test.cpp io/labels_test.cpp
+            io/groundtruth_test.cpp io/sequence_test.cpp
+            LIBS triact_io triact_test_support)
