@@ -1,1 +1,7 @@
+# The command line: a library of subcommands (tests call it) and a thin main.
+add_library(triact_cli STATIC cli/commands.cpp cli/progress_printer.cpp cli/stop.cpp)
+target_link_libraries(triact_cli PUBLIC triact_synth triact_io CLI11::CLI11)
+target_include_directories(triact_cli PUBLIC ${CMAKE_SOURCE_DIR})
 
+add_executable(triact triact_main.cpp)
+target_link_libraries(triact PRIVATE triact_cli)

@@ -1,5 +1,6 @@
 #include "core/io/task.h"
 
+#include <cmath>
 #include <opencv2/core.hpp>
 #include <set>
 #include <sstream>
@@ -101,9 +102,11 @@ void writeTask(const std::string& path, const Task& task) {
   // Written by hand in the flow style of sequence-format.md (FileStorage reads it back).
   std::ostringstream out;
   out << "%YAML:1.0\n---\nactions:\n";
+  // Locations to the micrometre: more digits only carry rounding noise.
+  auto mm = [](double v) { return formatNumber(std::round(v * 1000.0) / 1000.0 + 0.0); };
   for (const auto& a : task.actions)
-    out << "   - { name: " << a.name << ", location: [ " << formatNumber(a.location.x()) << ", "
-        << formatNumber(a.location.y()) << ", " << formatNumber(a.location.z()) << " ] }\n";
+    out << "   - { name: " << a.name << ", location: [ " << mm(a.location.x()) << ", " << mm(a.location.y()) << ", "
+        << mm(a.location.z()) << " ] }\n";
   out << "cycle: [ ";
   for (size_t i = 0; i < task.cycle.size(); ++i) out << (i ? ", " : "") << task.cycle[i];
   out << " ]\n";

@@ -1,0 +1,174 @@
+#include "app/cli/commands.h"
+
+#include <CLI/CLI.hpp>
+#include <atomic>
+#include <cmath>
+#include <filesystem>
+#include <iomanip>
+#include <opencv2/core.hpp>
+#include <ostream>
+#include <sstream>
+
+#include "app/cli/progress_printer.h"
+#include "app/cli/stop.h"
+#include "core/io/sequence.h"
+#include "core/synth/generator.h"
+#include "core/util/error.h"
+
+namespace fs = std::filesystem;
+
+namespace triact::cli {
+
+namespace {
+
+std::string fixed(double v, int decimals) {
+  std::ostringstream s;
+  s << std::fixed << std::setprecision(decimals) << v;
+  return s.str();
+}
+
+// `triact info SEQ`: validates the sequence and prints what it holds.
+int runInfo(const std::string& dir, bool check_images, bool progress, std::ostream& out, std::ostream& err) {
+  const auto seq = Sequence::open(dir);
+  const Rig& rig = seq->rig();
+  const auto& frames = seq->frames();
+  const int span = frames.back() - frames.front() + 1;
+  out << "sequence:   " << dir << "\n";
+  out << "frames:     " << frames.size() << " (" << frames.front() << "-" << frames.back() << ", "
+      << (span - static_cast<int>(frames.size())) << " dropped), "
+      << fixed((seq->timeMs(frames.back()) - seq->timeMs(frames.front())) / 1000.0, 2) << " s, "
+      << (seq->hasFrameTimes() ? "times from frames.csv" : "every " + fixed(rig.frame_interval_ms, 1) + " ms") << "\n";
+  for (int c = 0; c < kNumCameras; ++c) {
+    const Camera& cam = rig.cam(c);
+    out << "cam" << c << ":       " << cam.width << "x" << cam.height << ", f = " << fixed(cam.fx(), 1) << "/"
+        << fixed(cam.fy(), 1) << " px, " << (cam.hasDistortion() ? "distortion" : "no distortion") << ", centre ["
+        << fixed(cam.center().x() + 0.0, 1) << ", " << fixed(cam.center().y() + 0.0, 1) << ", " << fixed(cam.center().z() + 0.0, 1)
+        << "] mm\n";
+  }
+  out << "baselines:  cam0-cam1 " << fixed(rig.baseline(0, 1), 1) << " mm, cam0-cam2 " << fixed(rig.baseline(0, 2), 1)
+      << " mm\n";
+  out << "task:       " << (seq->hasTask() ? "task.yaml" : "default (no task.yaml)") << ", cycle";
+  for (const auto& a : seq->task().cycle) out << " " << a;
+  out << "\n";
+  out << "optional:   frames.csv " << (seq->hasFrameTimes() ? "yes" : "no") << ", groundtruth.csv "
+      << (seq->hasGroundTruth() ? std::to_string(seq->groundTruth().size()) + " rows" : "no") << ", labels.csv "
+      << (seq->hasLabels() ? std::to_string(seq->labels().size()) + " segments" : "no") << ", depth/cam0 "
+      << (seq->numDepthFrames() ? std::to_string(seq->numDepthFrames()) + " frames" : "no") << "\n";
+  for (const auto& w : seq->warnings()) err << "triact: warning: " << w << "\n";
+  if (!check_images) {
+    out << "images:     not checked (--no-images)\n";
+    return 0;
+  }
+  ProgressPrinter printer(err, progress);
+  Progress p;
+  p.callback = printer.callback();
+  p.stop = &stopFlag();
+  const auto problems = seq->checkImages(p);
+  printer.finish();
+  if (!problems.empty()) {
+    err << "triact: " << problems.front();
+    if (problems.size() > 1) err << " (and " << problems.size() - 1 << " more problems)";
+    err << "\n";
+    return 1;
+  }
+  out << "images:     " << frames.size() * 3 + seq->numDepthFrames() << " checked, all valid\n";
+  return 0;
+}
+
+void addSynthOptions(CLI::App* cmd, synth::SynthOptions* o) {
+  cmd->add_option("--seed", o->seed, "Random seed (same seed, same sequence)")->capture_default_str();
+  cmd->add_option("--frames", o->frames, "Number of frame triples")->capture_default_str();
+  cmd->add_option("--first-frame", o->first_frame, "Number of the first frame")->capture_default_str();
+  cmd->add_option("--person", o->person, "Which worker (any integer)")->capture_default_str();
+  cmd->add_option("--viewpoint", o->viewpoint, "Which rig pose (0: frontal, 2.7 m)")->capture_default_str();
+  cmd->add_option("--distance", o->distance_mm, "Override the viewpoint's distance, mm (1000-6000)");
+  cmd->add_option("--yaw", o->yaw_deg, "Added yaw, degrees")->capture_default_str();
+  cmd->add_option("--width", o->width, "Image width, px")->capture_default_str();
+  cmd->add_option("--height", o->height, "Image height, px")->capture_default_str();
+  cmd->add_option("--focal", o->focal_px, "Focal length, px")->capture_default_str();
+  cmd->add_option("--baseline", o->baseline_mm, "Baselines cam0-cam1 and cam0-cam2, mm")->capture_default_str();
+  cmd->add_option("--interval", o->frame_interval_ms, "Time between frames, ms")->capture_default_str();
+  cmd->add_option("--noise", o->noise_sigma, "Sensor noise sigma, grey levels")->capture_default_str();
+  cmd->add_option("--contrast", o->contrast, "Contrast factor (< 1 is harder)")->capture_default_str();
+  cmd->add_option("--interruptions", o->interruptions, "Interruptions (-1: one per 30 s)")->capture_default_str();
+  cmd->add_option("--distractors", o->distractors, "Moving background objects, 0-3")->capture_default_str();
+  cmd->add_option("--drop-rate", o->drop_rate, "Fraction of dropped frames")->capture_default_str();
+  cmd->add_flag("--ideal-rig", o->ideal_rig, "No lens distortion, mis-alignment or gain differences");
+  cmd->add_flag("--no-depth{false}", o->write_depth, "Do not write depth/cam0");
+}
+
+}  // namespace
+
+int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
+  CLI::App app{"Triact: 3D tracking and recognition of working actions seen by a trinocular camera"};
+  app.name(args.empty() ? "triact" : fs::path(args[0]).filename().string());
+  app.require_subcommand(1);
+  bool progress = false;
+  app.add_flag("--progress", progress, "Show progress on stderr even when it is not a terminal");
+
+  std::string info_dir;
+  bool no_images = false;
+  auto* info = app.add_subcommand("info", "Validate a sequence and print what it holds (exit 0 only if valid)");
+  info->add_option("SEQ", info_dir, "Sequence folder")->required();
+  info->add_flag("--no-images", no_images, "Do not read and check every image");
+  info->add_flag("--progress", progress, "Show progress on stderr");
+
+  std::string synth_dir;
+  synth::SynthOptions synth_options;
+  auto* synth = app.add_subcommand("synth", "Generate one synthetic trinocular sequence with ground truth");
+  synth->add_option("OUT", synth_dir, "Output folder")->required();
+  addSynthOptions(synth, &synth_options);
+  synth->add_flag("--progress", progress, "Show progress on stderr");
+
+  std::string set_dir;
+  double set_scale = 1.0;
+  auto* set = app.add_subcommand("synth-set", "Generate the benchmark set: OUT/track_* (9), OUT/train_* (2), OUT/test_* (20)");
+  set->add_option("OUT", set_dir, "Output folder")->required();
+  set->add_option("--scale", set_scale, "Shorten every sequence by this factor (0-1], for quick runs")->capture_default_str();
+  set->add_flag("--progress", progress, "Show progress on stderr");
+
+  std::vector<const char*> argv;
+  for (const auto& a : args) argv.push_back(a.c_str());
+  try {
+    app.parse(static_cast<int>(argv.size()), argv.data());
+  } catch (const CLI::CallForHelp& e) {
+    return app.exit(e, out, err);
+  } catch (const CLI::CallForAllHelp& e) {
+    return app.exit(e, out, err);
+  } catch (const CLI::ParseError& e) {
+    err << app.get_name() << ": error: " << e.what() << " (see --help)\n";
+    return 1;
+  }
+  const bool show_progress = progress || stderrIsTerminal();
+  try {
+    if (*info) return runInfo(info_dir, !no_images, show_progress, out, err);
+    if (*synth) {
+      ProgressPrinter printer(err, show_progress);
+      Progress p{printer.callback(), &stopFlag()};
+      synth::generateSequence(synth_dir, synth_options, p);
+      printer.finish();
+      out << "wrote " << synth_dir << "\n";
+      return 0;
+    }
+    if (*set) {
+      ProgressPrinter printer(err, show_progress);
+      Progress p{printer.callback(), &stopFlag()};
+      synth::generateBenchmarkSet(set_dir, set_scale, p);
+      printer.finish();
+      out << "wrote the benchmark set to " << set_dir << "\n";
+      return 0;
+    }
+  } catch (const Error& e) {
+    err << "\n" << app.get_name() << ": " << e.what() << "\n";
+    return 1;
+  } catch (const cv::Exception& e) {
+    err << "\n" << app.get_name() << ": OpenCV error: " << e.err << "\n";
+    return 1;
+  } catch (const std::exception& e) {
+    err << "\n" << app.get_name() << ": " << e.what() << "\n";
+    return 1;
+  }
+  return 1;
+}
+
+}  // namespace triact::cli

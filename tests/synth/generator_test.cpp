@@ -1,0 +1,179 @@
+#include "core/synth/generator.h"
+
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <filesystem>
+#include <set>
+
+#include "core/io/sequence.h"
+#include "core/util/error.h"
+#include "tests/support/temp_dir.h"
+
+namespace triact::synth {
+namespace {
+
+SynthOptions shortOptions(unsigned seed, int frames) {
+  SynthOptions o;
+  o.seed = seed;
+  o.frames = frames;
+  return o;
+}
+
+TEST(Generator, GroundTruthWristIsWhereTheHandIsRenderedInAllCameras) {
+  // Geometry consistency: the wrist projected into each camera lands on the rendered hand or
+  // forearm, at the wrist's depth within the size of a hand.
+  for (int viewpoint : {0, 5}) {
+    SynthOptions o = shortOptions(3, 80);
+    o.viewpoint = viewpoint;
+    o.person = viewpoint + 1;
+    const SyntheticSequence seq(o);
+    int checked = 0, agree = 0;
+    for (int frame = 0; frame < o.frames; frame += 4) {
+      const FrameTriple ft = seq.render(frame);
+      for (int c = 0; c < 3; ++c) {
+        const Camera& cam = seq.rig().cam(c);
+        const Eigen::Vector2d px = cam.project(ft.hand.wrist);
+        ASSERT_TRUE(cam.inImage(px, 2.0)) << "wrist outside cam" << c << " at frame " << frame;
+        const int u = static_cast<int>(std::lround(px.x())), v = static_cast<int>(std::lround(px.y()));
+        const int id = ft.ids[c].at<int16_t>(v, u);
+        const double rendered = ft.depth[c].at<float>(v, u), truth = cam.depth(ft.hand.wrist);
+        ++checked;
+        if ((id == kRightHand || id == kRightForearm) && std::abs(rendered - truth) < 100.0) ++agree;
+      }
+    }
+    // The wrist may be hidden behind the workpiece now and then, but not often.
+    EXPECT_GE(agree, 0.85 * checked) << "viewpoint " << viewpoint << ": " << agree << " of " << checked;
+  }
+}
+
+TEST(Generator, DeterministicForASeed) {
+  const SyntheticSequence a(shortOptions(11, 20)), b(shortOptions(11, 20)), c(shortOptions(12, 20));
+  const FrameTriple fa = a.render(7), fb = b.render(7), fc = c.render(7);
+  for (int cam = 0; cam < 3; ++cam) EXPECT_EQ(cv::norm(fa.images[cam], fb.images[cam], cv::NORM_L1), 0.0);
+  EXPECT_GT(cv::norm(fa.images[0], fc.images[0], cv::NORM_L1), 0.0);
+  EXPECT_EQ(fa.hand.wrist, fb.hand.wrist);
+}
+
+TEST(Generator, SensorNoiseHasTheRequestedSigma) {
+  SynthOptions clean = shortOptions(4, 5), noisy = clean;
+  clean.noise_sigma = 0.0;
+  noisy.noise_sigma = 2.5;
+  const FrameTriple a = SyntheticSequence(clean).render(2), b = SyntheticSequence(noisy).render(2);
+  cv::Mat diff;
+  cv::subtract(b.images[0], a.images[0], diff, cv::noArray(), CV_32F);
+  cv::Scalar mean, sd;
+  cv::meanStdDev(diff, mean, sd);
+  EXPECT_NEAR(sd[0], 2.5, 0.25);
+  EXPECT_NEAR(mean[0], 0.0, 0.2);
+}
+
+TEST(Generator, LabelsCoverEveryFrameWithTheTaskCycle) {
+  SynthOptions o = shortOptions(5, 700);
+  o.interruptions = 1;
+  const SyntheticSequence seq(o);
+  const auto& labels = seq.labels();
+  ASSERT_FALSE(labels.empty());
+  EXPECT_EQ(labels.front().begin_frame, 0);
+  EXPECT_EQ(labels.back().end_frame, 699);
+  for (size_t i = 1; i < labels.size(); ++i) {
+    EXPECT_EQ(labels[i].begin_frame, labels[i - 1].end_frame + 1);
+    EXPECT_NE(labels[i].action, labels[i - 1].action);
+  }
+  // The working actions come in the order of the cycle, with transfers between them.
+  std::vector<std::string> actions;
+  std::set<std::string> seen;
+  for (const auto& s : labels) {
+    seen.insert(s.action);
+    if (s.action != "transfer" && s.action != "unknown") actions.push_back(s.action);
+  }
+  EXPECT_TRUE(seen.count("unknown"));
+  ASSERT_GE(actions.size(), 6u);
+  for (size_t i = 0; i < actions.size(); ++i) EXPECT_EQ(actions[i], seq.task().cycle[i % 4]);
+}
+
+TEST(Generator, SeveralObjectsMoveAtOnce) {
+  // Count the objects whose primitives move by more than 3 mm per frame (42 mm/s).
+  const SyntheticSequence seq(shortOptions(6, 200));
+  double total = 0.0;
+  int frames = 0;
+  for (int f = 1; f < 200; f += 3) {
+    const auto before = seq.dynamicPrimitives(f - 1), now = seq.dynamicPrimitives(f);
+    ASSERT_EQ(before.size(), now.size());
+    std::set<int> moving;
+    for (size_t i = 0; i < now.size(); ++i)
+      if ((now[i].center - before[i].center).norm() > 3.0) moving.insert(now[i].object_id);
+    total += moving.size();
+    ++frames;
+  }
+  const double mean = total / frames;
+  EXPECT_GE(mean, 5.0);
+  EXPECT_LE(mean, 8.0);
+}
+
+TEST(Generator, WrittenSequenceReadsBackAsValid) {
+  test::TempDir dir;
+  SynthOptions o = shortOptions(8, 30);
+  o.drop_rate = 0.2;
+  o.width = 320;
+  o.height = 240;
+  o.focal_px = 400;
+  generateSequence(dir.path(), o);
+  const auto seq = Sequence::open(dir.path());
+  EXPECT_TRUE(seq->checkImages().empty());
+  EXPECT_TRUE(seq->hasTask());
+  EXPECT_LT(seq->numFrames(), 30u);  // some frames dropped
+  EXPECT_EQ(seq->numDepthFrames(), seq->numFrames());
+  EXPECT_EQ(seq->groundTruth().size(), seq->numFrames());
+  EXPECT_EQ(seq->labels().back().end_frame, 29);
+  EXPECT_NEAR(seq->rig().baseline(0, 1), 150.0, 1e-6);
+  const SyntheticSequence again(o);
+  // The depth file holds the rendered depth, to the millimetre.
+  const FrameTriple ft = again.render(seq->frames()[1]);
+  const cv::Mat depth = seq->depth(seq->frames()[1]);
+  EXPECT_NEAR(depth.at<uint16_t>(120, 160), ft.depth[0].at<float>(120, 160), 0.51);
+}
+
+TEST(Generator, BadOptionsAreRejected) {
+  SynthOptions o;
+  o.frames = 0;
+  EXPECT_THROW(o.check(), triact::Error);
+  o = SynthOptions{};
+  o.noise_sigma = -1;
+  EXPECT_THROW(o.check(), triact::Error);
+  o = SynthOptions{};
+  o.distractors = 7;
+  EXPECT_THROW(SyntheticSequence{o}, triact::Error);
+}
+
+TEST(BenchmarkSet, FollowsThePapersProtocol) {
+  const auto set = benchmarkSet();
+  std::set<int> track_persons, train_persons, test_persons, test_viewpoints;
+  int tracks = 0, trains = 0, tests = 0;
+  for (const auto& e : set) {
+    const std::string kind = e.name.substr(0, e.name.find('_'));
+    if (kind == "track") {
+      ++tracks;
+      track_persons.insert(e.options.person);
+      EXPECT_GE(e.options.frames, 300);
+    } else if (kind == "train") {
+      ++trains;
+      train_persons.insert(e.options.person);
+    } else if (kind == "test") {
+      ++tests;
+      test_persons.insert(e.options.person);
+      test_viewpoints.insert(e.options.viewpoint);
+    }
+  }
+  EXPECT_EQ(tracks, 9);
+  EXPECT_EQ(trains, 2);
+  EXPECT_EQ(tests, 20);
+  EXPECT_EQ(track_persons.size(), 5u);
+  EXPECT_EQ(train_persons.size(), 2u);
+  EXPECT_EQ(test_persons.size(), 8u);
+  EXPECT_EQ(test_viewpoints.size(), 20u);
+  for (int p : train_persons) EXPECT_FALSE(test_persons.count(p));  // teachers are not tested
+}
+
+}  // namespace
+}  // namespace triact::synth
