@@ -20,3 +20,4 @@ triact_test(io_test SOURCES io/csv_test.cpp io/rig_io_test.cpp io/task_test.cpp 
 triact_test(synth_test SOURCES synth/texture_test.cpp synth/primitive_test.cpp synth/renderer_test.cpp
             synth/scene_test.cpp synth/generator_test.cpp
             LIBS triact_synth triact_test_support)
+triact_test(cli_test SOURCES app/cli_test.cpp LIBS triact_cli triact_test_support)

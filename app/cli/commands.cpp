@@ -159,13 +159,13 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
       return 0;
     }
   } catch (const Error& e) {
-    err << "\n" << app.get_name() << ": " << e.what() << "\n";
+    err << app.get_name() << ": " << e.what() << "\n";
     return 1;
   } catch (const cv::Exception& e) {
-    err << "\n" << app.get_name() << ": OpenCV error: " << e.err << "\n";
+    err << app.get_name() << ": OpenCV error: " << e.err << "\n";
     return 1;
   } catch (const std::exception& e) {
-    err << "\n" << app.get_name() << ": " << e.what() << "\n";
+    err << app.get_name() << ": " << e.what() << "\n";
     return 1;
   }
   return 1;

@@ -43,16 +43,30 @@ SequenceWriter::SequenceWriter(const std::string& dir, const Rig& rig) : dir_(di
 
 void SequenceWriter::writeFrame(int frame, const std::array<cv::Mat, 3>& images, const cv::Mat& depth) const {
   const std::string stem = frameFileStem(frame) + ".png";
+  std::vector<std::pair<std::string, cv::Mat>> files;
   for (int c = 0; c < 3; ++c) {
     const Camera& cam = rig_.cam(c);
     if (images[c].type() != CV_8UC1 || images[c].cols != cam.width || images[c].rows != cam.height)
       throw Error("SequenceWriter: image of cam" + std::to_string(c) + " must be 8-bit grey of its camera's size");
-    writePng((fs::path(dir_) / ("cam" + std::to_string(c)) / stem).string(), images[c]);
+    files.emplace_back((fs::path(dir_) / ("cam" + std::to_string(c)) / stem).string(), images[c]);
   }
   if (!depth.empty()) {
     if (depth.type() != CV_16UC1) throw Error("SequenceWriter: depth must be 16-bit (mm)");
-    writePng((fs::path(dir_) / "depth" / "cam0" / stem).string(), depth);
+    files.emplace_back((fs::path(dir_) / "depth" / "cam0" / stem).string(), depth);
   }
+  // PNG encoding is the slow part of writing a frame: the files are encoded in parallel.
+  std::vector<std::string> errors(files.size());
+  cv::parallel_for_(cv::Range(0, static_cast<int>(files.size())), [&](const cv::Range& r) {
+    for (int i = r.start; i < r.end; ++i) {
+      try {
+        writePng(files[i].first, files[i].second);
+      } catch (const Error& e) {
+        errors[i] = e.what();
+      }
+    }
+  });
+  for (const auto& e : errors)
+    if (!e.empty()) throw Error(e);
 }
 
 void SequenceWriter::writeFrameTimes(const std::vector<std::pair<int, double>>& frame_times) const {
