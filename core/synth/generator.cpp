@@ -73,7 +73,7 @@ SyntheticSequence::SyntheticSequence(const SynthOptions& options) : options_(opt
   options_.check();
   const SynthOptions& o = options_;
   person_ = personParams(o.person);
-  workcell_ = buildWorkcell(o.seed);
+  workcell_ = buildWorkcell(o.seed, person_.clothing.albedo);
   Viewpoint vp = viewpointParams(o.viewpoint);
   if (o.distance_mm > 0.0) vp.distance_mm = o.distance_mm;
   vp.yaw_deg += o.yaw_deg;

@@ -132,7 +132,7 @@ Viewpoint viewpointParams(int id) {
   return v;
 }
 
-Workcell buildWorkcell(unsigned seed) {
+Workcell buildWorkcell(unsigned seed, float backdrop) {
   Workcell w;
   // The action locations: the example task of sequence-format.md seen from viewpoint 0,
   // mapped back into S, so that viewpoint 0 reproduces Task::defaultTask() exactly.
@@ -154,15 +154,15 @@ Workcell buildWorkcell(unsigned seed) {
   s.push_back(rectangle({0, 1000, 0}, Eigen::Matrix3d::Identity(), 4000, 4000,
                         material(0.42f, 0.10f, Texture::kChecker, 400.f, seed + 1), kFloor));
   const Eigen::Matrix3d wall_rot = frameAlong(Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitX());
-  s.push_back(rectangle({0, 2300, 1500}, wall_rot, 4000, 1600, material(0.5f, 0.12f, Texture::kNoise, 180.f, seed + 2),
-                        kWall));
+  s.push_back(rectangle({0, 2300, 1500}, wall_rot, 4000, 1600,
+                        material(backdrop + 0.03f, 0.10f, Texture::kNoise, 180.f, seed + 2), kWall));
   const Eigen::Matrix3d side_rot = frameAlong(Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY());
   s.push_back(rectangle({-2600, 500, 1500}, side_rot, 1600, 2500,
                         material(0.55f, 0.08f, Texture::kNoise, 250.f, seed + 3), kWall));
   s.push_back(rectangle({2600, 500, 1500}, side_rot, 1600, 2500,
                         material(0.48f, 0.08f, Texture::kNoise, 250.f, seed + 4), kWall));
   // Pegboard with tools behind the worker: many edges at low contrast.
-  s.push_back(rectangle({-200, 2290, 1500}, wall_rot, 900, 450, material(0.47f, 0.12f, Texture::kChecker, 30.f, seed + 5),
+  s.push_back(rectangle({-200, 2290, 1500}, wall_rot, 900, 450, material(backdrop, 0.07f, Texture::kChecker, 30.f, seed + 5),
                         kShelves));
   for (int i = 0; i < 9; ++i) {
     const double x = -1000 + 200 * i + 60 * (U(rng) - 0.5), z = 1350 + 300 * U(rng);

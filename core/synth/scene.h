@@ -83,8 +83,10 @@ struct Workcell {
 };
 
 // Builds the workcell. The locations are those that give the example task of
-// sequence-format.md at viewpoint 0; the clutter is drawn from `seed`.
-Workcell buildWorkcell(unsigned seed);
+// sequence-format.md at viewpoint 0; the clutter is drawn from `seed`. The wall and the
+// pegboard behind the worker get `backdrop_albedo`: set to the clothing's, it makes the
+// hard case of a worker within a few grey levels of the background behind.
+Workcell buildWorkcell(unsigned seed, float backdrop_albedo = 0.5f);
 
 // Joint positions of the worker at one instant (S).
 struct BodyPose {

@@ -111,6 +111,35 @@ TEST(Generator, SeveralObjectsMoveAtOnce) {
   EXPECT_LE(mean, 8.0);
 }
 
+// Share of the worker's clothing silhouette (cam0) that lies within 25 grey levels of the
+// background 4 px beside it.
+double lowContrastShare(const FrameTriple& ft) {
+  const cv::Mat& g = ft.images[0];
+  const cv::Mat& id = ft.ids[0];
+  int low = 0, all = 0;
+  for (int v = 4; v < g.rows - 4; ++v)
+    for (int u = 4; u < g.cols - 4; ++u) {
+      const int i = id.at<int16_t>(v, u);
+      if (i != kTorso && i != kRightUpperArm && i != kLeftUpperArm) continue;
+      for (const auto& [du, dv] : {std::pair{4, 0}, std::pair{-4, 0}, std::pair{0, -4}}) {
+        if (id.at<int16_t>(v + dv, u + du) < kBench) continue;
+        ++all;
+        low += std::abs(int(g.at<uchar>(v, u)) - int(g.at<uchar>(v + dv, u + du))) < 25;
+      }
+    }
+  return all ? static_cast<double>(low) / all : 0.0;
+}
+
+TEST(Generator, WorkerIsLowContrastAgainstTheBackgroundInParts) {
+  for (int person : {0, 8, 9}) {
+    SynthOptions o = shortOptions(person + 1, 200);
+    o.person = person;
+    o.viewpoint = person;
+    const SyntheticSequence seq(o);
+    for (int f : {0, 90, 180}) EXPECT_GT(lowContrastShare(seq.render(f)), 0.15) << "person " << person << " frame " << f;
+  }
+}
+
 TEST(Generator, WrittenSequenceReadsBackAsValid) {
   test::TempDir dir;
   SynthOptions o = shortOptions(8, 30);
