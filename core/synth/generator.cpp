@@ -190,11 +190,60 @@ FrameTriple SyntheticSequence::render(int frame) const {
   return ft;
 }
 
+namespace {
+
+// Never writes over data that the generator did not make: `dir` must be missing, empty, or
+// carry the generator's `marker` file.
+void checkOutputFolder(const std::string& dir, const char* marker) {
+  std::error_code ec;
+  if (!fs::exists(dir, ec)) return;
+  if (!fs::is_directory(dir, ec)) throw fileError(dir, "exists and is not a folder");
+  if (fs::is_empty(dir, ec) || fs::exists(fs::path(dir) / marker, ec)) return;
+  throw fileError(dir, std::string("exists, is not empty and was not written by the generator (no ") + marker +
+                           "); choose a new folder so that nothing is overwritten");
+}
+
+nlohmann::json optionsJson(const SynthOptions& o) {
+  return {{"seed", o.seed},
+          {"frames", o.frames},
+          {"first_frame", o.first_frame},
+          {"person", o.person},
+          {"viewpoint", o.viewpoint},
+          {"distance_mm", o.distance_mm},
+          {"yaw_deg", o.yaw_deg},
+          {"width", o.width},
+          {"height", o.height},
+          {"focal_px", o.focal_px},
+          {"baseline_mm", o.baseline_mm},
+          {"frame_interval_ms", o.frame_interval_ms},
+          {"ideal_rig", o.ideal_rig},
+          {"noise_sigma", o.noise_sigma},
+          {"contrast", o.contrast},
+          {"interruptions", o.interruptions},
+          {"distractors", o.distractors},
+          {"drop_rate", o.drop_rate},
+          {"write_depth", o.write_depth}};
+}
+
+}  // namespace
+
 void generateSequence(const std::string& dir, const SynthOptions& options, const Progress& progress) {
+  options.check();
+  checkOutputFolder(dir, "synth.json");
   progress.report(0, static_cast<size_t>(options.frames), "planning " + dir);
   const SyntheticSequence seq(options);
   std::error_code ec;
   for (const char* sub : {"cam0", "cam1", "cam2", "depth"}) fs::remove_all(fs::path(dir) / sub, ec);
+  fs::create_directories(dir, ec);
+  // synth.json records the options and whether the run completed; it also marks the folder
+  // as the generator's, so that it may write here again (after a stop, say).
+  const std::string info_path = (fs::path(dir) / "synth.json").string();
+  auto writeInfo = [&](bool complete) {
+    const nlohmann::json info = {
+        {"generator", "triact synth"}, {"version", 1}, {"complete", complete}, {"options", optionsJson(options)}};
+    writeFileAtomic(info_path, info.dump(2) + "\n");
+  };
+  writeInfo(false);
   SequenceWriter writer(dir, seq.rig());
   writer.writeTask(seq.task());
   writer.writeLabels(seq.labels());
@@ -214,6 +263,7 @@ void generateSequence(const std::string& dir, const SynthOptions& options, const
   if (!options.write_depth) fs::remove_all(fs::path(dir) / "depth", ec);
   writer.writeFrameTimes(times);
   writer.writeGroundTruth(gt);
+  writeInfo(true);
 }
 
 std::vector<BenchmarkEntry> benchmarkSet(double length_scale) {
@@ -260,10 +310,15 @@ std::vector<BenchmarkEntry> benchmarkSet(double length_scale) {
 
 void generateBenchmarkSet(const std::string& dir, double length_scale, const Progress& progress) {
   const auto set = benchmarkSet(length_scale);
+  checkOutputFolder(dir, "set.json");
   fs::create_directories(dir);
   nlohmann::json manifest;
   manifest["version"] = 1;
   manifest["length_scale"] = length_scale;
+  manifest["complete"] = false;
+  manifest["sequences"] = nlohmann::json::array();
+  const std::string manifest_path = (fs::path(dir) / "set.json").string();
+  writeFileAtomic(manifest_path, manifest.dump(2) + "\n");
   size_t total = 0, done = 0;
   for (const auto& e : set) total += static_cast<size_t>(e.options.frames);
   for (const auto& e : set) {
@@ -283,7 +338,8 @@ void generateBenchmarkSet(const std::string& dir, double length_scale, const Pro
                                      {"frames", e.options.frames},
                                      {"interruptions", e.options.interruptions}});
   }
-  writeFileAtomic((fs::path(dir) / "set.json").string(), manifest.dump(2) + "\n");
+  manifest["complete"] = true;
+  writeFileAtomic(manifest_path, manifest.dump(2) + "\n");
 }
 
 }  // namespace triact::synth

@@ -1,4 +1,5 @@
 #include "core/io/sequence.h"
+#include "core/io/sequence_writer.h"
 
 #include <gtest/gtest.h>
 
@@ -147,6 +148,34 @@ TEST(Sequence, ImagesAreEvictedFromTheCache) {
   const cv::Mat reread = seq->image(0, 0);
   EXPECT_NE(reread.data, first);
   EXPECT_EQ(reread.cols, 64);
+}
+
+}  // namespace
+}  // namespace triact
+
+namespace triact {
+namespace {
+
+TEST(Sequence, CamerasMayHaveTheirOwnImageSizes) {
+  TempDir dir;
+  Rig rig = test::tinyRig();
+  rig.cameras[2].width = 32;
+  rig.cameras[2].height = 24;
+  SequenceWriter writer(dir.path(), rig);
+  cv::Mat big(48, 64, CV_8UC1, cv::Scalar(10)), small(24, 32, CV_8UC1, cv::Scalar(20));
+  writer.writeFrame(0, {big, big, small});
+  const auto seq = Sequence::open(dir.path());
+  EXPECT_EQ(seq->image(2, 0).cols, 32);
+  EXPECT_TRUE(seq->checkImages().empty());
+}
+
+TEST(Sequence, FramesCsvMayListDroppedFrames) {
+  TempDir dir;
+  test::writeTinySequence(dir.path(), {0, 1, 3});
+  test::writeText(dir.file("frames.csv"), "frame,time_ms\n0,0\n1,71\n2,142\n3,213.5\n");
+  const auto seq = Sequence::open(dir.path());
+  EXPECT_EQ(seq->numFrames(), 3u);
+  EXPECT_DOUBLE_EQ(seq->timeMs(3), 213.5);
 }
 
 }  // namespace

@@ -163,6 +163,29 @@ TEST(Generator, WrittenSequenceReadsBackAsValid) {
   EXPECT_NEAR(depth.at<uint16_t>(120, 160), ft.depth[0].at<float>(120, 160), 0.51);
 }
 
+TEST(Generator, NeverWritesOverAFolderItDidNotMake) {
+  test::TempDir dir;
+  test::writeText(dir.file("mine/notes.txt"), "precious");
+  SynthOptions o = shortOptions(1, 2);
+  o.width = 64;
+  o.height = 48;
+  o.focal_px = 80;
+  try {
+    generateSequence(dir.file("mine"), o);
+    ADD_FAILURE() << "no error";
+  } catch (const triact::Error& e) {
+    EXPECT_NE(std::string(e.what()).find("was not written by the generator"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(test::readText(dir.file("mine/notes.txt")), "precious");
+  // Its own output it regenerates, and records the options and completion.
+  generateSequence(dir.file("seq"), o);
+  o.seed = 2;
+  generateSequence(dir.file("seq"), o);
+  const std::string info = test::readText(dir.file("seq/synth.json"));
+  EXPECT_NE(info.find("\"complete\": true"), std::string::npos) << info;
+  EXPECT_NE(info.find("\"seed\": 2"), std::string::npos) << info;
+}
+
 TEST(Generator, BadOptionsAreRejected) {
   SynthOptions o;
   o.frames = 0;
