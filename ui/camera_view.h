@@ -1,0 +1,49 @@
+#pragma once
+// One camera's 8-bit grey image, scaled to fit the widget with its aspect ratio kept, under
+// a caption that names the camera and the frame. When there is no image (nothing open, or
+// the file could not be read) it shows a message in its place.
+
+#include <QImage>
+#include <QString>
+#include <QWidget>
+#include <opencv2/core.hpp>
+
+namespace triact {
+
+class CameraView : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit CameraView(const QString& camera_name, QWidget* parent = nullptr);
+
+  // Shows `grey` (CV_8UC1; copied, so the caller may reuse it) as frame `frame`.
+  void setImage(const cv::Mat& grey, int frame);
+  // Shows `message` instead of an image for frame `frame` (-1: no frame).
+  void setMessage(const QString& message, int frame = -1);
+
+  const QString& cameraName() const { return camera_name_; }
+  int frame() const { return frame_; }            // -1 when none
+  const QImage& image() const { return image_; }  // null when a message is shown
+  const QString& message() const { return message_; }
+  // "cam0  frame 000042", or just the camera name when there is no frame.
+  QString caption() const;
+  // Where the image is drawn: the largest rectangle of the image's aspect ratio that fits
+  // below the caption, centred. Empty when there is no image.
+  QRect imageRect() const;
+
+  QSize sizeHint() const override;
+  QSize minimumSizeHint() const override;
+
+ protected:
+  void paintEvent(QPaintEvent* event) override;
+
+ private:
+  int captionHeight() const;
+
+  QString camera_name_;
+  int frame_ = -1;
+  QImage image_;
+  QString message_;
+};
+
+}  // namespace triact

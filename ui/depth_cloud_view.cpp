@@ -1,0 +1,239 @@
+#include "ui/depth_cloud_view.h"
+
+#include <vtkActor.h>
+#include <vtkCamera.h>
+#include <vtkCellArray.h>
+#include <vtkFloatArray.h>
+#include <vtkGenericOpenGLRenderWindow.h>
+#include <vtkInteractorStyleTrackballCamera.h>
+#include <vtkLookupTable.h>
+#include <vtkPointData.h>
+#include <vtkPoints.h>
+#include <vtkPolyData.h>
+#include <vtkPolyDataMapper.h>
+#include <vtkProperty.h>
+#include <vtkRenderWindowInteractor.h>
+#include <vtkRenderer.h>
+#include <vtkScalarBarActor.h>
+#include <vtkTextActor.h>
+#include <vtkTextProperty.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "core/util/strings.h"
+
+namespace triact {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+void styleText(vtkTextProperty* text, int size) {
+  text->SetFontSize(size);
+  text->SetColor(0.9, 0.9, 0.9);
+  text->SetFontFamilyToArial();  // VTK's built-in font: the same picture on every machine
+  text->ShadowOff();
+}
+
+}  // namespace
+
+DepthCloudView::DepthCloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
+  setMinimumSize(160, 120);
+  vtkNew<vtkGenericOpenGLRenderWindow> window;
+  setRenderWindow(window);
+  renderWindow()->AddRenderer(renderer_);
+  renderer_->SetBackground(0.12, 0.12, 0.14);
+  vtkNew<vtkInteractorStyleTrackballCamera> style;
+  interactor()->SetInteractorStyle(style);
+
+  // Near is red, far is blue, as depth maps are usually shown.
+  lookup_table_->SetHueRange(0.0, 0.667);
+  lookup_table_->SetSaturationRange(1.0, 1.0);
+  lookup_table_->SetValueRange(1.0, 1.0);
+  lookup_table_->SetNumberOfTableValues(256);
+  lookup_table_->Build();
+
+  mapper_->SetInputData(poly_data_);
+  mapper_->SetLookupTable(lookup_table_);
+  mapper_->SetScalarModeToUsePointData();
+  mapper_->SetColorModeToMapScalars();
+  mapper_->ScalarVisibilityOn();
+  mapper_->UseLookupTableScalarRangeOn();
+  actor_->SetMapper(mapper_);
+  actor_->GetProperty()->SetPointSize(2.0f);
+  actor_->GetProperty()->LightingOff();  // points have no normals; the colour is the depth
+  renderer_->AddActor(actor_);
+
+  scalar_bar_->SetLookupTable(lookup_table_);
+  scalar_bar_->SetTitle("depth (mm)");
+  scalar_bar_->SetNumberOfLabels(5);
+  scalar_bar_->SetLabelFormat("%.0f");
+  scalar_bar_->SetMaximumWidthInPixels(80);
+  scalar_bar_->UnconstrainedFontSizeOn();
+  styleText(scalar_bar_->GetTitleTextProperty(), 13);
+  styleText(scalar_bar_->GetLabelTextProperty(), 12);
+  scalar_bar_->GetLabelTextProperty()->ItalicOff();
+  scalar_bar_->GetTitleTextProperty()->ItalicOff();
+  scalar_bar_->GetLabelTextProperty()->BoldOff();
+  scalar_bar_->GetPositionCoordinate()->SetValue(0.88, 0.1);
+  scalar_bar_->SetWidth(0.1);
+  scalar_bar_->SetHeight(0.8);
+  renderer_->AddViewProp(scalar_bar_);
+
+  styleText(caption_->GetTextProperty(), 14);
+  caption_->SetPosition(8, 8);
+  renderer_->AddViewProp(caption_);
+  styleText(message_actor_->GetTextProperty(), 16);
+  message_actor_->GetTextProperty()->SetColor(0.86, 0.47, 0.31);
+  message_actor_->GetTextProperty()->SetJustificationToCentered();
+  message_actor_->GetTextProperty()->SetVerticalJustificationToCentered();
+  message_actor_->GetPositionCoordinate()->SetCoordinateSystemToNormalizedViewport();
+  message_actor_->GetPositionCoordinate()->SetValue(0.5, 0.5);
+  renderer_->AddViewProp(message_actor_);
+
+  setMessage(tr("no sequence"));
+}
+
+DepthCloudView::~DepthCloudView() = default;
+
+void DepthCloudView::setOptions(const DepthCloudOptions& options) {
+  options.check();
+  options_ = options;
+  if (camera_) builder_ = std::make_unique<DepthCloudBuilder>(*camera_, options_);
+}
+
+void DepthCloudView::setCamera(const Camera& camera) {
+  camera_ = std::make_unique<Camera>(camera);
+  builder_ = std::make_unique<DepthCloudBuilder>(camera, options_);
+  has_color_range_ = false;
+  has_view_ = false;
+  setMessage(tr("no depth"));
+  resetView();
+}
+
+void DepthCloudView::setDepth(const cv::Mat& depth, int frame) {
+  frame_ = frame;
+  if (!builder_) {
+    setMessage(tr("no camera"), frame);
+    return;
+  }
+  if (depth.empty()) {
+    setMessage(tr("no depth for frame %1").arg(QString::fromStdString(frameFileStem(frame))), frame);
+    return;
+  }
+  cloud_ = builder_->build(depth);
+  message_.clear();
+
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  points->SetNumberOfPoints(static_cast<vtkIdType>(cloud_.size()));
+  vtkNew<vtkFloatArray> depths;
+  depths->SetName("depth_mm");
+  depths->SetNumberOfValues(static_cast<vtkIdType>(cloud_.size()));
+  vtkNew<vtkCellArray> vertices;
+  vertices->AllocateExact(static_cast<vtkIdType>(cloud_.size()), static_cast<vtkIdType>(cloud_.size()));
+  for (size_t i = 0; i < cloud_.size(); ++i) {
+    const auto id = static_cast<vtkIdType>(i);
+    points->SetPoint(id, cloud_.points[i].x(), cloud_.points[i].y(), cloud_.points[i].z());
+    depths->SetValue(id, cloud_.depths[i]);
+    vertices->InsertNextCell(1, &id);
+  }
+  poly_data_->Initialize();
+  poly_data_->SetPoints(points);
+  poly_data_->SetVerts(vertices);
+  poly_data_->GetPointData()->SetScalars(depths);
+  poly_data_->Modified();
+
+  if (!has_color_range_ && !cloud_.empty()) {
+    color_range_[0] = cloud_.min_depth;
+    color_range_[1] = std::max(cloud_.max_depth, cloud_.min_depth + 1.0f);
+    lookup_table_->SetTableRange(color_range_);
+    has_color_range_ = true;
+  }
+  actor_->SetVisibility(!cloud_.empty());
+  scalar_bar_->SetVisibility(has_color_range_);
+  message_actor_->SetInput(cloud_.empty() ? "no valid depth in this frame" : "");
+  updateCaption();
+  // The first cloud of a camera decides the default view; later frames keep the user's.
+  if (!has_view_ && !cloud_.empty()) resetView();
+  render();
+}
+
+void DepthCloudView::setMessage(const QString& message, int frame) {
+  frame_ = frame;
+  message_ = message;
+  cloud_ = DepthCloud();
+  poly_data_->Initialize();
+  poly_data_->Modified();
+  actor_->VisibilityOff();
+  scalar_bar_->SetVisibility(has_color_range_);
+  // VTK does not wrap text; "FILE: problem" is put on two lines so that it fits.
+  QString lines = message;
+  message_actor_->SetInput(lines.replace(": ", ":\n").toStdString().c_str());
+  updateCaption();
+  render();
+}
+
+void DepthCloudView::resetView() {
+  vtkCamera* view = renderer_->GetActiveCamera();
+  if (!camera_) {
+    renderer_->ResetCamera();
+    render();
+    return;
+  }
+  // Camera axes in world coordinates: x_c = R X + t, so the rows of R are the axes.
+  const Eigen::Vector3d forward = camera_->R.row(2).transpose();
+  const Eigen::Vector3d up = -camera_->R.row(1).transpose();  // image v points down
+  const double fov = 2.0 * std::atan(0.5 * camera_->height / camera_->fy());
+  Eigen::Vector3d focal = camera_->center() + 1000.0 * forward;
+  double distance = 1000.0;
+  if (!cloud_.empty()) {
+    // Aim at the middle of the cloud (which the mouse then turns it about) and step back
+    // until every point is in view with a margin. Standing back further than cam0 shows
+    // the cloud's depth as parallax: what is near stands off what is behind it.
+    // (vtkRenderer::ResetCamera() would fit a bounding sphere, which leaves a deep cloud
+    // small, and it sets the view angle back to 30 degrees.)
+    double b[6];
+    poly_data_->GetBounds(b);
+    focal = Eigen::Vector3d((b[0] + b[1]) / 2, (b[2] + b[3]) / 2, (b[4] + b[5]) / 2);
+    const Eigen::Vector3d right = forward.cross(up);
+    const int* size = renderer_->GetSize();
+    const double aspect = size[0] > 0 && size[1] > 0 ? double(size[0]) / size[1] : 4.0 / 3.0;
+    const double tan_y = std::tan(fov / 2) / 1.1;  // a 10% margin
+    const double tan_x = tan_y * aspect;
+    // From focal - d * forward, point q (relative to focal) is in view when
+    // |q . right| <= (d + q . forward) tan_x, and the same for up.
+    distance = 1.0;
+    for (const Eigen::Vector3f& p : cloud_.points) {
+      const Eigen::Vector3d q = p.cast<double>() - focal;
+      const double z = q.dot(forward);
+      distance = std::max({distance, std::abs(q.dot(right)) / tan_x - z, std::abs(q.dot(up)) / tan_y - z, 1.0 - z});
+    }
+    has_view_ = true;
+  }
+  const Eigen::Vector3d position = focal - distance * forward;
+  view->SetFocalPoint(focal.data());
+  view->SetPosition(position.data());
+  view->SetViewUp(up.data());
+  view->SetViewAngle(fov * 180.0 / kPi);
+  render();
+}
+
+vtkPolyData* DepthCloudView::polyData() const { return poly_data_.Get(); }
+
+vtkRenderer* DepthCloudView::renderer() const { return renderer_.Get(); }
+
+void DepthCloudView::updateCaption() {
+  QString text = tr("cam0 depth");
+  if (frame_ >= 0) text += tr("   frame %1").arg(QString::fromStdString(frameFileStem(frame_)));
+  if (!cloud_.empty()) text += tr("   %1 points").arg(cloud_.size());
+  caption_->SetInput(text.toStdString().c_str());
+}
+
+void DepthCloudView::render() {
+  renderer_->ResetCameraClippingRange();
+  renderWindow()->Render();
+}
+
+}  // namespace triact

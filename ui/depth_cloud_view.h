@@ -1,0 +1,86 @@
+#pragma once
+// cam0's depth map of the current frame as a 3D point cloud: every valid depth pixel
+// (subsampled by DepthCloudOptions::stride) back-projected into world coordinates and
+// coloured by depth. The default view looks along cam0's viewing direction and fits the
+// cloud; the mouse turns it (VTK's trackball camera), resetView() brings it back.
+
+#include <QVTKOpenGLNativeWidget.h>
+#include <vtkNew.h>
+
+#include <QString>
+#include <memory>
+#include <opencv2/core.hpp>
+
+#include "core/geometry/camera.h"
+#include "ui/depth_cloud.h"
+
+class vtkActor;
+class vtkLookupTable;
+class vtkPolyData;
+class vtkPolyDataMapper;
+class vtkRenderer;
+class vtkScalarBarActor;
+class vtkTextActor;
+
+namespace triact {
+
+class DepthCloudView : public QVTKOpenGLNativeWidget {
+  Q_OBJECT
+
+ public:
+  explicit DepthCloudView(QWidget* parent = nullptr);
+  ~DepthCloudView() override;
+
+  // Throws triact::Error (DepthCloudOptions::check) and keeps the old options on bad ones.
+  void setOptions(const DepthCloudOptions& options);
+  const DepthCloudOptions& options() const { return options_; }
+
+  // The camera whose depth maps come next (cam0 of a new sequence): clears the cloud,
+  // forgets the colour range and puts the view back to the default.
+  void setCamera(const Camera& camera);
+  // Shows `depth` (CV_16UC1 mm, 0 = none) of frame `frame`; an empty Mat shows that the
+  // frame has no depth. Throws triact::Error for a map of the wrong type or size.
+  void setDepth(const cv::Mat& depth, int frame);
+  // Shows no cloud but `message` (nothing open, or the depth map could not be read) for
+  // frame `frame` (-1: none).
+  void setMessage(const QString& message, int frame = -1);
+
+  // Looks along the camera's viewing direction (image up is up) from far enough back
+  // that the whole cloud is in view.
+  void resetView();
+
+  const DepthCloud& cloud() const { return cloud_; }
+  // The colours' depth range, mm: fixed by the first cloud after setCamera() so that a
+  // colour means the same depth in every frame.
+  double colorMinDepth() const { return color_range_[0]; }
+  double colorMaxDepth() const { return color_range_[1]; }
+  const QString& message() const { return message_; }
+  int frame() const { return frame_; }
+  vtkPolyData* polyData() const;
+  vtkRenderer* renderer() const;
+
+ private:
+  void updateCaption();
+  void render();
+
+  DepthCloudOptions options_;
+  std::unique_ptr<Camera> camera_;
+  std::unique_ptr<DepthCloudBuilder> builder_;
+  DepthCloud cloud_;
+  double color_range_[2] = {0.0, 0.0};
+  bool has_color_range_ = false;
+  bool has_view_ = false;  // resetView() done for the current camera with a cloud
+  QString message_;
+  int frame_ = -1;
+
+  vtkNew<vtkRenderer> renderer_;
+  vtkNew<vtkPolyData> poly_data_;
+  vtkNew<vtkPolyDataMapper> mapper_;
+  vtkNew<vtkActor> actor_;
+  vtkNew<vtkLookupTable> lookup_table_;
+  vtkNew<vtkScalarBarActor> scalar_bar_;
+  vtkNew<vtkTextActor> caption_;
+  vtkNew<vtkTextActor> message_actor_;
+};
+
+}  // namespace triact

@@ -1,0 +1,57 @@
+#pragma once
+// A slider, a spin box and a label that choose one frame of a sequence and stay in step.
+// Frames may have gaps (dropped frames), so the slider moves over frame indices while the
+// spin box shows and accepts frame numbers: its arrows step to the next frame that exists,
+// and a typed number that was dropped snaps to the nearest frame. The label shows the frame
+// number, its time and its index.
+
+#include <QWidget>
+#include <vector>
+
+class QLabel;
+class QSlider;
+class QSpinBox;
+
+namespace triact {
+
+class FrameNavigator : public QWidget {
+  Q_OBJECT
+
+ public:
+  explicit FrameNavigator(QWidget* parent = nullptr);
+
+  // `frames` increasing; `times_ms` one per frame. Selects index 0 (or nothing when empty)
+  // without emitting indexChanged: a caller that sets frames shows the first frame itself.
+  void setFrames(const std::vector<int>& frames, const std::vector<double>& times_ms);
+  void clear() { setFrames({}, {}); }
+
+  int count() const { return static_cast<int>(frames_.size()); }
+  int index() const { return index_; }  // -1 when there are no frames
+  int frame() const { return index_ < 0 ? -1 : frames_[index_]; }
+  // Index of the frame nearest to frame number `frame` (the earlier one on a tie).
+  int nearestIndex(int frame) const;
+
+  QSlider* slider() const { return slider_; }
+  QSpinBox* spinBox() const { return spin_box_; }
+  QLabel* label() const { return label_; }
+
+ public slots:
+  // Selects `index`, clamped to the frames; emits indexChanged when it changes.
+  void setIndex(int index);
+  void step(int delta) { setIndex(index_ + delta); }
+
+ signals:
+  void indexChanged(int index);
+
+ private:
+  void syncWidgets();
+
+  std::vector<int> frames_;
+  std::vector<double> times_ms_;
+  int index_ = -1;
+  QSlider* slider_;
+  QSpinBox* spin_box_;
+  QLabel* label_;
+};
+
+}  // namespace triact
