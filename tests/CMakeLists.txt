@@ -9,7 +9,8 @@ function(triact_test name)
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
 
-add_library(triact_test_support STATIC support/temp_dir.cpp support/tiny_sequence.cpp)
+add_library(triact_test_support STATIC support/temp_dir.cpp support/tiny_sequence.cpp
+            support/pattern_sequence.cpp support/baseline_image.cpp)
 target_link_libraries(triact_test_support PUBLIC triact_io)
 
 triact_test(geometry_test SOURCES geometry/camera_test.cpp geometry/rig_test.cpp geometry/ellipsoid_test.cpp
