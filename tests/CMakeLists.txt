@@ -18,3 +18,7 @@ triact_test(geometry_test SOURCES geometry/camera_test.cpp geometry/rig_test.cpp
 triact_test(io_test SOURCES io/csv_test.cpp io/rig_io_test.cpp io/task_test.cpp io/labels_test.cpp
             io/groundtruth_test.cpp io/sequence_test.cpp
             LIBS triact_io triact_test_support)
+
+if(TRIACT_BUILD_GUI)
+  add_subdirectory(ui)
+endif()

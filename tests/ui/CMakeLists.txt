@@ -1,0 +1,34 @@
+# Tests of ui/, one file per source file there, in one binary with a QApplication. They
+# need a display with GLX for VTK, so each suite runs under its own Xvfb; not "offscreen",
+# which has no OpenGL for VTK.
+find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
+
+add_executable(ui_test
+  ui_test_main.cpp
+  camera_view_test.cpp
+  depth_cloud_test.cpp
+  depth_cloud_view_test.cpp
+  frame_navigator_test.cpp
+  main_window_test.cpp
+  main_window_render_test.cpp)
+target_link_libraries(ui_test PRIVATE triact_ui triact_test_support Qt5::Test GTest::gtest)
+target_compile_definitions(ui_test PRIVATE
+  TRIACT_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+  # Failing render tests leave their picture and a difference image here.
+  TRIACT_RENDER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
+
+find_program(XVFB_RUN xvfb-run REQUIRED)
+foreach(suite CameraViewTest DepthCloudTest DepthCloudViewTest FrameNavigatorTest MainWindowTest MainWindowRenderTest)
+  add_test(NAME ui.${suite}
+           COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:ui_test> --gtest_filter=${suite}.*)
+  # xvfb-run -a picks a free display by looking for lock files, which two starting at
+  # once can both pick; one Xvfb at a time avoids that.
+  set_tests_properties(ui.${suite} PROPERTIES
+    TIMEOUT 300
+    RESOURCE_LOCK xvfb
+    ENVIRONMENT "QT_QPA_PLATFORM=xcb")
+endforeach()
+
+# The GUI's main answers --help without a display.
+add_test(NAME triact-gui.help COMMAND $<TARGET_FILE:triact-gui> --help)
+set_tests_properties(triact-gui.help PROPERTIES PASS_REGULAR_EXPRESSION "usage: triact-gui \\[SEQ\\]")

@@ -1,0 +1,88 @@
+#include "ui/camera_view.h"
+
+#include <gtest/gtest.h>
+
+#include <opencv2/imgproc.hpp>
+
+#include "tests/ui/ui_test_util.h"
+
+namespace triact {
+namespace {
+
+cv::Mat testImage(int width, int height, unsigned seed) {
+  cv::Mat im(height, width, CV_8UC1);
+  cv::RNG(seed).fill(im, cv::RNG::UNIFORM, 0, 256);
+  return im;
+}
+
+TEST(CameraViewTest, CaptionNamesTheCameraAndTheFrame) {
+  CameraView view("cam2");
+  EXPECT_EQ(view.caption(), "cam2");
+  view.setImage(testImage(16, 12, 1), 42);
+  EXPECT_EQ(view.frame(), 42);
+  EXPECT_EQ(view.caption(), "cam2  frame 000042");
+  EXPECT_TRUE(view.message().isEmpty());
+}
+
+TEST(CameraViewTest, ImageIsScaledToFitKeepingItsAspectRatio) {
+  CameraView view("cam0");
+  view.setImage(testImage(160, 120, 2), 0);
+  for (const QSize size : {QSize(400, 400), QSize(900, 200), QSize(200, 900), QSize(321, 263)}) {
+    view.resize(size);
+    const QRect r = view.imageRect();
+    SCOPED_TRACE(testing::Message() << size.width() << "x" << size.height());
+    EXPECT_NEAR(double(r.width()) / r.height(), 160.0 / 120.0, 0.02);
+    EXPECT_TRUE(view.rect().contains(r));
+    // It fills the free space in one direction: within the margins of the widget's width or height.
+    EXPECT_TRUE(r.width() >= size.width() - 10 || r.bottom() >= size.height() - 10);
+    // Centred horizontally.
+    EXPECT_LE(std::abs(r.left() - (size.width() - 1 - r.right())), 1);
+  }
+}
+
+TEST(CameraViewTest, ShowsThePixelsOfTheImage) {
+  // Four flat quadrants, so that sampling the screen is immune to the scaling's interpolation.
+  cv::Mat im(120, 160, CV_8UC1, cv::Scalar(0));
+  im(cv::Rect(80, 0, 80, 60)).setTo(80);
+  im(cv::Rect(0, 60, 80, 60)).setTo(160);
+  im(cv::Rect(80, 60, 80, 60)).setTo(240);
+  CameraView view("cam1");
+  view.resize(340, 280);
+  view.setImage(im, 3);
+  const QImage shown = view.grab().toImage();
+  const QRect r = view.imageRect();
+  const auto grey = [&](double fx, double fy) {
+    return qGray(shown.pixel(r.left() + int(fx * r.width()), r.top() + int(fy * r.height())));
+  };
+  EXPECT_NEAR(grey(0.25, 0.25), 0, 2);
+  EXPECT_NEAR(grey(0.75, 0.25), 80, 2);
+  EXPECT_NEAR(grey(0.25, 0.75), 160, 2);
+  EXPECT_NEAR(grey(0.75, 0.75), 240, 2);
+}
+
+TEST(CameraViewTest, KeepsItsOwnCopyOfTheImage) {
+  cv::Mat im = testImage(32, 24, 3);
+  CameraView view("cam0");
+  view.setImage(im, 0);
+  const int before = qGray(view.image().pixel(5, 7));
+  EXPECT_EQ(before, im.at<uint8_t>(7, 5));
+  im.setTo(before == 0 ? 255 : 0);
+  EXPECT_EQ(qGray(view.image().pixel(5, 7)), before);
+}
+
+TEST(CameraViewTest, MessageReplacesTheImage) {
+  CameraView view("cam0");
+  view.setImage(testImage(32, 24, 4), 1);
+  view.setMessage("cam0/000001.png: cannot be decoded", 1);
+  EXPECT_TRUE(view.image().isNull());
+  EXPECT_TRUE(view.imageRect().isEmpty());
+  EXPECT_EQ(view.message(), "cam0/000001.png: cannot be decoded");
+  EXPECT_EQ(view.caption(), "cam0  frame 000001");
+
+  view.setImage(cv::Mat(24, 32, CV_16UC1, cv::Scalar(7)), 2);  // not what a sequence gives
+  EXPECT_TRUE(view.image().isNull());
+  EXPECT_FALSE(view.message().isEmpty());
+}
+
+}  // namespace
+}  // namespace triact

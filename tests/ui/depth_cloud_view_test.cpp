@@ -1,0 +1,153 @@
+#include "ui/depth_cloud_view.h"
+
+#include <gtest/gtest.h>
+#include <vtkCamera.h>
+#include <vtkPointData.h>
+#include <vtkPolyData.h>
+#include <vtkRenderer.h>
+
+#include <Eigen/Geometry>
+
+#include "core/util/error.h"
+#include "tests/support/pattern_sequence.h"
+#include "tests/ui/ui_test_util.h"
+
+namespace triact {
+namespace {
+
+Eigen::Vector3d toEigen(const double* v) { return Eigen::Vector3d(v[0], v[1], v[2]); }
+
+// cam0 of the pattern rig, turned and moved so that "along cam0's view" is not the world z axis.
+Camera turnedCamera() {
+  Camera cam = test::patternRig().cam(0);
+  cam.R = Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.3, 1.0, 0.2).normalized()).toRotationMatrix();
+  cam.t = Eigen::Vector3d(50.0, -80.0, 200.0);
+  return cam;
+}
+
+TEST(DepthCloudViewTest, ShowsTheDepthMapAsWorldPoints) {
+  const Camera cam = turnedCamera();
+  const cv::Mat depth = test::patternDepth(cam, 2);
+  DepthCloudView view;
+  view.setOptions({1});
+  view.setCamera(cam);
+  view.setDepth(depth, 2);
+  EXPECT_EQ(view.frame(), 2);
+  EXPECT_TRUE(view.message().isEmpty());
+  ASSERT_EQ(view.cloud().size(), static_cast<size_t>(cv::countNonZero(depth)));
+  vtkPolyData* data = view.polyData();
+  ASSERT_EQ(data->GetNumberOfPoints(), static_cast<vtkIdType>(view.cloud().size()));
+  EXPECT_EQ(data->GetNumberOfVerts(), data->GetNumberOfPoints());
+  ASSERT_NE(data->GetPointData()->GetScalars(), nullptr);
+  // The first point is pixel (0, 0), which has depth in the pattern.
+  const Eigen::Vector3d expected = cam.backProject(Eigen::Vector2d(0, 0), depth.at<uint16_t>(0, 0));
+  EXPECT_LT((toEigen(data->GetPoint(0)) - expected).norm(), 2e-3);
+  EXPECT_DOUBLE_EQ(data->GetPointData()->GetScalars()->GetTuple1(0), depth.at<uint16_t>(0, 0));
+  double lo, hi;
+  cv::minMaxLoc(depth, nullptr, &hi);
+  cv::minMaxLoc(depth, &lo, nullptr, nullptr, nullptr, depth > 0);
+  EXPECT_DOUBLE_EQ(view.colorMinDepth(), lo);
+  EXPECT_DOUBLE_EQ(view.colorMaxDepth(), hi);
+
+  view.setOptions({4});
+  view.setDepth(depth, 2);
+  EXPECT_LT(view.cloud().size(), static_cast<size_t>(cv::countNonZero(depth)) / 10);
+}
+
+TEST(DepthCloudViewTest, DefaultViewLooksAlongTheCameraAndSeesTheWholeCloud) {
+  const Camera cam = turnedCamera();
+  DepthCloudView view;
+  view.setCamera(cam);
+  view.setDepth(test::patternDepth(cam, 0), 0);
+  vtkCamera* vc = view.renderer()->GetActiveCamera();
+  const Eigen::Vector3d forward = cam.R.row(2).transpose();
+  const Eigen::Vector3d down = cam.R.row(1).transpose();
+  EXPECT_GT(toEigen(vc->GetDirectionOfProjection()).dot(forward), 1.0 - 1e-9);
+  EXPECT_GT(toEigen(vc->GetViewUp()).dot(-down), 1.0 - 1e-9);
+  // The focal point is the middle of the cloud, and the cloud lies in front of the camera.
+  double bounds[6];
+  view.polyData()->GetBounds(bounds);
+  const Eigen::Vector3d middle((bounds[0] + bounds[1]) / 2, (bounds[2] + bounds[3]) / 2, (bounds[4] + bounds[5]) / 2);
+  EXPECT_LT((toEigen(vc->GetFocalPoint()) - middle).norm(), 1e-6);
+  EXPECT_GT((middle - toEigen(vc->GetPosition())).dot(forward), 0.0);
+  // The view angle is cam0's vertical field of view.
+  EXPECT_NEAR(vc->GetViewAngle(), 2.0 * std::atan(0.5 * cam.height / cam.fy()) * 180.0 / M_PI, 1e-9);
+}
+
+TEST(DepthCloudViewTest, LaterFramesKeepTheColoursAndTheUsersViewUntilReset) {
+  const Camera cam = test::patternRig().cam(0);
+  DepthCloudView view;
+  view.setCamera(cam);
+  view.setDepth(test::patternDepth(cam, 0), 0);
+  const double lo = view.colorMinDepth(), hi = view.colorMaxDepth();
+  vtkCamera* vc = view.renderer()->GetActiveCamera();
+  const Eigen::Vector3d default_direction = toEigen(vc->GetDirectionOfProjection());
+  vc->Azimuth(30.0);  // what a drag with the mouse does
+  const Eigen::Vector3d turned = toEigen(vc->GetDirectionOfProjection());
+
+  cv::Mat farther = test::patternDepth(cam, 1);
+  farther.setTo(5000, farther > 0);
+  view.setDepth(farther, 1);
+  EXPECT_DOUBLE_EQ(view.colorMinDepth(), lo);
+  EXPECT_DOUBLE_EQ(view.colorMaxDepth(), hi);
+  EXPECT_LT((toEigen(vc->GetDirectionOfProjection()) - turned).norm(), 1e-9);
+
+  view.resetView();
+  EXPECT_LT((toEigen(vc->GetDirectionOfProjection()) - default_direction).norm(), 1e-9);
+
+  // A new camera (a new sequence) starts afresh.
+  view.setCamera(cam);
+  view.setDepth(farther, 0);
+  EXPECT_DOUBLE_EQ(view.colorMinDepth(), 5000.0);
+}
+
+TEST(DepthCloudViewTest, AFrameWithoutDepthSaysSo) {
+  const Camera cam = test::patternRig().cam(0);
+  DepthCloudView view;
+  EXPECT_FALSE(view.message().isEmpty());  // nothing open yet
+  view.setCamera(cam);
+  view.setDepth(test::patternDepth(cam, 0), 0);
+  view.setDepth(cv::Mat(), 5);
+  EXPECT_TRUE(view.cloud().empty());
+  EXPECT_EQ(view.polyData()->GetNumberOfPoints(), 0);
+  EXPECT_EQ(view.frame(), 5);
+  EXPECT_TRUE(view.message().contains("000005")) << view.message().toStdString();
+}
+
+TEST(DepthCloudViewTest, AMapOfTheWrongSizeIsAnError) {
+  DepthCloudView view;
+  view.setCamera(test::patternRig().cam(0));
+  EXPECT_THROW(view.setDepth(cv::Mat::zeros(10, 10, CV_16UC1), 0), Error);
+  EXPECT_THROW(view.setOptions({0}), Error);
+  EXPECT_EQ(view.options().stride, DepthCloudOptions().stride);
+}
+
+TEST(DepthCloudViewTest, RendersTheCloudInDepthColours) {
+  const Camera cam = test::patternRig().cam(0);
+  DepthCloudView view;
+  view.resize(400, 300);
+  ASSERT_TRUE(test::showAndWait(&view));
+  view.setCamera(cam);
+  view.setDepth(test::patternDepth(cam, 2), 2);
+  const cv::Mat shown = test::grabBgr(&view);
+  ASSERT_EQ(shown.cols, 400);
+  ASSERT_EQ(shown.rows, 300);
+  // The lookup table runs from red (near) to blue (far) at full saturation; the background
+  // and the text are grey. Count strongly coloured pixels of each end.
+  int reddish = 0, bluish = 0, coloured = 0;
+  for (int y = 0; y < shown.rows; ++y) {
+    for (int x = 0; x < shown.cols; ++x) {
+      const cv::Vec3b p = shown.at<cv::Vec3b>(y, x);
+      const int b = p[0], g = p[1], r = p[2];
+      if (std::max({b, g, r}) - std::min({b, g, r}) > 100) ++coloured;
+      if (r > 180 && b < 80) ++reddish;
+      if (b > 180 && r < 80) ++bluish;
+    }
+  }
+  EXPECT_GT(coloured, shown.rows * shown.cols / 5) << "the cloud should cover much of the view";
+  EXPECT_GT(reddish, 500);
+  EXPECT_GT(bluish, 500);
+}
+
+}  // namespace
+}  // namespace triact

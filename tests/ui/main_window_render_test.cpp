@@ -1,0 +1,36 @@
+// The main window as a person sees it, compared with tests/baselines/main_window.png.
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <iostream>
+
+#include "tests/support/baseline_image.h"
+#include "tests/support/pattern_sequence.h"
+#include "tests/support/temp_dir.h"
+#include "tests/ui/ui_test_util.h"
+#include "ui/main_window.h"
+
+namespace triact {
+namespace {
+
+TEST(MainWindowRenderTest, FrameTwoOfThePatternSequenceMatchesTheBaseline) {
+  test::TempDir dir;
+  test::writePatternSequence(dir.path());
+  MainWindow window;
+  window.setErrorDialogsEnabled(false);
+  // A fixed size: the layout, and so the picture, depends on it.
+  window.setFixedSize(1024, 720);
+  ASSERT_TRUE(window.openSequence(QString::fromStdString(dir.path())));
+  window.setFrameIndex(2);
+  ASSERT_TRUE(test::showAndWait(&window));
+
+  const cv::Mat picture = test::grabBgr(&window);
+  const test::ImageComparison result = test::compareWithBaseline(
+      picture, TRIACT_SOURCE_DIR "/tests/baselines/main_window.png", TRIACT_RENDER_OUTPUT_DIR);
+  ASSERT_TRUE(result.passed) << result.message;
+  std::cout << result.message << "\n";
+}
+
+}  // namespace
+}  // namespace triact

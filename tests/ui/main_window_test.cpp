@@ -1,0 +1,180 @@
+#include "ui/main_window.h"
+
+#include <gtest/gtest.h>
+
+#include <QApplication>
+#include <QLabel>
+#include <QMessageBox>
+#include <QSignalSpy>
+#include <QSlider>
+#include <QSpinBox>
+#include <QStatusBar>
+#include <QTimer>
+#include <filesystem>
+
+#include "core/io/sequence.h"
+#include "tests/support/pattern_sequence.h"
+#include "tests/support/temp_dir.h"
+#include "tests/ui/ui_test_util.h"
+#include "ui/camera_view.h"
+#include "ui/depth_cloud_view.h"
+#include "ui/frame_navigator.h"
+
+namespace fs = std::filesystem;
+
+namespace triact {
+namespace {
+
+class MainWindowTest : public ::testing::Test {
+ protected:
+  void SetUp() override {
+    test::writePatternSequence(dir_.path());  // frames 0 1 2 4 5, no depth for 5
+    window_.setErrorDialogsEnabled(false);
+    window_.resize(1000, 720);
+  }
+
+  QString path() const { return QString::fromStdString(dir_.path()); }
+
+  // Every view shows frame `frame` of the open sequence: the images are the sequence's.
+  void expectAllViewsShow(int frame) {
+    SCOPED_TRACE(testing::Message() << "frame " << frame);
+    const auto seq = window_.sequence();
+    ASSERT_TRUE(seq);
+    EXPECT_EQ(window_.frameIndex(), seq->indexOf(frame));
+    for (int c = 0; c < kNumCameras; ++c) {
+      const CameraView* view = window_.cameraView(c);
+      EXPECT_EQ(view->frame(), frame);
+      const cv::Mat expected = seq->image(c, frame);
+      ASSERT_EQ(view->image().width(), expected.cols);
+      const cv::Mat shown(view->image().height(), view->image().width(), CV_8UC1,
+                          const_cast<uchar*>(view->image().constBits()), view->image().bytesPerLine());
+      EXPECT_EQ(cv::countNonZero(shown != expected), 0) << "cam" << c;
+    }
+    EXPECT_EQ(window_.depthCloudView()->frame(), frame);
+    const FrameNavigator* nav = window_.frameNavigator();
+    EXPECT_EQ(nav->frame(), frame);
+    EXPECT_EQ(nav->slider()->value(), seq->indexOf(frame));
+    EXPECT_EQ(nav->spinBox()->value(), frame);
+    EXPECT_TRUE(nav->label()->text().startsWith(QString("frame %1").arg(frame, 6, 10, QChar('0'))))
+        << nav->label()->text().toStdString();
+    EXPECT_TRUE(nav->label()->text().contains(QString::number(seq->timeMs(frame) / 1000.0, 'f', 3) + " s"));
+  }
+
+  test::TempDir dir_;
+  MainWindow window_;
+};
+
+TEST_F(MainWindowTest, OpensASequenceAndShowsItsFirstFrame) {
+  QSignalSpy shown(&window_, &MainWindow::frameShown);
+  EXPECT_EQ(window_.frameIndex(), -1);
+  ASSERT_TRUE(window_.openSequence(path()));
+  EXPECT_EQ(shown.count(), 1);
+  expectAllViewsShow(0);
+  const cv::Mat depth = window_.sequence()->depth(0);
+  size_t valid = 0;
+  const int stride = window_.depthCloudView()->options().stride;
+  for (int v = 0; v < depth.rows; v += stride)
+    for (int u = 0; u < depth.cols; u += stride) valid += depth.at<uint16_t>(v, u) != 0;
+  EXPECT_EQ(window_.depthCloudView()->cloud().size(), valid);
+  EXPECT_TRUE(window_.windowTitle().contains(QString::fromStdString(fs::path(dir_.path()).filename().string())));
+  EXPECT_TRUE(window_.statusBar()->currentMessage().isEmpty()) << window_.statusBar()->currentMessage().toStdString();
+}
+
+TEST_F(MainWindowTest, SliderSpinBoxKeysAndCallsMoveEveryView) {
+  ASSERT_TRUE(window_.openSequence(path()));
+  ASSERT_TRUE(test::showAndWait(&window_));
+  FrameNavigator* nav = window_.frameNavigator();
+
+  nav->slider()->setValue(2);
+  expectAllViewsShow(2);
+  // Right from a camera view: the window's shortcut steps, over the dropped frame 3.
+  QTest::keyClick(window_.cameraView(1), Qt::Key_Right);
+  expectAllViewsShow(4);
+  QTest::keyClick(window_.depthCloudView(), Qt::Key_Right);
+  expectAllViewsShow(5);
+  EXPECT_TRUE(window_.depthCloudView()->cloud().empty());  // frame 5 has no depth
+  EXPECT_TRUE(window_.depthCloudView()->message().contains("no depth"));
+  QTest::keyClick(window_.cameraView(0), Qt::Key_Right);  // the last frame: stays
+  expectAllViewsShow(5);
+  QTest::keyClick(window_.cameraView(0), Qt::Key_Left);
+  QTest::keyClick(window_.cameraView(0), Qt::Key_Left);
+  expectAllViewsShow(2);
+  EXPECT_FALSE(window_.depthCloudView()->cloud().empty());
+
+  nav->spinBox()->setValue(1);
+  expectAllViewsShow(1);
+  window_.setFrameIndex(3);
+  expectAllViewsShow(4);
+  window_.setFrameIndex(-7);
+  expectAllViewsShow(0);
+}
+
+TEST_F(MainWindowTest, ABrokenSequenceIsReportedAndTheOpenOneKept) {
+  ASSERT_TRUE(window_.openSequence(path()));
+  window_.setFrameIndex(2);
+  const auto open = window_.sequence();
+
+  test::TempDir broken;
+  test::writePatternSequence(broken.path(), {0, 1});
+  fs::remove(broken.file("rig.yaml"));
+  QSignalSpy errors(&window_, &MainWindow::errorReported);
+  EXPECT_FALSE(window_.openSequence(QString::fromStdString(broken.path())));
+  ASSERT_EQ(errors.count(), 1);
+  const QString message = errors.at(0).at(1).toString();
+  EXPECT_TRUE(message.contains(QString::fromStdString(broken.file("rig.yaml")))) << message.toStdString();
+  EXPECT_TRUE(message.contains("missing")) << message.toStdString();
+  EXPECT_TRUE(window_.statusBar()->currentMessage().contains("rig.yaml"));
+  EXPECT_EQ(window_.sequence(), open);
+  expectAllViewsShow(2);
+
+  EXPECT_FALSE(window_.openSequence(QString::fromStdString(broken.file("no such folder"))));
+  EXPECT_EQ(errors.count(), 2);
+}
+
+TEST_F(MainWindowTest, TheErrorDialogNamesTheFileAndTheProblem) {
+  test::TempDir broken;
+  test::writePatternSequence(broken.path(), {0, 1});
+  fs::remove(broken.file("cam2/000001.png"));
+  window_.setErrorDialogsEnabled(true);
+  // The message box is modal: read and close it from the event loop that it runs.
+  QString text;
+  QTimer poll;
+  QObject::connect(&poll, &QTimer::timeout, [&] {
+    if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+      text = box->text();
+      box->accept();
+    }
+  });
+  poll.start(20);
+  EXPECT_FALSE(window_.openSequence(QString::fromStdString(broken.path())));
+  poll.stop();
+  EXPECT_TRUE(text.contains("cam2")) << text.toStdString();
+  EXPECT_TRUE(text.contains("000001")) << text.toStdString();
+}
+
+TEST_F(MainWindowTest, AnUnreadableImageIsShownInTheStatusBar) {
+  ASSERT_TRUE(window_.openSequence(path()));
+  // Broken after opening: images are read when shown.
+  test::writeText(dir_.file("cam1/000002.png"), "this is not a PNG");
+  test::writeText(dir_.file("depth/cam0/000002.png"), "nor this");
+  QSignalSpy shown(&window_, &MainWindow::frameShown);
+  window_.setFrameIndex(2);
+  EXPECT_EQ(shown.count(), 1);
+  EXPECT_EQ(window_.frameIndex(), 2);
+  const QString status = window_.statusBar()->currentMessage();
+  EXPECT_TRUE(status.contains("cam1/000002.png")) << status.toStdString();
+  EXPECT_TRUE(status.contains("depth/cam0/000002.png")) << status.toStdString();
+  EXPECT_TRUE(window_.cameraView(1)->image().isNull());
+  EXPECT_TRUE(window_.cameraView(1)->message().contains("000002.png"));
+  EXPECT_EQ(window_.cameraView(1)->frame(), 2);
+  EXPECT_FALSE(window_.cameraView(0)->image().isNull());
+  EXPECT_EQ(window_.cameraView(0)->frame(), 2);
+  EXPECT_TRUE(window_.depthCloudView()->message().contains("000002.png"));
+
+  window_.setFrameIndex(1);
+  expectAllViewsShow(1);
+  EXPECT_TRUE(window_.statusBar()->currentMessage().isEmpty());
+}
+
+}  // namespace
+}  // namespace triact
