@@ -5,3 +5,9 @@ target_include_directories(triact_cli PUBLIC ${CMAKE_SOURCE_DIR})
 
 add_executable(triact triact_main.cpp)
 target_link_libraries(triact PRIVATE triact_cli)
+
+# --- triact-gui (Qt 5 + VTK 9; triact_ui comes from ui/) ---------------------------------
+if(TRIACT_BUILD_GUI)
+  add_executable(triact-gui gui_main.cpp)
+  target_link_libraries(triact-gui PRIVATE triact_ui)
+endif()
