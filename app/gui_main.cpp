@@ -4,6 +4,7 @@
 
 #include <QApplication>
 #include <QStringList>
+#include <QTimer>
 #include <QSurfaceFormat>
 #include <cstdio>
 #include <cstring>
@@ -20,7 +21,9 @@ constexpr const char* kUsage =
     "it, open one with File > Open.\n"
     "\n"
     "options:\n"
-    "  -h, --help   show this help and exit\n"
+    "  -h, --help          show this help and exit\n"
+    "  --frame N           show frame number N (the nearest frame that exists)\n"
+    "  --screenshot FILE   save a picture of the window as PNG and exit\n"
     "  Qt's own options (e.g. -platform, -style) are accepted too.\n";
 
 }  // namespace
@@ -42,16 +45,46 @@ int main(int argc, char** argv) {
   // QApplication has taken its own options out of the arguments.
   QStringList args = QApplication::arguments();
   args.removeFirst();
+  QString sequence, screenshot;
+  int frame = -1;
   for (int i = 0; i < args.size(); ++i) {
-    if (i > 0 || args[i].startsWith('-')) {
-      std::fprintf(stderr, "triact-gui: unexpected argument '%s'\n\n%s", qPrintable(args[i]), kUsage);
-      return 2;
+    const bool has_value = i + 1 < args.size();
+    if (args[i] == "--screenshot" && has_value) {
+      screenshot = args[++i];
+    } else if (args[i] == "--frame" && has_value) {
+      bool ok = false;
+      frame = args[++i].toInt(&ok);
+      if (!ok || frame < 0) {
+        std::fprintf(stderr, "triact-gui: --frame expects a frame number, not '%s'\n", qPrintable(args[i]));
+        return 1;
+      }
+    } else if (!args[i].startsWith('-') && sequence.isEmpty()) {
+      sequence = args[i];
+    } else {
+      std::fprintf(stderr, "triact-gui: unexpected argument '%s' (see --help)\n", qPrintable(args[i]));
+      return 1;
     }
   }
 
   triact::MainWindow window;
   window.resize(1280, 900);
   window.show();
-  if (!args.isEmpty()) window.openSequence(args.front());
+  if (!screenshot.isEmpty()) window.setErrorDialogsEnabled(false);
+  if (!sequence.isEmpty() && window.openSequence(sequence) && frame >= 0) window.showFrameNumber(frame);
+  if (!screenshot.isEmpty()) {
+    int status = 0;
+    QObject::connect(&window, &triact::MainWindow::errorReported, [&](const QString&, const QString& message) {
+      std::fprintf(stderr, "triact-gui: %s\n", qPrintable(message));
+      status = 1;
+    });
+    // Give the views a moment to paint (the 3D view renders on the first paint).
+    QTimer::singleShot(700, [&] {
+      if (!window.grab().save(screenshot, "PNG")) {
+        std::fprintf(stderr, "triact-gui: cannot write %s\n", qPrintable(screenshot));
+        status = 1;
+      }
+      QApplication::exit(status);
+    });
+  }
   return app.exec();
 }

@@ -1,5 +1,7 @@
 #include "ui/main_window.h"
 
+#include <algorithm>
+
 #include <QAction>
 #include <QDir>
 #include <QFileDialog>
@@ -118,6 +120,15 @@ void MainWindow::setFrameIndex(int index) {
   // The navigator clamps and emits indexChanged, which shows the frame; setting the
   // current index again shows nothing new.
   navigator_->setIndex(index);
+}
+
+void MainWindow::showFrameNumber(int frame) {
+  if (!sequence_) return;
+  const auto& frames = sequence_->frames();
+  auto it = std::lower_bound(frames.begin(), frames.end(), frame);
+  if (it == frames.end()) --it;
+  else if (it != frames.begin() && frame - *(it - 1) < *it - frame) --it;
+  setFrameIndex(static_cast<int>(it - frames.begin()));
 }
 
 int MainWindow::frameIndex() const { return sequence_ ? navigator_->index() : -1; }

@@ -32,6 +32,8 @@ class MainWindow : public QMainWindow {
   bool openSequence(const QString& path);
   // Shows frame index `index` (clamped) of the open sequence; the navigator follows.
   void setFrameIndex(int index);
+  // Shows the frame with number `frame`, or the nearest one that exists.
+  void showFrameNumber(int frame);
   int frameIndex() const;  // -1 when nothing is open
   std::shared_ptr<const Sequence> sequence() const { return sequence_; }
 
