@@ -47,7 +47,9 @@ TEST(Scene, TwoLinkIkKeepsTheArmJoined) {
     const Eigen::Vector3d wrist = solveArm(shoulder, target, 300, 260, {-0.5, 0.3, -1.0}, &elbow);
     EXPECT_NEAR((elbow - shoulder).norm(), 300.0, 1e-6);
     EXPECT_NEAR((wrist - elbow).norm(), 260.0, 1e-6);
-    if ((target - shoulder).norm() < 559.0 && (target - shoulder).norm() > 41.0) EXPECT_LT((wrist - target).norm(), 1e-6);
+    if ((target - shoulder).norm() < 559.0 && (target - shoulder).norm() > 41.0) {
+      EXPECT_LT((wrist - target).norm(), 1e-6);
+    }
   }
 }
 
