@@ -137,17 +137,18 @@ TEST(Sequence, DepthOfAFrameWithoutImagesIsAnError) {
 }
 
 TEST(Sequence, ImagesAreEvictedFromTheCache) {
+  // Seen through the files: a cached image does not see a change on disk, an evicted one does.
   TempDir dir;
   test::writeTinySequence(dir.path(), {0, 1, 2, 3});
   SequenceOpenOptions o;
   o.cache_images = 2;
   const auto seq = Sequence::open(dir.path(), o);
-  const uchar* first = seq->image(0, 0).data;
+  const cv::Mat first = seq->image(0, 0).clone();
+  cv::imwrite(dir.file("cam0/000000.png"), cv::Mat(48, 64, CV_8UC1, cv::Scalar(77)));
+  EXPECT_EQ(cv::norm(seq->image(0, 0), first, cv::NORM_INF), 0.0);  // still cached
   seq->image(0, 1);
-  seq->image(0, 2);
-  const cv::Mat reread = seq->image(0, 0);
-  EXPECT_NE(reread.data, first);
-  EXPECT_EQ(reread.cols, 64);
+  seq->image(0, 2);  // two newer images push frame 0 out
+  EXPECT_EQ(seq->image(0, 0).at<uint8_t>(5, 5), 77);
 }
 
 }  // namespace
