@@ -7,11 +7,13 @@ PACKAGES=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config git
   # core libraries
-  libopencv-dev libopencv-contrib-dev libeigen3-dev nlohmann-json3-dev libcli11-dev
+  libopencv-dev libopencv-contrib-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libnanoflann-dev
   # GUI
   qtbase5-dev libqt5opengl5-dev libvtk9-dev libvtk9-qt-dev
   # tests and benchmarks
   libgtest-dev libgmock-dev libbenchmark-dev xvfb xauth libgl1-mesa-dri
+  # real stereo pairs with ground truth (Middlebury Aloe) for the stereo test
+  opencv-doc
 )
 
 missing=()

@@ -27,3 +27,5 @@ triact_test(cli_test SOURCES app/cli_test.cpp LIBS triact_cli triact_test_suppor
 if(TRIACT_BUILD_GUI)
   add_subdirectory(ui)
 endif()
+triact_test(sceneflow_test SOURCES sceneflow/rectification_test.cpp sceneflow/block_matcher_test.cpp
+            LIBS triact_sceneflow triact_test_support)

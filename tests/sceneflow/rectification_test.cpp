@@ -1,0 +1,74 @@
+#include "core/sceneflow/rectification.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <opencv2/imgproc.hpp>
+#include <random>
+
+namespace triact {
+namespace {
+
+// A rig as the format allows it: distortion, mis-aligned partners, unequal focal lengths.
+Rig realisticRig() {
+  Rig rig;
+  std::mt19937 rng(2);
+  std::uniform_real_distribution<double> U(-1.0, 1.0);
+  for (int c = 0; c < 3; ++c) {
+    Camera& cam = rig.cameras[c];
+    cam.K << 800.0 + 4 * U(rng), 0.0, 319.5 + 3 * U(rng), 0.0, 800.0 + 4 * U(rng), 239.5 + 3 * U(rng), 0.0, 0.0, 1.0;
+    cam.dist << -0.04 + 0.01 * U(rng), 0.01 * U(rng), 0.0003 * U(rng), 0.0003 * U(rng), 0.0;
+    if (c > 0) cam.R = Eigen::AngleAxisd(0.005, Eigen::Vector3d(U(rng), U(rng), U(rng)).normalized()).toRotationMatrix();
+  }
+  rig.cameras[1].t = -rig.cameras[1].R * Eigen::Vector3d(150.0, 0.0, 0.0);
+  rig.cameras[2].t = -rig.cameras[2].R * Eigen::Vector3d(0.0, 150.0, 0.0);
+  return rig;
+}
+
+TEST(Rectification, HorizontalAndVerticalPairsGiveRowAlignedMatches) {
+  const Rig rig = realisticRig();
+  for (int partner : {1, 2}) {
+    const RectifiedPair pair(rig, 0, partner);
+    EXPECT_EQ(pair.vertical(), partner == 2);
+    EXPECT_NEAR(pair.baseline(), 150.0, 0.5);
+    std::mt19937 rng(5);
+    std::uniform_real_distribution<double> lat(-500.0, 500.0), z(2000.0, 4000.0);
+    for (int i = 0; i < 50; ++i) {
+      const Eigen::Vector3d X(lat(rng), 0.7 * lat(rng), z(rng));
+      const Eigen::Vector3d m = pair.toMatcher(X);
+      // Round trip through the matcher's coordinates.
+      EXPECT_LT((pair.toWorld(m.x(), m.y(), m.z()) - X).norm(), 1e-6);
+      // Small rotations only: the disparity is that of the point's depth in cam0, nearly.
+      EXPECT_NEAR(m.z(), pair.disparityAtDepth(X.z()), 0.02 * m.z());
+    }
+  }
+}
+
+TEST(Rectification, RectifiedImagesPutAPointOnTheSameRow) {
+  // Render two dots where a 3D point projects, rectify, and find them on one matcher row
+  // with the disparity the pair predicts.
+  const Rig rig = realisticRig();
+  for (int partner : {1, 2}) {
+    const RectifiedPair pair(rig, 0, partner);
+    const Eigen::Vector3d X(120.0, -80.0, 2500.0);
+    cv::Mat a(480, 640, CV_8UC1, cv::Scalar(0)), b = a.clone();
+    const Eigen::Vector2d pa = rig.cam(0).project(X), pb = rig.cam(partner).project(X);
+    // Dots at the subpixel projections (fixed point, 4 fractional bits), antialiased.
+    cv::circle(a, cv::Point(cvRound(pa.x() * 16), cvRound(pa.y() * 16)), 4 * 16, cv::Scalar(255), cv::FILLED,
+               cv::LINE_AA, 4);
+    cv::circle(b, cv::Point(cvRound(pb.x() * 16), cvRound(pb.y() * 16)), 4 * 16, cv::Scalar(255), cv::FILLED,
+               cv::LINE_AA, 4);
+    cv::Mat left, right;
+    pair.rectify(a, b, &left, &right);
+    EXPECT_EQ(left.size(), pair.matchSize());
+    const cv::Moments ml = cv::moments(left, false), mr = cv::moments(right, false);
+    const double ul = ml.m10 / ml.m00, vl = ml.m01 / ml.m00, ur = mr.m10 / mr.m00, vr = mr.m01 / mr.m00;
+    const Eigen::Vector3d expected = pair.toMatcher(X);
+    EXPECT_NEAR(vl, vr, 0.25) << "partner " << partner;  // same row
+    EXPECT_NEAR(ul - ur, expected.z(), 0.25);          // the predicted disparity
+    EXPECT_NEAR(ul, expected.x(), 0.25);
+  }
+}
+
+}  // namespace
+}  // namespace triact
