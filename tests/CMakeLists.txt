@@ -28,4 +28,5 @@ if(TRIACT_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 triact_test(sceneflow_test SOURCES sceneflow/rectification_test.cpp sceneflow/block_matcher_test.cpp
-            LIBS triact_sceneflow triact_test_support)
+            sceneflow/stereo_test.cpp
+            LIBS triact_sceneflow triact_synth triact_test_support)

@@ -51,20 +51,23 @@ cv::Mat censusTransform(const cv::Mat& image, int r) {
   cv::Mat padded;
   cv::copyMakeBorder(image, padded, r, r, r, r, cv::BORDER_REPLICATE);
   cv::Mat codes(image.size(), CV_64F);
-  cv::parallel_for_(cv::Range(0, image.rows), [&](const cv::Range& rows) {
+  const int width = image.cols;
+  cv::parallel_for_(cv::Range(0, image.rows), [&, width, r](const cv::Range& rows) {
     for (int y = rows.start; y < rows.end; ++y) {
       uint64_t* out = reinterpret_cast<uint64_t*>(codes.ptr<double>(y));
-      for (int x = 0; x < image.cols; ++x) {
-        const uint8_t centre = padded.at<uint8_t>(y + r, x + r);
-        uint64_t code = 0;
-        for (int dy = -r; dy <= r; ++dy) {
-          const uint8_t* row = padded.ptr<uint8_t>(y + r + dy) + x + r;
-          for (int dx = -r; dx <= r; ++dx) {
-            if (dx == 0 && dy == 0) continue;
-            code = (code << 1) | (row[dx] < centre ? 1u : 0u);
-          }
+      std::fill(out, out + width, 0);
+      const uint8_t* centre = padded.ptr<uint8_t>(y + r) + r;
+      // One neighbour offset at a time over the whole row (a loop the compiler vectorises),
+      // the first neighbour ending up in the highest bit.
+      int bit = (2 * r + 1) * (2 * r + 1) - 2;
+      for (int dy = -r; dy <= r; ++dy) {
+        const uint8_t* row = padded.ptr<uint8_t>(y + r + dy) + r;
+        for (int dx = -r; dx <= r; ++dx) {
+          if (dx == 0 && dy == 0) continue;
+          const uint8_t* n = row + dx;
+          for (int x = 0; x < width; ++x) out[x] |= static_cast<uint64_t>(n[x] < centre[x]) << bit;
+          --bit;
         }
-        out[x] = code;
       }
     }
   });
