@@ -28,5 +28,6 @@ if(TRIACT_BUILD_GUI)
   add_subdirectory(ui)
 endif()
 triact_test(sceneflow_test SOURCES sceneflow/rectification_test.cpp sceneflow/block_matcher_test.cpp
-            sceneflow/stereo_test.cpp
+            sceneflow/stereo_test.cpp sceneflow/optical_flow_test.cpp sceneflow/clustering_test.cpp
+            sceneflow/scene_flow_test.cpp
             LIBS triact_sceneflow triact_synth triact_test_support)

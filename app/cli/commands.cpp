@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "app/cli/progress_printer.h"
+#include "app/cli/sceneflow_commands.h"
 #include "app/cli/stop.h"
 #include "core/io/sequence.h"
 #include "core/synth/generator.h"
@@ -127,6 +128,34 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   set->add_option("--scale", set_scale, "Shorten every sequence by this factor (0-1], for quick runs")->capture_default_str();
   set->add_flag("--progress", progress, "Show progress on stderr");
 
+  SceneFlowCommand sceneflow_cmd;
+  auto* sceneflow = app.add_subcommand("sceneflow", "Stage 1 (scene flow, moving objects): one frame's cloud as PLY, or the "
+                                                    "stereo and detection figures of sequences against their ground truth");
+  sceneflow->add_option("SEQ", sceneflow_cmd.sequences, "Sequence folders")->required();
+  sceneflow->add_option("--frame", sceneflow_cmd.frame, "Process this frame only (and the one before it)");
+  sceneflow->add_option("--ply", sceneflow_cmd.ply, "With --frame: write the frame's points with velocities as PLY");
+  sceneflow->add_option("--every", sceneflow_cmd.every, "Score every k-th frame (faster)")->capture_default_str();
+  sceneflow->add_option("--json", sceneflow_cmd.json, "Write the figures as JSON");
+  sceneflow->add_option("--flow", sceneflow_cmd.flow, "Optical flow: dis or tvl1")->capture_default_str();
+  sceneflow->add_option("--moving-speed", sceneflow_cmd.options.moving_speed_mm_s, "Moving points: faster than this, mm/s")
+      ->capture_default_str();
+  sceneflow->add_option("--max-semi-axis", sceneflow_cmd.options.clustering.max_semi_axis_mm,
+                        "Objects longer than twice this are split, mm")->capture_default_str();
+  sceneflow->add_option("--min-points", sceneflow_cmd.options.clustering.min_points, "Smallest object, points")
+      ->capture_default_str();
+  sceneflow->add_option("--downsample", sceneflow_cmd.options.stereo.downsample, "Stereo at 1/N resolution (1, 2, 4)")
+      ->capture_default_str();
+  sceneflow->add_flag("--progress", progress, "Show progress on stderr");
+
+  StereoPairCommand pair_cmd;
+  auto* pair = app.add_subcommand("stereo-pair", "Disparity of a rectified pair with the project's matcher, as a "
+                                                 "Middlebury PFM (no match = inf)");
+  pair->add_option("LEFT", pair_cmd.left, "Left image")->required();
+  pair->add_option("RIGHT", pair_cmd.right, "Right image")->required();
+  pair->add_option("--out", pair_cmd.out, "Output PFM file")->required();
+  pair->add_option("--max-disparity", pair_cmd.max_disparity, "Largest disparity searched + 1, px")->capture_default_str();
+  pair->add_option("--min-disparity", pair_cmd.min_disparity, "Smallest disparity searched, px")->capture_default_str();
+
   std::vector<const char*> argv;
   for (const auto& a : args) argv.push_back(a.c_str());
   try {
@@ -150,6 +179,8 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
       out << "wrote " << synth_dir << "\n";
       return 0;
     }
+    if (*sceneflow) return runSceneFlow(sceneflow_cmd, show_progress, out, err);
+    if (*pair) return runStereoPair(pair_cmd, out, err);
     if (*set) {
       ProgressPrinter printer(err, show_progress);
       Progress p{printer.callback(), &stopFlag()};

@@ -237,7 +237,7 @@ Workcell buildWorkcell(unsigned seed, float backdrop) {
                   material(0.6f, 0.04f, Texture::kFlat, 30.f, seed + 404), kWorkpiece));
   for (double x : {-110.0, 90.0})
     s.push_back(cylinder({x, 125, block_top + 25}, Eigen::Vector3d::UnitZ(), 32, 25, metal, kWorkpiece));
-  s.push_back(cylinder({-60, 40, block_top - 40}, Eigen::Vector3d::UnitX(), 18, 160, dark_metal, kWorkpiece));
+  s.push_back(cylinder({-5, 40, block_top - 40}, Eigen::Vector3d::UnitX(), 18, 110, dark_metal, kWorkpiece));
   // Bench clutter away from the action locations: a toolbox, a tray, parts.
   s.push_back(box({-520, 120, kBenchTop + 60}, {110, 70, 60}, material(0.35f, 0.15f, Texture::kCells, 25.f, seed + 410), kClutter, 0.2));
   s.push_back(box({520, -80, kBenchTop + 15}, {120, 90, 15}, material(0.6f, 0.1f, Texture::kChecker, 20.f, seed + 411), kClutter, -0.3));

@@ -1,0 +1,108 @@
+#include "core/sceneflow/scene_flow.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+
+#include "core/util/error.h"
+
+namespace triact {
+
+namespace {
+
+double millisecondsSince(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+}
+
+}  // namespace
+
+void SceneFlowOptions::check() const {
+  stereo.check();
+  flow.check();
+  clustering.check();
+  if (!(moving_speed_mm_s >= 0.0)) throw Error("scene flow option moving_speed_mm_s: expected a speed >= 0");
+  if (!(max_frame_gap >= 1.0)) throw Error("scene flow option max_frame_gap: expected at least 1 interval");
+}
+
+SceneFlow::SceneFlow(const Rig& rig, const SceneFlowOptions& options)
+    : rig_(rig), options_(options), stereo_(rig, options.stereo), flow_(options.flow) {
+  options_.check();
+}
+
+SceneFlow::~SceneFlow() = default;
+
+void SceneFlow::reset() { previous_.release(); }
+
+SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv::Mat, 3>& images) {
+  SceneFlowFrame out;
+  out.frame = frame;
+  out.time_ms = time_ms;
+  auto start = std::chrono::steady_clock::now();
+  StereoResult stereo = stereo_.compute(images);
+  out.timings.stereo_ms = millisecondsSince(start);
+  out.grid_cells = stereo.grid.area();
+
+  out.points.reserve(stereo.points.size());
+  for (const auto& p : stereo.points) {
+    ScenePoint sp;
+    sp.world = p.world;
+    sp.pixel = p.pixel;
+    sp.depth = p.depth;
+    out.points.push_back(sp);
+  }
+
+  const double dt_ms = time_ms - previous_time_ms_;
+  const bool usable = !previous_.empty() && dt_ms > 0.0 && dt_ms <= options_.max_frame_gap * rig_.frame_interval_ms;
+  if (usable) {
+    start = std::chrono::steady_clock::now();
+    // Flow from this frame back to the previous one, at this frame's pixels: the motion
+    // that brought each point here is minus that displacement.
+    const cv::Mat back = flow_.compute(images[0], previous_);
+    out.timings.flow_ms = millisecondsSince(start);
+    const Camera& cam0 = rig_.cam(0);
+    const Eigen::Matrix3f R0t = cam0.R.transpose().cast<float>();
+    const float per_second = static_cast<float>(1000.0 / dt_ms);
+    const float fx = static_cast<float>(cam0.fx()), fy = static_cast<float>(cam0.fy());
+    const float threshold2 = static_cast<float>(options_.moving_speed_mm_s * options_.moving_speed_mm_s);
+    for (auto& p : out.points) {
+      const int u = std::clamp(cvRound(p.pixel.x), 0, back.cols - 1), v = std::clamp(cvRound(p.pixel.y), 0, back.rows - 1);
+      const cv::Vec2f d = back.at<cv::Vec2f>(v, u);
+      // Lateral velocity in cam0's frame (method.md, stage 1, step 3), then in world axes.
+      const Eigen::Vector3f cam_velocity(-d[0] * p.depth / fx * per_second, -d[1] * p.depth / fy * per_second, 0.0f);
+      p.velocity = R0t * cam_velocity;
+      p.moving = p.velocity.squaredNorm() > threshold2;
+    }
+    out.has_velocity = true;
+
+    start = std::chrono::steady_clock::now();
+    std::vector<Eigen::Vector3f> positions, velocities;
+    std::vector<int> index;
+    for (int i = 0; i < static_cast<int>(out.points.size()); ++i)
+      if (out.points[i].moving) {
+        positions.push_back(out.points[i].world);
+        velocities.push_back(out.points[i].velocity);
+        index.push_back(i);
+      }
+    const auto clusters = clusterPoints(positions, velocities, options_.clustering);
+    for (const auto& members : clusters) {
+      SceneObject object;
+      object.ellipsoid = fitEllipsoid(positions, members, cam0.R, cam0.t, options_.clustering);
+      object.num_points = static_cast<int>(members.size());
+      // The median per axis: flow at an object's outline is blurred with the background's.
+      std::vector<float> axis(members.size());
+      for (int k = 0; k < 3; ++k) {
+        for (size_t m = 0; m < members.size(); ++m) axis[m] = velocities[members[m]][k];
+        std::nth_element(axis.begin(), axis.begin() + axis.size() / 2, axis.end());
+        object.velocity[k] = axis[axis.size() / 2];
+      }
+      for (int m : members) out.points[index[m]].cluster = static_cast<int>(out.objects.size());
+      out.objects.push_back(object);
+    }
+    out.timings.clustering_ms = millisecondsSince(start);
+  }
+  previous_ = images[0].clone();
+  previous_time_ms_ = time_ms;
+  return out;
+}
+
+}  // namespace triact

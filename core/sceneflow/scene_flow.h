@@ -1,0 +1,82 @@
+#pragma once
+// Stage 1 of the method (method.md): scene flow from the trinocular rig and the detection of
+// all moving objects. Per frame triple: trinocular stereo gives 3D points with their cam0
+// pixels; dense optical flow on cam0 from the previous frame gives each point its lateral
+// 3D velocity (V_X = Z u / f_x, V_Y = Z v / f_y per second; the velocity along depth is not
+// computed, as in the paper); points faster than a threshold are moving; graph-based
+// clustering of the moving points gives the objects, each approximated by an ellipsoid.
+
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <opencv2/core.hpp>
+#include <vector>
+
+#include "core/geometry/ellipsoid.h"
+#include "core/geometry/rig.h"
+#include "core/sceneflow/clustering.h"
+#include "core/sceneflow/optical_flow.h"
+#include "core/sceneflow/stereo.h"
+
+namespace triact {
+
+struct SceneFlowOptions {
+  StereoOptions stereo;
+  OpticalFlowOptions flow;
+  ClusteringOptions clustering;
+  double moving_speed_mm_s = 50.0;  // points faster than this (laterally) are moving
+  double max_frame_gap = 3.0;       // no velocities across a gap of more than this many frame intervals
+  void check() const;               // throws triact::Error naming the option
+};
+
+struct ScenePoint {
+  Eigen::Vector3f world;                                // mm
+  Eigen::Vector3f velocity = Eigen::Vector3f::Zero();  // world, mm/s (lateral to cam0)
+  cv::Point2f pixel;                                    // cam0, px
+  float depth = 0.0f;                                   // z in cam0, mm
+  int cluster = -1;                                     // index into SceneFlowFrame::objects, -1: none
+  bool moving = false;
+};
+
+struct SceneObject {
+  Ellipsoid ellipsoid;
+  Eigen::Vector3f velocity = Eigen::Vector3f::Zero();  // median of its points, mm/s
+  int num_points = 0;
+};
+
+struct SceneFlowTimings {
+  double stereo_ms = 0.0, flow_ms = 0.0, clustering_ms = 0.0;
+};
+
+struct SceneFlowFrame {
+  int frame = 0;
+  double time_ms = 0.0;
+  bool has_velocity = false;  // false on the first frame or after a long gap
+  int grid_cells = 0;         // cells of cam0's matching grid (each holds at most one point)
+  std::vector<ScenePoint> points;
+  std::vector<SceneObject> objects;
+  SceneFlowTimings timings;
+};
+
+class SceneFlow {
+ public:
+  SceneFlow(const Rig& rig, const SceneFlowOptions& options);
+  ~SceneFlow();
+
+  // Processes the next frame triple of a sequence (frames in increasing order); velocities
+  // come from the previous frame given here. Not thread-safe: one instance per thread.
+  SceneFlowFrame process(int frame, double time_ms, const std::array<cv::Mat, 3>& images);
+  // Forgets the previous frame (after seeking).
+  void reset();
+  const SceneFlowOptions& options() const { return options_; }
+
+ private:
+  Rig rig_;
+  SceneFlowOptions options_;
+  TrinocularStereo stereo_;
+  OpticalFlow flow_;
+  cv::Mat previous_;
+  double previous_time_ms_ = 0.0;
+};
+
+}  // namespace triact

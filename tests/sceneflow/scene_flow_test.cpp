@@ -1,0 +1,108 @@
+#include "core/sceneflow/scene_flow.h"
+
+#include <gtest/gtest.h>
+
+#include "core/synth/renderer.h"
+
+namespace triact {
+namespace {
+
+Rig idealRig() {
+  Rig rig;
+  for (auto& cam : rig.cameras) cam.K << 800.0, 0.0, 319.5, 0.0, 800.0, 239.5, 0.0, 0.0, 1.0;
+  rig.cameras[1].t = Eigen::Vector3d(-150.0, 0.0, 0.0);
+  rig.cameras[2].t = Eigen::Vector3d(0.0, -150.0, 0.0);
+  return rig;
+}
+
+synth::Primitive texturedBox(const Eigen::Vector3d& centre, const Eigen::Vector3d& half, unsigned seed) {
+  synth::Primitive p;
+  p.shape = synth::Shape::kBox;
+  p.center = centre;
+  p.size = half;
+  p.material.texture = synth::Texture::kNoise;
+  p.material.amplitude = 0.3f;
+  p.material.scale = 25.0f;
+  p.material.seed = seed;
+  return p;
+}
+
+// A textured wall at 3.5 m and, optionally, a box in front of it.
+std::array<cv::Mat, 3> render(const Rig& rig, const std::vector<synth::Primitive>& scene) {
+  std::array<cv::Mat, 3> images;
+  for (int c = 0; c < 3; ++c) {
+    const synth::CameraRenderer r(rig.cam(c));
+    synth::RenderBuffers b = r.clearBuffers();
+    r.render(scene, synth::Lighting{}, &b);
+    cv::Mat grey = b.radiance * 255.0;
+    grey.convertTo(images[c], CV_8U);
+  }
+  return images;
+}
+
+TEST(SceneFlow, ObjectMovingAtAKnownSpeedHasThatVelocity) {
+  const Rig rig = idealRig();
+  SceneFlow flow(rig, SceneFlowOptions{});
+  const auto wall = texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1);
+  const Eigen::Vector3d speed(250.0, -100.0, 0.0);  // mm/s, lateral: about 6 px per frame
+  const double dt = 71.0;
+  SceneFlowFrame last;
+  for (int f = 0; f < 3; ++f) {
+    const Eigen::Vector3d centre = Eigen::Vector3d(-150.0, 40.0, 2600.0) + speed * (f * dt / 1000.0);
+    last = flow.process(f, f * dt, render(rig, {wall, texturedBox(centre, {100, 80, 40}, 2)}));
+  }
+  ASSERT_TRUE(last.has_velocity);
+  ASSERT_GE(last.objects.size(), 1u);
+  // The box is the largest moving object; its velocity is the box's (DIS's ultrafast preset
+  // is known to come out some 15 % short).
+  const SceneObject& box = last.objects.front();
+  EXPECT_NEAR(box.velocity.x(), speed.x(), 0.2 * speed.norm());
+  EXPECT_NEAR(box.velocity.y(), speed.y(), 0.2 * speed.norm());
+  EXPECT_EQ(box.velocity.z(), 0.0f);  // not computed along depth
+  const Eigen::Vector3d expected = Eigen::Vector3d(-150.0, 40.0, 2600.0) + speed * (2 * dt / 1000.0);
+  EXPECT_LT((box.ellipsoid.center.head<2>() - expected.head<2>()).norm(), 30.0);
+  EXPECT_NEAR(box.ellipsoid.center.z(), 2600.0, 60.0);
+  // The wall stays still.
+  int wall_moving = 0, wall_points = 0;
+  for (const auto& p : last.points)
+    if (p.depth > 3300.0) {
+      ++wall_points;
+      wall_moving += p.moving;
+    }
+  EXPECT_GT(wall_points, 1000);
+  EXPECT_LT(wall_moving, 0.01 * wall_points);
+}
+
+TEST(SceneFlow, StaticSceneGivesNoObjects) {
+  const Rig rig = idealRig();
+  SceneFlow flow(rig, SceneFlowOptions{});
+  const auto scene = render(rig, {texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1),
+                                  texturedBox({200, 100, 2500}, {150, 150, 50}, 3)});
+  cv::RNG rng(9);
+  for (int f = 0; f < 4; ++f) {
+    std::array<cv::Mat, 3> noisy;
+    for (int c = 0; c < 3; ++c) {
+      cv::Mat n(scene[c].size(), CV_16S);
+      rng.fill(n, cv::RNG::NORMAL, 0, 2.5);  // sensor noise changes every frame
+      cv::Mat s16;
+      scene[c].convertTo(s16, CV_16S);
+      cv::Mat sum = s16 + n;
+      sum.convertTo(noisy[c], CV_8U);
+    }
+    const SceneFlowFrame r = flow.process(f, f * 71.0, noisy);
+    EXPECT_EQ(r.has_velocity, f > 0);
+    EXPECT_TRUE(r.objects.empty()) << "frame " << f << ": " << r.objects.size() << " objects";
+  }
+}
+
+TEST(SceneFlow, NoVelocitiesAcrossALongGap) {
+  const Rig rig = idealRig();
+  SceneFlow flow(rig, SceneFlowOptions{});
+  const auto scene = render(rig, {texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1)});
+  flow.process(0, 0.0, scene);
+  EXPECT_TRUE(flow.process(1, 71.0, scene).has_velocity);
+  EXPECT_FALSE(flow.process(9, 9 * 71.0, scene).has_velocity);  // 8 frames dropped
+}
+
+}  // namespace
+}  // namespace triact
