@@ -54,16 +54,14 @@ std::vector<int> listFrameFiles(const std::string& folder) {
 }
 
 cv::Mat readGreyImage(const std::string& path, int width, int height) {
+  if (!fs::exists(path)) throw fileError(path, "is missing");
   cv::Mat raw;
   try {
     raw = cv::imread(path, cv::IMREAD_UNCHANGED);
   } catch (const cv::Exception& e) {
     throw fileError(path, "cannot be decoded as PNG: " + std::string(e.err));
   }
-  if (raw.empty()) {
-    if (!fs::exists(path)) throw fileError(path, "is missing");
-    throw fileError(path, "cannot be decoded as PNG (unreadable or corrupt)");
-  }
+  if (raw.empty()) throw fileError(path, "cannot be decoded as PNG (unreadable or corrupt)");
   if (raw.depth() != CV_8U)
     throw fileError(path, "expected an 8-bit image, found " + std::to_string(raw.elemSize1() * 8) + "-bit");
   cv::Mat grey;
@@ -78,6 +76,7 @@ cv::Mat readGreyImage(const std::string& path, int width, int height) {
 }
 
 cv::Mat readDepthImage(const std::string& path, int width, int height) {
+  if (!fs::exists(path)) throw fileError(path, "is missing");
   cv::Mat raw;
   try {
     raw = cv::imread(path, cv::IMREAD_UNCHANGED);

@@ -41,6 +41,8 @@ void ClusteringOptions::check() const {
   if (min_points < 1) fail("min_points", "at least 1");
   if (neighbours < 1) fail("neighbours", "at least 1");
   if (!(max_semi_axis_mm > 0.0)) fail("max_semi_axis_mm", "a positive length");
+  if (!(max_rigid_semi_axis_mm >= max_semi_axis_mm)) fail("max_rigid_semi_axis_mm", "at least max_semi_axis_mm");
+  if (!(split_velocity_difference_mm_s >= 0.0)) fail("split_velocity_difference_mm_s", "a speed >= 0");
   if (!(axis_sigmas > 0.0)) fail("axis_sigmas", "a positive factor");
   if (!(min_axis_mm > 0.0)) fail("min_axis_mm", "a positive length");
 }
@@ -81,10 +83,15 @@ std::vector<std::vector<int>> clusterPoints(const std::vector<Eigen::Vector3f>& 
     }
     clusters[index_of_root[root]].push_back(i);
   }
-  // Split long components across their major axis into pieces of at most 2 max_semi_axis_mm.
+  // Split long components into pieces of at most 2 max_semi_axis_mm in every direction:
+  // halve across the major axis, again and again.
   std::vector<std::vector<int>> pieces;
-  for (auto& c : clusters) {
-    if (static_cast<int>(c.size()) < o.min_points) continue;
+  std::vector<std::vector<int>> todo;
+  for (auto& c : clusters)
+    if (static_cast<int>(c.size()) >= o.min_points) todo.push_back(std::move(c));
+  while (!todo.empty()) {
+    std::vector<int> c = std::move(todo.back());
+    todo.pop_back();
     Eigen::Vector3f mean = Eigen::Vector3f::Zero();
     for (int i : c) mean += positions[i];
     mean /= static_cast<float>(c.size());
@@ -98,18 +105,29 @@ std::vector<std::vector<int>> clusterPoints(const std::vector<Eigen::Vector3f>& 
       lo = std::min(lo, s);
       hi = std::max(hi, s);
     }
-    const int parts = std::max(1, static_cast<int>(std::ceil((hi - lo) / (2.0 * o.max_semi_axis_mm))));
-    if (parts == 1) {
+    if (hi - lo <= 2.0 * o.max_semi_axis_mm) {
       pieces.push_back(std::move(c));
       continue;
     }
-    std::vector<std::vector<int>> split(parts);
-    const float step = (hi - lo) / parts;
-    for (int i : c) {
-      const int part = std::min(parts - 1, static_cast<int>(((positions[i] - mean).dot(axis) - lo) / step));
-      split[part].push_back(i);
+    std::vector<int> first, second;
+    const float middle = 0.5f * (lo + hi);
+    for (int i : c) ((positions[i] - mean).dot(axis) < middle ? first : second).push_back(i);
+    // A long piece whose halves move alike is one rigid object (a torso swaying, a box on
+    // a conveyor) and stays whole up to max_rigid_semi_axis_mm; one whose ends move
+    // differently (an arm swinging from the shoulder) is cut.
+    if (hi - lo <= 2.0 * o.max_rigid_semi_axis_mm && !first.empty() && !second.empty()) {
+      Eigen::Vector3f v1 = Eigen::Vector3f::Zero(), v2 = Eigen::Vector3f::Zero();
+      for (int i : first) v1 += velocities[i];
+      for (int i : second) v2 += velocities[i];
+      v1 /= static_cast<float>(first.size());
+      v2 /= static_cast<float>(second.size());
+      if ((v1 - v2).norm() < o.split_velocity_difference_mm_s) {
+        pieces.push_back(std::move(c));
+        continue;
+      }
     }
-    for (auto& piece : split) pieces.push_back(std::move(piece));
+    for (auto* half : {&first, &second})
+      if (!half->empty()) todo.push_back(std::move(*half));
   }
   clusters = std::move(pieces);
   clusters.erase(std::remove_if(clusters.begin(), clusters.end(),

@@ -6,6 +6,11 @@
 #include <regex>
 #include <sstream>
 
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
+
+#include "core/io/pfm.h"
+#include "core/io/ply.h"
 #include "tests/support/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -128,6 +133,64 @@ TEST(Cli, InfoRejectsEachBrokenVariantWithTheRightMessage) {
     EXPECT_EQ(lines(r.err), 1) << c.what << ": " << r.err;
     for (const auto& part : c.expected) EXPECT_NE(r.err.find(part), std::string::npos) << c.what << ": " << r.err;
   }
+}
+
+TEST(Cli, StereoPairWritesAMiddleburyPfm) {
+  test::TempDir dir;
+  // A textured image and its copy shifted by 7 px: every matched pixel has disparity 7.
+  cv::Mat left(60, 120, CV_8UC1), right;
+  cv::RNG rng(5);
+  rng.fill(left, cv::RNG::UNIFORM, 0, 256);
+  cv::GaussianBlur(left, left, cv::Size(0, 0), 1.0);
+  const cv::Mat M = (cv::Mat_<double>(2, 3) << 1, 0, 7, 0, 1, 0);
+  cv::warpAffine(left, right, M, left.size(), cv::INTER_NEAREST | cv::WARP_INVERSE_MAP, cv::BORDER_REFLECT);
+  cv::imwrite(dir.file("l.png"), left);
+  cv::imwrite(dir.file("r.png"), right);
+  const Result r = run({"stereo-pair", dir.file("l.png"), dir.file("r.png"), "--out", dir.file("d.pfm"),
+                        "--max-disparity", "16"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const cv::Mat d = readPfm(dir.file("d.pfm"));
+  ASSERT_EQ(d.size(), left.size());
+  int matched = 0, unmatched = 0;
+  for (int y = 0; y < d.rows; ++y)
+    for (int x = 0; x < d.cols; ++x) {
+      const float v = d.at<float>(y, x);
+      if (std::isinf(v)) {
+        ++unmatched;  // no match is written as inf
+        continue;
+      }
+      ++matched;
+      EXPECT_NEAR(v, 7.0f, 0.5f) << x << "," << y;
+    }
+  EXPECT_GT(matched, 0.6 * d.total());
+  EXPECT_GT(unmatched, 0);  // at least the left border, where no match exists
+  const Result bad = run({"stereo-pair", dir.file("l.png"), dir.file("missing.png"), "--out", dir.file("x.pfm")});
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("missing.png"), std::string::npos) << bad.err;
+}
+
+TEST(Cli, SceneFlowWritesAPlyOfOneFrameAndScoresASequence) {
+  test::TempDir dir;
+  // A short sequence at full size: the stereo needs the real focal length and baselines.
+  const std::string seq = dir.file("seq");
+  ASSERT_EQ(run({"synth", seq, "--frames", "4", "--seed", "3"}).status, 0);
+  const Result one = run({"sceneflow", seq, "--frame", "2", "--ply", dir.file("f.ply")});
+  ASSERT_EQ(one.status, 0) << one.err;
+  EXPECT_NE(one.out.find("frame 2: "), std::string::npos) << one.out;
+  const PlyCloud cloud = readPly(dir.file("f.ply"));
+  EXPECT_GT(cloud.positions.size(), 10000u);
+  EXPECT_EQ(cloud.velocities.size(), cloud.positions.size());
+  for (size_t i = 0; i < cloud.positions.size(); i += 97) {
+    EXPECT_GT(cloud.positions[i].z(), 1000.0f);  // in front of the rig
+    EXPECT_EQ(cloud.velocities[i].z(), 0.0f);    // lateral velocities only (cam0 = world here)
+  }
+  const Result all = run({"sceneflow", seq, "--json", dir.file("sf.json")});
+  ASSERT_EQ(all.status, 0) << all.err;
+  EXPECT_NE(all.out.find("seq"), std::string::npos);
+  const std::string json = test::readText(dir.file("sf.json"));
+  EXPECT_NE(json.find("\"disparity_error_median_px\""), std::string::npos);
+  EXPECT_EQ(run({"sceneflow", seq, "--frame", "99"}).status, 1);
+  EXPECT_EQ(run({"sceneflow", seq, "--ply", dir.file("x.ply")}).status, 1);  // --ply needs --frame
 }
 
 }  // namespace
