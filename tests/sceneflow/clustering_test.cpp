@@ -54,8 +54,31 @@ TEST(Clustering, LongObjectsAreSplitIntoBodyPartSizedPieces) {
   std::mt19937 rng(3);
   std::vector<Eigen::Vector3f> p, v;
   addBlob({0, 0, 2500}, {200, 0, 0}, 300, 40, &p, &v, rng);  // a 600 mm arm
-  const auto clusters = clusterPoints(p, v, ClusteringOptions{});
-  EXPECT_EQ(clusters.size(), 3u);
+  const ClusteringOptions o;
+  const auto clusters = clusterPoints(p, v, o);
+  EXPECT_EQ(clusters.size(), 4u);  // halved twice: 150 mm pieces
+  size_t total = 0;
+  for (const auto& c : clusters) {
+    float lo = 1e9f, hi = -1e9f;
+    for (int i : c) lo = std::min(lo, p[i].x()), hi = std::max(hi, p[i].x());
+    EXPECT_LE(hi - lo, 2.0 * o.max_semi_axis_mm);
+    total += c.size();
+  }
+  EXPECT_EQ(total, p.size());
+}
+
+TEST(Clustering, RigidObjectsStayWholeWhenAskedTo) {
+  std::mt19937 rng(5);
+  std::vector<Eigen::Vector3f> rigid_p, rigid_v, arm_p, arm_v;
+  addBlob({0, 0, 2500}, {200, 0, 0}, 180, 40, &rigid_p, &rigid_v, rng);  // 360 mm, moving as one
+  addBlob({0, 0, 2500}, {0, 0, 0}, 180, 40, &arm_p, &arm_v, rng);
+  for (size_t i = 0; i < arm_p.size(); ++i) arm_v[i] = Eigen::Vector3f(0, 2.0f * (arm_p[i].x() + 180.f), 0);  // swinging
+  ClusteringOptions o;
+  o.split_velocity_difference_mm_s = 60.0;
+  EXPECT_EQ(clusterPoints(rigid_p, rigid_v, o).size(), 1u);
+  EXPECT_GE(clusterPoints(arm_p, arm_v, o).size(), 2u);
+  o.split_velocity_difference_mm_s = 0.0;  // the default: every long piece is halved
+  EXPECT_EQ(clusterPoints(rigid_p, rigid_v, o).size(), 2u);
 }
 
 TEST(Clustering, FewPointsAreNoObject) {
