@@ -11,9 +11,8 @@ namespace triact {
 RectifiedPair::RectifiedPair(const Rig& rig, int a, int b) : a_(a), b_(b), cam_a_(rig.cam(a)) {
   const Camera& ca = rig.cam(a);
   const Camera& cb = rig.cam(b);
-  if (ca.width != cb.width || ca.height != cb.height)
-    throw Error("stereo: cam" + std::to_string(a) + " and cam" + std::to_string(b) +
-                " have different image sizes; the pair matcher needs equal sizes");
+  // The rectified pair has the reference camera's size; the partner may have another size
+  // (the format allows it): its map samples its own image through its own K.
   size_ = cv::Size(ca.width, ca.height);
   // Relative pose a -> b: x_b = R x_a + T.
   const Eigen::Matrix3d R = cb.R * ca.R.transpose();
@@ -25,8 +24,13 @@ RectifiedPair::RectifiedPair(const Rig& rig, int a, int b) : a_(a), b_(b), cam_a
   cv::eigen2cv(T, Tm);
   for (int i = 0; i < 5; ++i) da.at<double>(i) = ca.dist[i], db.at<double>(i) = cb.dist[i];
   cv::Mat R1, R2, P1, P2, Q;
+  // stereoRectify takes one image size: it sees the partner through intrinsics scaled to
+  // the reference's size (same field of view); its map still samples its own image.
+  cv::Mat Kb_scaled = Kb.clone();
+  Kb_scaled.row(0) *= static_cast<double>(ca.width) / cb.width;
+  Kb_scaled.row(1) *= static_cast<double>(ca.height) / cb.height;
   // Zero disparity at infinity; alpha 0 keeps only valid pixels (no black borders).
-  cv::stereoRectify(Ka, da, Kb, db, size_, Rm, Tm, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0.0, size_);
+  cv::stereoRectify(Ka, da, Kb_scaled, db, size_, Rm, Tm, R1, R2, P1, P2, Q, cv::CALIB_ZERO_DISPARITY, 0.0, size_);
   vertical_ = std::abs(P2.at<double>(1, 3)) > std::abs(P2.at<double>(0, 3));
   f_ = P1.at<double>(0, 0);
   cx_ = P1.at<double>(0, 2);

@@ -70,5 +70,30 @@ TEST(Rectification, RectifiedImagesPutAPointOnTheSameRow) {
   }
 }
 
+TEST(Rectification, PartnerWithAnotherImageSize) {
+  // cam1 with twice the resolution (and focal length): the rectified pair has cam0's size.
+  Rig rig = realisticRig();
+  Camera& c1 = rig.cameras[1];
+  c1.width = 1280;
+  c1.height = 960;
+  c1.K(0, 0) *= 2;
+  c1.K(1, 1) *= 2;
+  c1.K(0, 2) = c1.K(0, 2) * 2 + 0.5;
+  c1.K(1, 2) = c1.K(1, 2) * 2 + 0.5;
+  const RectifiedPair pair(rig, 0, 1);
+  EXPECT_EQ(pair.matchSize(), cv::Size(640, 480));
+  const Eigen::Vector3d X(-90.0, 60.0, 2800.0);
+  cv::Mat a(480, 640, CV_8UC1, cv::Scalar(0)), b(960, 1280, CV_8UC1, cv::Scalar(0));
+  const Eigen::Vector2d pa = rig.cam(0).project(X), pb = rig.cam(1).project(X);
+  cv::circle(a, cv::Point(cvRound(pa.x() * 16), cvRound(pa.y() * 16)), 4 * 16, cv::Scalar(255), cv::FILLED, cv::LINE_AA, 4);
+  cv::circle(b, cv::Point(cvRound(pb.x() * 16), cvRound(pb.y() * 16)), 8 * 16, cv::Scalar(255), cv::FILLED, cv::LINE_AA, 4);
+  cv::Mat left, right;
+  pair.rectify(a, b, &left, &right);
+  const cv::Moments ml = cv::moments(left, false), mr = cv::moments(right, false);
+  const Eigen::Vector3d expected = pair.toMatcher(X);
+  EXPECT_NEAR(ml.m01 / ml.m00, mr.m01 / mr.m00, 0.3);
+  EXPECT_NEAR(ml.m10 / ml.m00 - mr.m10 / mr.m00, expected.z(), 0.3);
+}
+
 }  // namespace
 }  // namespace triact
