@@ -15,4 +15,6 @@ if [ -n "${DISPLAY:-}" ] && [ -x build/app/triact-gui ]; then
   exec build/app/triact-gui "$SEQ"
 fi
 echo "demo: no display (DISPLAY is not set): running headless instead of opening the window" >&2
-build/app/triact info "$SEQ" --progress
+build/app/triact info "$SEQ"
+echo "demo: stage 1 (scene flow, moving objects) on every 30th frame against the ground truth:" >&2
+build/app/triact sceneflow "$SEQ" --every 30

@@ -23,6 +23,8 @@ namespace triact::cli {
 namespace {
 
 std::string fixed(double v, int decimals) {
+  const double scale = std::pow(10.0, decimals);
+  v = std::round(v * scale) / scale + 0.0;  // + 0.0: no "-0.0" for values that round to zero
   std::ostringstream s;
   s << std::fixed << std::setprecision(decimals) << v;
   return s.str();
@@ -43,7 +45,7 @@ int runInfo(const std::string& dir, bool check_images, bool progress, std::ostre
     const Camera& cam = rig.cam(c);
     out << "cam" << c << ":       " << cam.width << "x" << cam.height << ", f = " << fixed(cam.fx(), 1) << "/"
         << fixed(cam.fy(), 1) << " px, " << (cam.hasDistortion() ? "distortion" : "no distortion") << ", centre ["
-        << fixed(cam.center().x() + 0.0, 1) << ", " << fixed(cam.center().y() + 0.0, 1) << ", " << fixed(cam.center().z() + 0.0, 1)
+        << fixed(cam.center().x(), 1) << ", " << fixed(cam.center().y(), 1) << ", " << fixed(cam.center().z(), 1)
         << "] mm\n";
   }
   out << "baselines:  cam0-cam1 " << fixed(rig.baseline(0, 1), 1) << " mm, cam0-cam2 " << fixed(rig.baseline(0, 2), 1)
