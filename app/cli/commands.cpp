@@ -2,6 +2,7 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
+#include <functional>
 #include <cmath>
 #include <filesystem>
 #include <iomanip>
@@ -173,21 +174,20 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   const bool show_progress = progress || stderrIsTerminal();
   try {
     if (*info) return runInfo(info_dir, !no_images, show_progress, out, err);
-    if (*synth) {
+    // Long work with progress on stderr and the stop flag of SIGINT.
+    auto withProgress = [&](const std::function<void(const Progress&)>& work) {
       ProgressPrinter printer(err, show_progress);
-      Progress p{printer.callback(), &stopFlag()};
-      synth::generateSequence(synth_dir, synth_options, p);
-      printer.finish();
+      work(Progress{printer.callback(), &stopFlag()});
+    };
+    if (*synth) {
+      withProgress([&](const Progress& p) { synth::generateSequence(synth_dir, synth_options, p); });
       out << "wrote " << synth_dir << "\n";
       return 0;
     }
     if (*sceneflow) return runSceneFlow(sceneflow_cmd, show_progress, out, err);
     if (*pair) return runStereoPair(pair_cmd, out, err);
     if (*set) {
-      ProgressPrinter printer(err, show_progress);
-      Progress p{printer.callback(), &stopFlag()};
-      synth::generateBenchmarkSet(set_dir, set_scale, p);
-      printer.finish();
+      withProgress([&](const Progress& p) { synth::generateBenchmarkSet(set_dir, set_scale, p); });
       out << "wrote the benchmark set to " << set_dir << "\n";
       return 0;
     }

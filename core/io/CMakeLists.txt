@@ -1,3 +1,3 @@
-triact_core_library(triact_io csv.cpp rig_io.cpp task.cpp labels.cpp groundtruth.cpp sequence.cpp sequence_writer.cpp pfm.cpp ply.cpp)
+triact_core_library(triact_io csv.cpp rig_io.cpp task.cpp labels.cpp groundtruth.cpp sequence.cpp sequence_writer.cpp pfm.cpp ply.cpp yaml.cpp)
 target_link_libraries(triact_io PUBLIC triact_geometry ${OpenCV_LIBS})
 target_include_directories(triact_io PUBLIC ${OpenCV_INCLUDE_DIRS})

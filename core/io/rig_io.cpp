@@ -7,6 +7,7 @@
 #include <opencv2/core/eigen.hpp>
 
 #include "core/io/csv.h"
+#include "core/io/yaml.h"
 #include "core/util/error.h"
 
 namespace triact {
@@ -80,13 +81,7 @@ void checkRig(const Rig& rig, const std::string& source) {
 
 Rig readRig(const std::string& path) {
   if (!std::filesystem::exists(path)) throw fileError(path, "is missing (every sequence needs rig.yaml)");
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))
-      throw fileError(path, "cannot be opened as an OpenCV YAML file");
-  } catch (const cv::Exception& e) {
-    throw fileError(path, "is not valid OpenCV YAML: " + std::string(e.err));
-  }
+  cv::FileStorage fs = openYaml(path);
   const cv::FileNode root = fs.root();
   Rig rig;
   const cv::FileNode interval = requireKey(root, "frame_interval_ms", path, "frame_interval_ms");

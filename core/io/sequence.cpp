@@ -53,7 +53,10 @@ std::vector<int> listFrameFiles(const std::string& folder) {
   return frames;
 }
 
-cv::Mat readGreyImage(const std::string& path, int width, int height) {
+namespace {
+
+// The image file as stored (any depth and channels); throws naming the file.
+cv::Mat readImageFile(const std::string& path) {
   if (!fs::exists(path)) throw fileError(path, "is missing");
   cv::Mat raw;
   try {
@@ -62,6 +65,13 @@ cv::Mat readGreyImage(const std::string& path, int width, int height) {
     throw fileError(path, "cannot be decoded as PNG: " + std::string(e.err));
   }
   if (raw.empty()) throw fileError(path, "cannot be decoded as PNG (unreadable or corrupt)");
+  return raw;
+}
+
+}  // namespace
+
+cv::Mat readGreyImage(const std::string& path, int width, int height) {
+  const cv::Mat raw = readImageFile(path);
   if (raw.depth() != CV_8U)
     throw fileError(path, "expected an 8-bit image, found " + std::to_string(raw.elemSize1() * 8) + "-bit");
   cv::Mat grey;
@@ -76,14 +86,7 @@ cv::Mat readGreyImage(const std::string& path, int width, int height) {
 }
 
 cv::Mat readDepthImage(const std::string& path, int width, int height) {
-  if (!fs::exists(path)) throw fileError(path, "is missing");
-  cv::Mat raw;
-  try {
-    raw = cv::imread(path, cv::IMREAD_UNCHANGED);
-  } catch (const cv::Exception& e) {
-    throw fileError(path, "cannot be decoded as PNG: " + std::string(e.err));
-  }
-  if (raw.empty()) throw fileError(path, "cannot be decoded as PNG (unreadable or corrupt)");
+  const cv::Mat raw = readImageFile(path);
   if (raw.type() != CV_16UC1) throw fileError(path, "expected a 16-bit single-channel depth map in mm");
   if (width > 0 && (raw.cols != width || raw.rows != height))
     throw fileError(path, "is " + std::to_string(raw.cols) + "x" + std::to_string(raw.rows) +

@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "core/io/csv.h"
+#include "core/io/yaml.h"
 #include "core/util/error.h"
 #include "core/util/strings.h"
 
@@ -58,13 +59,7 @@ void checkTask(const Task& task, const std::string& source) {
 }
 
 Task readTask(const std::string& path) {
-  cv::FileStorage fs;
-  try {
-    if (!fs.open(path, cv::FileStorage::READ | cv::FileStorage::FORMAT_YAML))
-      throw fileError(path, "cannot be opened as an OpenCV YAML file");
-  } catch (const cv::Exception& e) {
-    throw fileError(path, "is not valid OpenCV YAML: " + std::string(e.err));
-  }
+  cv::FileStorage fs = openYaml(path);
   Task task;
   const cv::FileNode actions = fs["actions"];
   if (actions.empty() || actions.isNone()) throw keyError(path, "actions", "is missing");

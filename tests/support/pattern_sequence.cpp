@@ -6,22 +6,11 @@
 
 #include "core/io/sequence_writer.h"
 #include "core/io/task.h"
+#include "tests/support/tiny_sequence.h"
 
 namespace triact::test {
 
-Rig patternRig(int width, int height) {
-  Rig rig;
-  for (auto& cam : rig.cameras) {
-    cam.width = width;
-    cam.height = height;
-    const double f = 0.95 * width;
-    cam.K << f, 0.0, (width - 1) / 2.0, 0.0, f, (height - 1) / 2.0, 0.0, 0.0, 1.0;
-  }
-  // World = cam0's frame; cam1 150 mm to the right, cam2 150 mm below (t = -R C).
-  rig.cameras[1].t = Eigen::Vector3d(-150.0, 0.0, 0.0);
-  rig.cameras[2].t = Eigen::Vector3d(0.0, -150.0, 0.0);
-  return rig;
-}
+Rig patternRig(int width, int height) { return tinyRig(width, height, 0.95 * width); }
 
 cv::Mat patternDepth(const Camera& cam0, int frame) {
   cv::Mat depth(cam0.height, cam0.width, CV_16UC1);

@@ -6,13 +6,14 @@
 
 namespace triact::test {
 
-Rig tinyRig(int width, int height) {
+Rig tinyRig(int width, int height, double focal) {
   Rig rig;
   for (auto& cam : rig.cameras) {
     cam.width = width;
     cam.height = height;
-    cam.K << 80.0, 0.0, (width - 1) / 2.0, 0.0, 80.0, (height - 1) / 2.0, 0.0, 0.0, 1.0;
+    cam.K << focal, 0.0, (width - 1) / 2.0, 0.0, focal, (height - 1) / 2.0, 0.0, 0.0, 1.0;
   }
+  // World = cam0's frame; cam1 150 mm to the right, cam2 150 mm below (t = -R C).
   rig.cameras[1].t = Eigen::Vector3d(-150.0, 0.0, 0.0);
   rig.cameras[2].t = Eigen::Vector3d(0.0, -150.0, 0.0);
   return rig;
