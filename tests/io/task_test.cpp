@@ -63,5 +63,20 @@ TEST(Task, RulesAreChecked) {
   EXPECT_ERROR_WITH(readWith(ok + "   - { name: a, location: [ 0., 0., 2. ] }\n", "cycle: [ a ]\n"), "listed twice");
 }
 
+TEST(Task, ResourceFileIsTheDefaultTask) {
+  // resources/default_task.yaml is the template users copy; it must not drift from the code.
+  const Task file = readTask(std::string(TRIACT_SOURCE_DIR) + "/resources/default_task.yaml");
+  const Task code = Task::defaultTask();
+  ASSERT_EQ(file.actions.size(), code.actions.size());
+  for (size_t i = 0; i < code.actions.size(); ++i) {
+    EXPECT_EQ(file.actions[i].name, code.actions[i].name);
+    EXPECT_EQ(file.actions[i].location, code.actions[i].location);
+  }
+  EXPECT_EQ(file.cycle, code.cycle);
+  TempDir dir;
+  writeTask(dir.file("t.yaml"), code);
+  EXPECT_EQ(test::readText(dir.file("t.yaml")), test::readText(std::string(TRIACT_SOURCE_DIR) + "/resources/default_task.yaml"));
+}
+
 }  // namespace
 }  // namespace triact
