@@ -10,4 +10,7 @@ add_subdirectory(geometry)
 add_subdirectory(io)
 add_subdirectory(synth)
 add_subdirectory(sceneflow)
+
+add_subdirectory(tracking)
 add_subdirectory(eval)
+add_subdirectory(pipeline)

@@ -31,3 +31,5 @@ triact_test(sceneflow_test SOURCES sceneflow/rectification_test.cpp sceneflow/bl
             sceneflow/stereo_test.cpp sceneflow/optical_flow_test.cpp sceneflow/clustering_test.cpp
             sceneflow/scene_flow_test.cpp
             LIBS triact_sceneflow triact_synth triact_test_support)
+triact_test(tracking_test SOURCES tracking/target_model_test.cpp tracking/mean_shift_test.cpp tracking/tracker_test.cpp
+            LIBS triact_tracking triact_synth triact_test_support)

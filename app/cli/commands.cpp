@@ -12,6 +12,7 @@
 
 #include "app/cli/progress_printer.h"
 #include "app/cli/sceneflow_commands.h"
+#include "app/cli/tracking_commands.h"
 #include "app/cli/stop.h"
 #include "core/io/sequence.h"
 #include "core/synth/generator.h"
@@ -150,6 +151,30 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
       ->capture_default_str();
   sceneflow->add_flag("--progress", progress, "Show progress on stderr");
 
+  RunCommand run_cmd;
+  auto* run = app.add_subcommand("run", "Run the pipeline (stages 1-2: scene flow, 3D tracking of all moving objects and "
+                                        "the hand) and write tracks.csv, hand.csv, options.yaml to SEQ/triact/");
+  run->add_option("SEQ", run_cmd.sequence, "Sequence folder")->required();
+  run->add_option("--out", run_cmd.out, "Results folder (default SEQ/triact)");
+  run->add_option("--hand", run_cmd.hand, "auto (track nearest the first ground-truth wrist) or X,Y,Z in mm")
+      ->capture_default_str();
+  run->add_option("--hand-at", run_cmd.hand_at, "The hand is the track nearest X,Y,Z (mm) in the first frame");
+  run->add_option("--model", run_cmd.model, "Recognition model folder (stage 3; not yet part of the pipeline)");
+  run->add_option("--max-frames", run_cmd.options.max_frames, "Process at most this many frames (0: all)");
+  run->add_option("--ratio-weights", run_cmd.options.tracker.mean_shift.ratio_weights,
+                  "Image mean shift weights q(bin) by the bin's rarity in the search region (1/0)")
+      ->capture_default_str();
+  run->add_option("--update-rate", run_cmd.options.tracker.model.update_rate, "Target model update rate per step")
+      ->capture_default_str();
+  run->add_option("--merge-distance", run_cmd.options.tracker.merge_distance_mm, "Tracks closer than this merge, mm")
+      ->capture_default_str();
+  run->add_flag("--progress", progress, "Show progress on stderr");
+
+  EvalCommand eval_cmd;
+  auto* eval = app.add_subcommand("eval", "Score earlier runs against ground truth (tracking table, the paper's Fig. 5)");
+  eval->add_option("SEQ", eval_cmd.sequences, "Sequence folders with results in SEQ/triact/")->required();
+  eval->add_option("--json", eval_cmd.json, "Write the scores as JSON");
+
   StereoPairCommand pair_cmd;
   auto* pair = app.add_subcommand("stereo-pair", "Disparity of a rectified pair with the project's matcher, as a "
                                                  "Middlebury PFM (no match = inf)");
@@ -185,6 +210,8 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
       return 0;
     }
     if (*sceneflow) return runSceneFlow(sceneflow_cmd, show_progress, out, err);
+    if (*run) return runRun(run_cmd, show_progress, out, err);
+    if (*eval) return runEval(eval_cmd, out, err);
     if (*pair) return runStereoPair(pair_cmd, out, err);
     if (*set) {
       withProgress([&](const Progress& p) { synth::generateBenchmarkSet(set_dir, set_scale, p); });

@@ -1,0 +1,76 @@
+#include "app/cli/tracking_commands.h"
+
+#include <filesystem>
+#include <ostream>
+
+#include "app/cli/progress_printer.h"
+#include "app/cli/stop.h"
+#include "core/eval/tracking_eval.h"
+#include "core/io/csv.h"
+#include "core/util/error.h"
+#include "core/util/strings.h"
+
+namespace fs = std::filesystem;
+
+namespace triact::cli {
+
+Eigen::Vector3d parsePoint(const std::string& text, const std::string& option) {
+  const auto fields = splitCsvLine(text);
+  Eigen::Vector3d p;
+  if (fields.size() != 3) throw Error(option + " '" + text + "': expected X,Y,Z in mm");
+  for (int k = 0; k < 3; ++k) {
+    const auto v = parseDouble(fields[k]);
+    if (!v) throw Error(option + " '" + text + "': '" + fields[k] + "' is not a number");
+    p[k] = *v;
+  }
+  return p;
+}
+
+int runRun(const RunCommand& cmd, bool progress, std::ostream& out, std::ostream& err) {
+  HandSelection hand;
+  if (!cmd.hand_at.empty()) {
+    hand.mode = HandSelection::Mode::kPoint;
+    hand.point = parsePoint(cmd.hand_at, "--hand-at");
+  } else if (cmd.hand != "auto") {
+    hand.mode = HandSelection::Mode::kPoint;
+    hand.point = parsePoint(cmd.hand, "--hand");
+  }
+  const auto seq = Sequence::open(cmd.sequence);
+  for (const auto& w : seq->warnings()) err << "triact: warning: " << w << "\n";
+  const std::string dir = cmd.out.empty() ? (fs::path(cmd.sequence) / "triact").string() : cmd.out;
+  if (fs::absolute(dir) == fs::absolute(cmd.sequence)) throw Error("run: --out must not be the sequence folder itself");
+  RunController controller(seq, cmd.options, hand);
+  ProgressPrinter printer(err, progress);
+  Progress p{printer.callback(), &stopFlag()};
+  const RunResult result = controller.run(p);
+  printer.finish();
+  writeRunResult(dir, result, cmd.options, cmd.sequence);
+  int reinit = 0;
+  for (const auto& h : result.hand) reinit += h.reinit;
+  out << "wrote " << dir << ": " << result.frames << " frames in " << formatNumber(std::round(result.seconds * 10) / 10)
+      << " s (" << formatNumber(std::round(10.0 * result.frames / std::max(1e-9, result.seconds)) / 10) << " fps), hand in "
+      << result.hand.size() << " frames, " << reinit << " re-initialisations\n";
+  return 0;
+}
+
+int runEval(const EvalCommand& cmd, std::ostream& out, std::ostream& err) {
+  std::vector<TrackingScore> scores;
+  for (const auto& dir : cmd.sequences) {
+    const auto seq = Sequence::open(dir);
+    if (!seq->hasGroundTruth()) throw Error(dir + ": has no groundtruth.csv to score against");
+    const std::string hand = (fs::path(dir) / (cmd.results.empty() ? "triact" : cmd.results) / "hand.csv").string();
+    if (!fs::exists(hand)) throw Error(hand + ": is missing; run 'triact run " + dir + "' first");
+    const std::string name = fs::path(dir).filename().string();
+    scores.push_back(scoreTracking(name.empty() ? dir : name, readHandCsv(hand), seq->groundTruth()));
+  }
+  out << "Tracking of the working hand (the paper's Fig. 5): distance of the estimated wrist to the ground truth\n";
+  out << formatTrackingScores(scores);
+  if (!cmd.json.empty()) {
+    nlohmann::json j;
+    for (const auto& s : scores) j["tracking"].push_back(s.toJson());
+    writeFileAtomic(cmd.json, j.dump(2) + "\n");
+  }
+  return 0;
+}
+
+}  // namespace triact::cli

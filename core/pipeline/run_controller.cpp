@@ -1,0 +1,95 @@
+#include "core/pipeline/run_controller.h"
+
+#include <chrono>
+#include <filesystem>
+#include <sstream>
+
+#include "core/io/csv.h"
+#include "core/util/error.h"
+
+namespace triact {
+
+RunController::RunController(std::shared_ptr<const Sequence> sequence, const PipelineOptions& options,
+                             const HandSelection& hand)
+    : sequence_(std::move(sequence)), options_(options), hand_(hand) {
+  options_.check();
+}
+
+RunResult RunController::run(const Progress& progress) {
+  const auto start = std::chrono::steady_clock::now();
+  const Sequence& seq = *sequence_;
+  SceneFlow sceneflow(seq.rig(), options_.sceneflow);
+  Tracker tracker(seq.rig(), options_.tracker);
+  if (hand_.mode == HandSelection::Mode::kPoint) {
+    tracker.setHandSeed(hand_.point);
+  } else {
+    const auto& gt = seq.groundTruth();
+    auto first = std::find_if(gt.begin(), gt.end(), [](const auto& kv) { return kv.second.hasWrist(); });
+    if (first == gt.end())
+      throw Error(seq.path() + ": --hand auto needs groundtruth.csv with a wrist; give --hand X,Y,Z instead");
+    tracker.setHandSeed(first->second.wrist);
+  }
+  RunResult result;
+  std::vector<int> frames = seq.frames();
+  if (options_.max_frames > 0 && frames.size() > static_cast<size_t>(options_.max_frames))
+    frames.resize(static_cast<size_t>(options_.max_frames));
+  for (size_t i = 0; i < frames.size(); ++i) {
+    if (progress.stopRequested()) throw Error("run: stopped at frame " + std::to_string(frames[i]) + "; nothing written");
+    const int frame = frames[i];
+    const std::array<cv::Mat, 3> images{seq.image(0, frame), seq.image(1, frame), seq.image(2, frame)};
+    const SceneFlowFrame sf = sceneflow.process(frame, seq.timeMs(frame), images);
+    const TrackerFrame tf = tracker.step(sf, images);
+    for (const auto& t : tf.tracks) result.tracks.push_back({frame, t.id, t.ellipsoid});
+    if (tf.hand) result.hand.push_back({frame, tf.hand_track, *tf.hand, tf.hand_reinitialised});
+    ++result.frames;
+    progress.report(i + 1, frames.size(), "tracking " + seq.path());
+  }
+  result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  return result;
+}
+
+void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& o,
+                    const std::string& sequence_path) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw fileError(dir, "cannot be created: " + ec.message());
+  auto num = [](double v, double scale) { return formatNumber(std::round(v * scale) / scale + 0.0); };
+  std::string tracks = "frame,track_id,cx,cy,cz,theta,a,b,c\n";
+  for (const auto& r : result.tracks) {
+    const Ellipsoid& e = r.ellipsoid;
+    tracks += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + num(e.center.x(), 10) + "," +
+              num(e.center.y(), 10) + "," + num(e.center.z(), 10) + "," + num(e.theta, 1e4) + "," +
+              num(e.axes.x(), 10) + "," + num(e.axes.y(), 10) + "," + num(e.axes.z(), 10) + "\n";
+  }
+  std::string hand = "frame,track_id,x,y,z,reinit\n";
+  for (const auto& r : result.hand)
+    hand += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + num(r.wrist.x(), 10) + "," +
+            num(r.wrist.y(), 10) + "," + num(r.wrist.z(), 10) + "," + (r.reinit ? "1" : "0") + "\n";
+  std::ostringstream opt;
+  opt << "%YAML:1.0\n---\n"
+      << "sequence: \"" << sequence_path << "\"\n"
+      << "frames: " << result.frames << "\n"
+      << "seconds: " << num(result.seconds, 100) << "\n"
+      << "stereo:\n   downsample: " << o.sceneflow.stereo.downsample
+      << "\n   min_depth_mm: " << o.sceneflow.stereo.min_depth_mm << "\n   max_depth_mm: " << o.sceneflow.stereo.max_depth_mm
+      << "\n   fusion_tolerance_px: " << o.sceneflow.stereo.fusion_tolerance_px
+      << "\n   census_radius: " << o.sceneflow.stereo.matcher.census_radius
+      << "\n   window_radius: " << o.sceneflow.stereo.matcher.window_radius
+      << "\n   uniqueness: " << o.sceneflow.stereo.matcher.uniqueness << "\n"
+      << "flow:\n   method: " << flowMethodName(o.sceneflow.flow.method) << "\n   dis_preset: " << o.sceneflow.flow.dis_preset
+      << "\n"
+      << "moving_speed_mm_s: " << o.sceneflow.moving_speed_mm_s << "\n"
+      << "clustering:\n   max_distance_mm: " << o.sceneflow.clustering.max_distance_mm
+      << "\n   max_velocity_difference_mm_s: " << o.sceneflow.clustering.max_velocity_difference_mm_s
+      << "\n   min_points: " << o.sceneflow.clustering.min_points
+      << "\n   max_semi_axis_mm: " << o.sceneflow.clustering.max_semi_axis_mm << "\n"
+      << "tracker:\n   bins: " << o.tracker.model.bins << "\n   update_rate: " << o.tracker.model.update_rate
+      << "\n   max_static_steps: " << o.tracker.max_static_steps << "\n   static_motion_mm: " << o.tracker.static_motion_mm
+      << "\n   birth_distance_mm: " << o.tracker.birth_distance_mm << "\n   merge_distance_mm: " << o.tracker.merge_distance_mm
+      << "\n   wrist_offset_mm: " << o.tracker.wrist_offset_mm << "\n";
+  writeFileAtomic((std::filesystem::path(dir) / "tracks.csv").string(), tracks);
+  writeFileAtomic((std::filesystem::path(dir) / "hand.csv").string(), hand);
+  writeFileAtomic((std::filesystem::path(dir) / "options.yaml").string(), opt.str());
+}
+
+}  // namespace triact

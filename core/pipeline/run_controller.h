@@ -1,0 +1,70 @@
+#pragma once
+// Runs the pipeline over a sequence (stages 1-2 so far): a controller with run(), a
+// progress callback and a stop flag, knowing nothing of threads (the command line and the
+// GUI's worker thread drive it). Writes the results of sequence-format.md ("What Triact
+// writes") into a folder of their own, each file atomically, and only when the run finished.
+
+#include <Eigen/Core>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/io/sequence.h"
+#include "core/sceneflow/scene_flow.h"
+#include "core/tracking/tracker.h"
+#include "core/util/error.h"
+#include "core/util/progress.h"
+
+namespace triact {
+
+struct PipelineOptions {
+  SceneFlowOptions sceneflow;
+  TrackerOptions tracker;
+  int max_frames = 0;  // process at most this many frames (0: all)
+  void check() const {
+    sceneflow.check();
+    tracker.check();
+    if (max_frames < 0) throw Error("run option max_frames: expected a count >= 0");
+  }
+};
+
+// How the working hand is chosen in the first frame.
+struct HandSelection {
+  enum class Mode { kAuto, kPoint } mode = Mode::kAuto;  // auto: the first ground-truth wrist
+  Eigen::Vector3d point = Eigen::Vector3d::Zero();      // world, mm (kPoint)
+};
+
+struct TrackRow {
+  int frame, track_id;
+  Ellipsoid ellipsoid;
+};
+struct HandRow {
+  int frame, track_id;
+  Eigen::Vector3d wrist;
+  bool reinit;
+};
+
+struct RunResult {
+  std::vector<TrackRow> tracks;
+  std::vector<HandRow> hand;
+  int frames = 0;
+  double seconds = 0.0;
+};
+
+class RunController {
+ public:
+  RunController(std::shared_ptr<const Sequence> sequence, const PipelineOptions& options, const HandSelection& hand);
+  // Runs over every frame; throws triact::Error when stopped (nothing is written then).
+  RunResult run(const Progress& progress = {});
+
+ private:
+  std::shared_ptr<const Sequence> sequence_;
+  PipelineOptions options_;
+  HandSelection hand_;
+};
+
+// Writes tracks.csv, hand.csv and options.yaml into `dir` (created), each atomically.
+void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& options,
+                    const std::string& sequence_path);
+
+}  // namespace triact

@@ -1,0 +1,2 @@
+triact_core_library(triact_tracking target_model.cpp mean_shift.cpp tracker.cpp)
+target_link_libraries(triact_tracking PUBLIC triact_sceneflow)
