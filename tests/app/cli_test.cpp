@@ -10,7 +10,9 @@
 #include <opencv2/imgproc.hpp>
 
 #include "core/io/pfm.h"
+#include "core/eval/tracking_eval.h"
 #include "core/io/ply.h"
+#include "core/io/sequence.h"
 #include "tests/support/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -191,6 +193,34 @@ TEST(Cli, SceneFlowWritesAPlyOfOneFrameAndScoresASequence) {
   EXPECT_NE(json.find("\"disparity_error_median_px\""), std::string::npos);
   EXPECT_EQ(run({"sceneflow", seq, "--frame", "99"}).status, 1);
   EXPECT_EQ(run({"sceneflow", seq, "--ply", dir.file("x.ply")}).status, 1);  // --ply needs --frame
+}
+
+TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
+  test::TempDir dir;
+  const std::string seq = dir.file("seq");
+  ASSERT_EQ(run({"synth", seq, "--frames", "40", "--seed", "21"}).status, 0);
+  const Result r = run({"run", seq});
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("40 frames"), std::string::npos) << r.out;
+  const std::string tracks = test::readText(seq + "/triact/tracks.csv");
+  EXPECT_EQ(tracks.substr(0, tracks.find('\n')), "frame,track_id,cx,cy,cz,theta,a,b,c");
+  const auto hand = readHandCsv(seq + "/triact/hand.csv");
+  EXPECT_GE(hand.size(), 36u);  // a hand estimate in (almost) every frame
+  EXPECT_TRUE(std::filesystem::exists(seq + "/triact/options.yaml"));
+  const auto sequence = Sequence::open(seq);
+  const TrackingScore score = scoreTracking("seq", hand, sequence->groundTruth());
+  // A bound that holds for this first version of the tracker (issue 4's goal is 45 mm).
+  EXPECT_LT(score.mean_error_mm, 150.0);
+  const Result e = run({"eval", seq, "--json", dir.file("eval.json")});
+  ASSERT_EQ(e.status, 0) << e.err;
+  EXPECT_NE(e.out.find("Fig. 5"), std::string::npos);
+  EXPECT_NE(test::readText(dir.file("eval.json")).find("\"mean_error_mm\""), std::string::npos);
+  // Bad input: a hand point that is no point, a sequence without results.
+  EXPECT_EQ(run({"run", seq, "--hand", "1,2"}).status, 1);
+  ASSERT_EQ(run({"synth", dir.file("other"), "--frames", "2", "--width", "64", "--height", "48", "--focal", "80"}).status, 0);
+  const Result missing = run({"eval", dir.file("other")});
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.err.find("run 'triact run"), std::string::npos) << missing.err;
 }
 
 }  // namespace
