@@ -166,6 +166,9 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
       ->capture_default_str();
   run->add_option("--update-rate", run_cmd.options.tracker.model.update_rate, "Target model update rate per step")
       ->capture_default_str();
+  run->add_option("--cluster-pull", run_cmd.options.tracker.cluster_pull,
+                  "Fraction of the way a track moves to the nearest detected object each step")
+      ->capture_default_str();
   run->add_option("--merge-distance", run_cmd.options.tracker.merge_distance_mm, "Tracks closer than this merge, mm")
       ->capture_default_str();
   run->add_flag("--progress", progress, "Show progress on stderr");

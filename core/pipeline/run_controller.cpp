@@ -86,7 +86,8 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "tracker:\n   bins: " << o.tracker.model.bins << "\n   update_rate: " << o.tracker.model.update_rate
       << "\n   max_static_steps: " << o.tracker.max_static_steps << "\n   static_motion_mm: " << o.tracker.static_motion_mm
       << "\n   birth_distance_mm: " << o.tracker.birth_distance_mm << "\n   merge_distance_mm: " << o.tracker.merge_distance_mm
-      << "\n   wrist_offset_mm: " << o.tracker.wrist_offset_mm << "\n";
+      << "\n   wrist_offset_mm: " << o.tracker.wrist_offset_mm << "\n   cluster_pull: " << o.tracker.cluster_pull
+      << "\n   ratio_weights: " << (o.tracker.mean_shift.ratio_weights ? 1 : 0) << "\n";
   writeFileAtomic((std::filesystem::path(dir) / "tracks.csv").string(), tracks);
   writeFileAtomic((std::filesystem::path(dir) / "hand.csv").string(), hand);
   writeFileAtomic((std::filesystem::path(dir) / "options.yaml").string(), opt.str());

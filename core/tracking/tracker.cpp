@@ -1,5 +1,6 @@
 #include "core/tracking/tracker.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 
@@ -14,6 +15,7 @@ void TrackerOptions::check() const {
   if (!(birth_distance_mm > 0.0) || !(merge_distance_mm >= 0.0))
     throw Error("tracker option birth/merge distance: expected positive distances");
   if (!(wrist_offset_mm >= 0.0)) throw Error("tracker option wrist_offset_mm: expected a distance >= 0");
+  if (cluster_pull < 0.0 || cluster_pull > 1.0) throw Error("tracker option cluster_pull: expected 0 to 1");
 }
 
 Tracker::Tracker(const Rig& rig, const TrackerOptions& options) : rig_(rig), options_(options) { options_.check(); }
@@ -28,15 +30,35 @@ int Tracker::nearestTrack(const Eigen::Vector3d& point, double max_distance) con
   return best;
 }
 
-Eigen::Vector3d Tracker::wristOf(const Track& hand) const {
+Eigen::Vector3d Tracker::wristOf(const Track& hand, const std::vector<Eigen::Vector3f>& moving) const {
   // [ours] The centre of the hand's ellipsoid lies in the palm; the wrist is wrist_offset_mm
-  // along the major axis, at the end that is higher in cam0's image: the forearm comes down
-  // to the workpiece from the shoulder. (Towards the nearest other track was tried first and
-  // picked the wrong end about half of the time among the many body-part tracks.)
-  const Eigen::Vector3d axis = hand.ellipsoid.orientation().col(0);
+  // from it towards the arm. The arm's direction is the major axis of the moving points
+  // around the hand (hand and forearm move together), else the ellipsoid's major axis; of
+  // its two ends the one higher in cam0's image, as the forearm comes down to the workpiece
+  // from the shoulder. (Towards the nearest other track picked the wrong end about half of
+  // the time among the many body-part tracks.)
+  Eigen::Vector3d axis = hand.ellipsoid.orientation().col(0);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> near;
+  const double r2 = options_.arm_radius_mm * options_.arm_radius_mm;
+  for (const auto& p : moving) {
+    const Eigen::Vector3d q = p.cast<double>();
+    if ((q - hand.ellipsoid.center).squaredNorm() < r2) near.push_back(q), mean += q;
+  }
+  if (near.size() >= 20) {
+    mean /= static_cast<double>(near.size());
+    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+    for (const auto& q : near) cov += (q - mean) * (q - mean).transpose();
+    // Lateral only: depth is the noisy direction.
+    const Eigen::Matrix3d R0 = rig_.cam(0).R;
+    Eigen::Matrix2d lateral = (R0 * cov * R0.transpose()).topLeftCorner<2, 2>();
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(lateral);
+    const Eigen::Vector2d major = eig.eigenvectors().col(1);
+    axis = R0.transpose() * Eigen::Vector3d(major.x(), major.y(), 0.0);
+  }
   const Eigen::Vector3d up = -rig_.cam(0).R.row(1).transpose();  // image up, in world
   const double sign = axis.dot(up) >= 0.0 ? 1.0 : -1.0;
-  return hand.ellipsoid.center + sign * options_.wrist_offset_mm * axis;
+  return hand.ellipsoid.center + sign * options_.wrist_offset_mm * axis.normalized();
 }
 
 TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3>& images) {
@@ -70,6 +92,15 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
       Eigen::Vector3d moved = second.ellipsoid.center + surface - e.center;
       if (moved.norm() > options_.max_depth_step_mm) moved *= options_.max_depth_step_mm / moved.norm();
       e.center += moved;
+    }
+    if (options_.cluster_pull > 0.0) {
+      const SceneObject* nearest = nullptr;
+      double best = options_.birth_distance_mm;
+      for (const auto& object : sf.objects) {
+        const double d = (object.ellipsoid.center - e.center).norm();
+        if (d < best) best = d, nearest = &object;
+      }
+      if (nearest) e.center += options_.cluster_pull * (nearest->ellipsoid.center - e.center);
     }
     t.ellipsoid = e;
     t.model.update(TargetModel::fromEllipsoid(e, images, rig_, options_.model), options_.model.update_rate);
@@ -129,7 +160,7 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
   }
   if (hand >= 0) {
     out.hand_track = hand_id_;
-    out.hand = wristOf(tracks_[hand]);
+    out.hand = wristOf(tracks_[hand], points);
     last_hand_ = tracks_[hand].ellipsoid.center;
     hand_known_ = true;
   }

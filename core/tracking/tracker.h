@@ -31,6 +31,9 @@ struct TrackerOptions {
   double wrist_offset_mm = 75.0;   // the hand's ellipsoid centre is the palm; the wrist lies this far along
                                    // its major axis, towards the arm
   double hand_select_distance_mm = 250.0;  // the hand is the track nearest the given point, within this
+  double arm_radius_mm = 200.0;      // the arm's direction at the hand: moving points within this of it
+  double cluster_pull = 0.5;         // [ours] after the mean shifts, a track moves this fraction of the
+                                     // way to the nearest detected object within birth_distance_mm (0: off)
   void check() const;
 };
 
@@ -64,7 +67,7 @@ class Tracker {
   const std::vector<Track>& tracks() const { return tracks_; }
 
  private:
-  Eigen::Vector3d wristOf(const Track& hand) const;
+  Eigen::Vector3d wristOf(const Track& hand, const std::vector<Eigen::Vector3f>& moving) const;
   int nearestTrack(const Eigen::Vector3d& point, double max_distance) const;
 
   Rig rig_;
