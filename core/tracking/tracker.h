@@ -25,8 +25,9 @@ struct TrackerOptions {
   MeanShiftOptions mean_shift;
   double static_motion_mm = 6.0;   // a step moving a track less than this is a step without motion
   int max_static_steps = 5;        // deleted after more steps than this without motion
-  double birth_distance_mm = 90.0;  // a cluster whose centre is farther than this from every track starts one
-  double merge_distance_mm = 45.0;  // tracks closer than this are duplicates: the younger goes
+  double birth_distance_mm = 170.0;  // a cluster whose centre is farther than this from every track starts one
+  double merge_distance_mm = 100.0;  // tracks closer than this are duplicates: the younger goes (with 45 mm
+                                     // and 90 mm the body-part pieces made 50-100 tracks and 7 fps)
   double max_depth_step_mm = 150.0;  // the point-cloud stage may move a track at most this far per step
   double wrist_offset_mm = 75.0;   // the hand's ellipsoid centre is the palm; the wrist lies this far along
                                    // its major axis, towards the arm
