@@ -1,3 +1,4 @@
+#include "tests/support/tiny_sequence.h"
 #include "core/sceneflow/scene_flow.h"
 
 #include <gtest/gtest.h>
@@ -7,13 +8,7 @@
 namespace triact {
 namespace {
 
-Rig idealRig() {
-  Rig rig;
-  for (auto& cam : rig.cameras) cam.K << 800.0, 0.0, 319.5, 0.0, 800.0, 239.5, 0.0, 0.0, 1.0;
-  rig.cameras[1].t = Eigen::Vector3d(-150.0, 0.0, 0.0);
-  rig.cameras[2].t = Eigen::Vector3d(0.0, -150.0, 0.0);
-  return rig;
-}
+using test::idealRig;
 
 synth::Primitive texturedBox(const Eigen::Vector3d& centre, const Eigen::Vector3d& half, unsigned seed) {
   synth::Primitive p;

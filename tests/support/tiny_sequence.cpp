@@ -19,6 +19,11 @@ Rig tinyRig(int width, int height, double focal) {
   return rig;
 }
 
+std::array<cv::Mat, 3> uniformImages(uint8_t grey) {
+  return {cv::Mat(480, 640, CV_8UC1, cv::Scalar(grey)), cv::Mat(480, 640, CV_8UC1, cv::Scalar(grey)),
+          cv::Mat(480, 640, CV_8UC1, cv::Scalar(grey))};
+}
+
 std::string writeTinySequence(const std::string& dir, const std::vector<int>& frames, unsigned seed) {
   const Rig rig = tinyRig();
   SequenceWriter writer(dir, rig);

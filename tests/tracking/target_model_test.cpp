@@ -1,3 +1,4 @@
+#include "tests/support/tiny_sequence.h"
 #include "core/tracking/target_model.h"
 
 #include <gtest/gtest.h>
@@ -7,26 +8,14 @@
 namespace triact {
 namespace {
 
-Rig idealRig() {
-  Rig rig;
-  for (auto& cam : rig.cameras) cam.K << 800.0, 0.0, 319.5, 0.0, 800.0, 239.5, 0.0, 0.0, 1.0;
-  rig.cameras[1].t = Eigen::Vector3d(-150.0, 0.0, 0.0);
-  rig.cameras[2].t = Eigen::Vector3d(0.0, -150.0, 0.0);
-  return rig;
-}
-
-// Three images of one constant grey.
-std::array<cv::Mat, 3> uniform(uint8_t grey) {
-  return {cv::Mat(480, 640, CV_8UC1, cv::Scalar(grey)), cv::Mat(480, 640, CV_8UC1, cv::Scalar(grey)),
-          cv::Mat(480, 640, CV_8UC1, cv::Scalar(grey))};
-}
+using test::idealRig;
 
 TEST(TargetModel, HistogramOfAUniformSurfaceIsOneBin) {
   const Rig rig = idealRig();
   Ellipsoid e;
   e.center = Eigen::Vector3d(0, 0, 2500);
   e.axes = Eigen::Vector3d(80, 50, 40);
-  const TargetModel m = TargetModel::fromEllipsoid(e, uniform(200), rig, TargetModelOptions{});
+  const TargetModel m = TargetModel::fromEllipsoid(e, test::uniformImages(200), rig, TargetModelOptions{});
   ASSERT_EQ(m.bins(), 32);
   EXPECT_NEAR(m.histogram()[m.binOf(200)], 1.0, 1e-5);
   EXPECT_NEAR(m.probability(200), 1.0, 1e-5);
@@ -59,8 +48,8 @@ TEST(TargetModel, UpdateBlendsAndKeepsTheModelWhenNothingIsSeen) {
   const Rig rig = idealRig();
   Ellipsoid e;
   e.center = Eigen::Vector3d(0, 0, 2500);
-  a = TargetModel::fromEllipsoid(e, uniform(10), rig, TargetModelOptions{});
-  b = TargetModel::fromEllipsoid(e, uniform(250), rig, TargetModelOptions{});
+  a = TargetModel::fromEllipsoid(e, test::uniformImages(10), rig, TargetModelOptions{});
+  b = TargetModel::fromEllipsoid(e, test::uniformImages(250), rig, TargetModelOptions{});
   TargetModel c = a;
   c.update(b, 0.25);
   EXPECT_NEAR(c.probability(10), 0.75, 1e-5);

@@ -1,3 +1,4 @@
+#include "tests/support/tiny_sequence.h"
 #include "core/tracking/tracker.h"
 
 #include <gtest/gtest.h>
@@ -5,18 +6,7 @@
 namespace triact {
 namespace {
 
-Rig idealRig() {
-  Rig rig;
-  for (auto& cam : rig.cameras) cam.K << 800.0, 0.0, 319.5, 0.0, 800.0, 239.5, 0.0, 0.0, 1.0;
-  rig.cameras[1].t = Eigen::Vector3d(-150.0, 0.0, 0.0);
-  rig.cameras[2].t = Eigen::Vector3d(0.0, -150.0, 0.0);
-  return rig;
-}
-
-std::array<cv::Mat, 3> grey(uint8_t g) {
-  return {cv::Mat(480, 640, CV_8UC1, cv::Scalar(g)), cv::Mat(480, 640, CV_8UC1, cv::Scalar(g)),
-          cv::Mat(480, 640, CV_8UC1, cv::Scalar(g))};
-}
+using test::idealRig;
 
 SceneFlowFrame frameWithObjects(int frame, const std::vector<Eigen::Vector3d>& centres) {
   SceneFlowFrame f;
@@ -33,7 +23,7 @@ SceneFlowFrame frameWithObjects(int frame, const std::vector<Eigen::Vector3d>& c
 
 TEST(Tracker, ClustersStartTracksAndAStaticTrackIsDeletedAfterFiveSteps) {
   Tracker tracker(idealRig(), TrackerOptions{});
-  const auto images = grey(128);
+  const auto images = test::uniformImages(128);
   TrackerFrame f = tracker.step(frameWithObjects(0, {{0, 0, 2500}, {400, 0, 2500}}), images);
   ASSERT_EQ(f.born.size(), 2u);
   // Nothing moves: uniform images, no moving points. Deleted after more than 5 static steps.
@@ -48,7 +38,7 @@ TEST(Tracker, ClustersStartTracksAndAStaticTrackIsDeletedAfterFiveSteps) {
 
 TEST(Tracker, DuplicatesMergeAndExplainedClustersStartNoTrack) {
   Tracker tracker(idealRig(), TrackerOptions{});
-  const auto images = grey(128);
+  const auto images = test::uniformImages(128);
   TrackerFrame f = tracker.step(frameWithObjects(0, {{0, 0, 2500}}), images);
   ASSERT_EQ(f.born.size(), 1u);
   f = tracker.step(frameWithObjects(1, {{20, 10, 2500}}), images);  // the same object again
@@ -61,7 +51,7 @@ TEST(Tracker, HandIsChosenByThePointAndReinitialisedWhenLost) {
   o.max_static_steps = 1;
   Tracker tracker(idealRig(), o);
   tracker.setHandSeed(Eigen::Vector3d(410, 0, 2500));
-  const auto images = grey(128);
+  const auto images = test::uniformImages(128);
   TrackerFrame f = tracker.step(frameWithObjects(0, {{0, 0, 2500}, {400, 0, 2500}}), images);
   ASSERT_GE(f.hand_track, 0);
   int hand_id = f.hand_track;
