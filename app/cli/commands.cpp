@@ -169,6 +169,9 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--cluster-pull", run_cmd.options.tracker.cluster_pull,
                   "Fraction of the way a track moves to the nearest detected object each step")
       ->capture_default_str();
+  run->add_option("--pull-distance", run_cmd.options.tracker.pull_distance_mm,
+                  "A track is pulled only to detected objects within this distance, mm")
+      ->capture_default_str();
   run->add_option("--birth-distance", run_cmd.options.tracker.birth_distance_mm,
                   "A detected object farther than this from every track starts one, mm")
       ->capture_default_str();

@@ -95,7 +95,7 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
     }
     if (options_.cluster_pull > 0.0) {
       const SceneObject* nearest = nullptr;
-      double best = options_.birth_distance_mm;
+      double best = options_.pull_distance_mm;
       for (const auto& object : sf.objects) {
         const double d = (object.ellipsoid.center - e.center).norm();
         if (d < best) best = d, nearest = &object;

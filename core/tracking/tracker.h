@@ -34,7 +34,8 @@ struct TrackerOptions {
   double hand_select_distance_mm = 250.0;  // the hand is the track nearest the given point, within this
   double arm_radius_mm = 200.0;      // the arm's direction at the hand: moving points within this of it
   double cluster_pull = 0.5;         // [ours] after the mean shifts, a track moves this fraction of the
-                                     // way to the nearest detected object within birth_distance_mm (0: off)
+                                     // way to the nearest detected object within pull_distance_mm (0: off)
+  double pull_distance_mm = 90.0;    // see cluster_pull
   void check() const;
 };
 
