@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "app/cli/progress_printer.h"
+#include "app/cli/bench_command.h"
 #include "app/cli/sceneflow_commands.h"
 #include "app/cli/tracking_commands.h"
 #include "app/cli/stop.h"
@@ -184,6 +185,10 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   eval->add_option("SEQ", eval_cmd.sequences, "Sequence folders with results in SEQ/triact/")->required();
   eval->add_option("--json", eval_cmd.json, "Write the scores as JSON");
 
+  int bench_frames = 40;
+  auto* bench = app.add_subcommand("bench", "Speed of each stage on the built-in synthetic scene (ms per frame triple)");
+  bench->add_option("--frames", bench_frames, "Frame triples to time")->capture_default_str();
+
   StereoPairCommand pair_cmd;
   auto* pair = app.add_subcommand("stereo-pair", "Disparity of a rectified pair with the project's matcher, as a "
                                                  "Middlebury PFM (no match = inf)");
@@ -221,6 +226,7 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
     if (*sceneflow) return runSceneFlow(sceneflow_cmd, show_progress, out, err);
     if (*run) return runRun(run_cmd, show_progress, out, err);
     if (*eval) return runEval(eval_cmd, out, err);
+    if (*bench) return runBench(bench_frames, out, err);
     if (*pair) return runStereoPair(pair_cmd, out, err);
     if (*set) {
       withProgress([&](const Progress& p) { synth::generateBenchmarkSet(set_dir, set_scale, p); });

@@ -137,6 +137,15 @@ TEST(Cli, InfoRejectsEachBrokenVariantWithTheRightMessage) {
   }
 }
 
+TEST(Cli, BenchTimesEveryStage) {
+  const Result r = run({"bench", "--frames", "4"});
+  ASSERT_EQ(r.status, 0) << r.err;
+  for (const char* row : {"render a frame triple", "stereo, both pairs", "optical flow", "stage 1 per frame",
+                          "stage 2 per tracked ellipsoid", "stages 1-2"})
+    EXPECT_NE(r.out.find(row), std::string::npos) << row << " missing from:\n" << r.out;
+  EXPECT_EQ(run({"bench", "--frames", "1"}).status, 1);
+}
+
 TEST(Cli, StereoPairWritesAMiddleburyPfm) {
   test::TempDir dir;
   // A textured image and its copy shifted by 7 px: every matched pixel has disparity 7.
