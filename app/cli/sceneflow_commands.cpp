@@ -19,10 +19,6 @@ namespace triact::cli {
 
 namespace {
 
-std::array<cv::Mat, 3> imagesOf(const Sequence& seq, int frame) {
-  return {seq.image(0, frame), seq.image(1, frame), seq.image(2, frame)};
-}
-
 // Colour of a point in the PLY: grey when static, a colour per object when clustered,
 // orange when moving but in no object.
 std::array<uint8_t, 3> colourOf(const ScenePoint& p) {
@@ -41,9 +37,9 @@ int runOneFrame(const SceneFlowCommand& cmd, std::ostream& out) {
   SceneFlow flow(seq->rig(), cmd.options);
   if (index > 0) {
     const int prev = seq->frames()[index - 1];
-    flow.process(prev, seq->timeMs(prev), imagesOf(*seq, prev));
+    flow.process(prev, seq->timeMs(prev), seq->images(prev));
   }
-  const SceneFlowFrame f = flow.process(cmd.frame, seq->timeMs(cmd.frame), imagesOf(*seq, cmd.frame));
+  const SceneFlowFrame f = flow.process(cmd.frame, seq->timeMs(cmd.frame), seq->images(cmd.frame));
   int moving = 0;
   for (const auto& p : f.points) moving += p.moving;
   out << "frame " << cmd.frame << ": " << f.points.size() << " points, " << moving << " moving, " << f.objects.size()
@@ -98,9 +94,9 @@ int runSceneFlow(const SceneFlowCommand& cmd_in, bool progress, std::ostream& ou
       // With --every > 1 each scored frame needs its predecessor processed first.
       if (cmd.every > 1 || i == 1) {
         flow.reset();
-        flow.process(prev, seq->timeMs(prev), imagesOf(*seq, prev));
+        flow.process(prev, seq->timeMs(prev), seq->images(prev));
       }
-      const SceneFlowFrame f = flow.process(frame, seq->timeMs(frame), imagesOf(*seq, frame));
+      const SceneFlowFrame f = flow.process(frame, seq->timeMs(frame), seq->images(frame));
       const auto& gt = seq->groundTruth();
       const auto hand = gt.find(frame), previous = gt.find(prev);
       eval.add(f, seq->depth(frame), hand != gt.end() ? &hand->second : nullptr,

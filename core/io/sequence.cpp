@@ -8,6 +8,7 @@
 #include <set>
 
 #include "core/io/csv.h"
+#include "core/io/parallel.h"
 #include "core/io/rig_io.h"
 #include "core/util/error.h"
 #include "core/util/strings.h"
@@ -223,6 +224,12 @@ cv::Mat Sequence::image(int camera, int frame) const {
   const Camera& cam = rig_.cam(camera);
   const std::string path = imagePath(camera, frame);
   return cached(path, [&] { return readGreyImage(path, cam.width, cam.height); });
+}
+
+std::array<cv::Mat, kNumCameras> Sequence::images(int frame) const {
+  std::array<cv::Mat, kNumCameras> out;
+  parallelEach(kNumCameras, [&](int c) { out[c] = image(c, frame); });
+  return out;
 }
 
 cv::Mat Sequence::depth(int frame) const {

@@ -4,6 +4,7 @@
 // text files; images are read lazily, on first use, through a small cache, so a sequence
 // of 10,000 frames opens at once. Reading images is thread-safe.
 
+#include <array>
 #include <list>
 #include <memory>
 #include <mutex>
@@ -56,6 +57,8 @@ class Sequence {
   std::string depthPath(int frame) const;
   // 8-bit grey image of `camera` at `frame` (colour converted); throws on a bad file.
   cv::Mat image(int camera, int frame) const;
+  // The three images of `frame`, decoded side by side (decoding is a good part of a run).
+  std::array<cv::Mat, kNumCameras> images(int frame) const;
   // 16-bit depth of cam0 in mm (0 = none), or an empty Mat when the frame has none.
   cv::Mat depth(int frame) const;
 

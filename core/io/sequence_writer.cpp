@@ -4,6 +4,7 @@
 #include <opencv2/imgcodecs.hpp>
 
 #include "core/io/csv.h"
+#include "core/io/parallel.h"
 #include "core/io/rig_io.h"
 #include "core/util/error.h"
 #include "core/util/strings.h"
@@ -34,7 +35,8 @@ void writePng(const std::string& path, const cv::Mat& image) {
 
 SequenceWriter::SequenceWriter(const std::string& dir, const Rig& rig) : dir_(dir), rig_(rig) {
   std::error_code ec;
-  for (const char* sub : {"cam0", "cam1", "cam2", "depth/cam0"}) {
+  // depth/cam0 is created with the first depth map: a sequence without depth has no folder.
+  for (const char* sub : {"cam0", "cam1", "cam2"}) {
     fs::create_directories(fs::path(dir) / sub, ec);
     if (ec) throw fileError((fs::path(dir) / sub).string(), "cannot be created: " + ec.message());
   }
@@ -52,21 +54,14 @@ void SequenceWriter::writeFrame(int frame, const std::array<cv::Mat, 3>& images,
   }
   if (!depth.empty()) {
     if (depth.type() != CV_16UC1) throw Error("SequenceWriter: depth must be 16-bit (mm)");
-    files.emplace_back((fs::path(dir_) / "depth" / "cam0" / stem).string(), depth);
+    const fs::path folder = fs::path(dir_) / "depth" / "cam0";
+    std::error_code ec;
+    fs::create_directories(folder, ec);
+    if (ec) throw fileError(folder.string(), "cannot be created: " + ec.message());
+    files.emplace_back((folder / stem).string(), depth);
   }
   // PNG encoding is the slow part of writing a frame: the files are encoded in parallel.
-  std::vector<std::string> errors(files.size());
-  cv::parallel_for_(cv::Range(0, static_cast<int>(files.size())), [&](const cv::Range& r) {
-    for (int i = r.start; i < r.end; ++i) {
-      try {
-        writePng(files[i].first, files[i].second);
-      } catch (const Error& e) {
-        errors[i] = e.what();
-      }
-    }
-  });
-  for (const auto& e : errors)
-    if (!e.empty()) throw Error(e);
+  parallelEach(static_cast<int>(files.size()), [&](int i) { writePng(files[i].first, files[i].second); });
 }
 
 void SequenceWriter::writeFrameTimes(const std::vector<std::pair<int, double>>& frame_times) const {

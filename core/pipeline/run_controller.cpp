@@ -9,28 +9,6 @@
 
 namespace triact {
 
-namespace {
-
-// The three images of a frame, decoded side by side (PNG decoding is a good part of a run).
-std::array<cv::Mat, 3> loadTriple(const Sequence& seq, int frame) {
-  std::array<cv::Mat, 3> images;
-  std::array<std::string, 3> errors;
-  cv::parallel_for_(cv::Range(0, 3), [&](const cv::Range& r) {
-    for (int c = r.start; c < r.end; ++c) {
-      try {
-        images[c] = seq.image(c, frame);
-      } catch (const Error& e) {
-        errors[c] = e.what();
-      }
-    }
-  });
-  for (const auto& e : errors)
-    if (!e.empty()) throw Error(e);
-  return images;
-}
-
-}  // namespace
-
 RunController::RunController(std::shared_ptr<const Sequence> sequence, const PipelineOptions& options,
                              const HandSelection& hand)
     : sequence_(std::move(sequence)), options_(options), hand_(hand) {
@@ -58,7 +36,7 @@ RunResult RunController::run(const Progress& progress) {
   for (size_t i = 0; i < frames.size(); ++i) {
     if (progress.stopRequested()) throw Error("run: stopped at frame " + std::to_string(frames[i]) + "; nothing written");
     const int frame = frames[i];
-    const std::array<cv::Mat, 3> images = loadTriple(seq, frame);
+    const std::array<cv::Mat, 3> images = seq.images(frame);
     const SceneFlowFrame sf = sceneflow.process(frame, seq.timeMs(frame), images);
     const TrackerFrame tf = tracker.step(sf, images);
     for (const auto& t : tf.tracks) result.tracks.push_back({frame, t.id, t.ellipsoid});

@@ -260,7 +260,6 @@ void generateSequence(const std::string& dir, const SynthOptions& options, const
     gt[ft.frame] = ft.hand;
     progress.report(i + 1, frames.size(), "rendering " + dir);
   }
-  if (!options.write_depth) fs::remove_all(fs::path(dir) / "depth", ec);
   writer.writeFrameTimes(times);
   writer.writeGroundTruth(gt);
   writeInfo(true);
