@@ -3,7 +3,7 @@
 #include <benchmark/benchmark.h>
 
 #include "core/sceneflow/scene_flow.h"
-#include "core/synth/generator.h"
+#include "bench/bench_scene.h"
 
 namespace {
 
@@ -14,15 +14,11 @@ struct Frames {
   std::vector<FrameTriple> triples;
 };
 
+// Frames 10-39 of the shared bench scene: mid-transfer to screwing.
 const Frames& frames() {
   static const Frames f = [] {
-    triact::synth::SynthOptions o;
-    o.frames = 40;
-    const triact::synth::SyntheticSequence seq(o);
-    Frames out;
-    out.rig = seq.rig();
-    for (int i = 10; i < 40; ++i) out.triples.push_back(seq.render(i));  // mid-transfer to screwing
-    return out;
+    const auto& scene = triact::bench::benchScene();
+    return Frames{scene.rig, std::vector<FrameTriple>(scene.triples.begin() + 10, scene.triples.begin() + 40)};
   }();
   return f;
 }

@@ -5,29 +5,21 @@
 #include <chrono>
 
 #include "core/sceneflow/scene_flow.h"
-#include "core/synth/generator.h"
+#include "bench/bench_scene.h"
 #include "core/tracking/tracker.h"
 
 namespace {
 
 struct Prepared {
-  triact::Rig rig;
-  std::vector<triact::synth::FrameTriple> triples;
-  std::vector<triact::SceneFlowFrame> sceneflow;
+  const triact::bench::BenchScene* scene;
+  std::vector<triact::SceneFlowFrame> sceneflow;  // stage 1 of each frame
 };
 
 const Prepared& prepared() {
   static const Prepared p = [] {
-    triact::synth::SynthOptions o;
-    o.frames = 60;
-    const triact::synth::SyntheticSequence seq(o);
-    Prepared out;
-    out.rig = seq.rig();
-    triact::SceneFlow sf(out.rig, triact::SceneFlowOptions{});
-    for (int i = 0; i < 60; ++i) {
-      out.triples.push_back(seq.render(i));
-      out.sceneflow.push_back(sf.process(i, out.triples.back().time_ms, out.triples.back().images));
-    }
+    Prepared out{&triact::bench::benchScene(), {}};
+    triact::SceneFlow sf(out.scene->rig, triact::SceneFlowOptions{});
+    for (const auto& t : out.scene->triples) out.sceneflow.push_back(sf.process(t.frame, t.time_ms, t.images));
     return out;
   }();
   return p;
@@ -38,13 +30,13 @@ void BM_TrackerStep(benchmark::State& state) {
   double tracks = 0, steps = 0, ms = 0;
   for (auto _ : state) {
     state.PauseTiming();
-    triact::Tracker tracker(p.rig, triact::TrackerOptions{});
+    triact::Tracker tracker(p.scene->rig, triact::TrackerOptions{});
     // Warm up to a steady population of tracks (not timed).
-    for (int i = 1; i < 30; ++i) tracker.step(p.sceneflow[i], p.triples[i].images);
+    for (int i = 1; i < 30; ++i) tracker.step(p.sceneflow[i], p.scene->triples[i].images);
     state.ResumeTiming();
     const auto start = std::chrono::steady_clock::now();
     for (int i = 30; i < 60; ++i) {
-      const auto f = tracker.step(p.sceneflow[i], p.triples[i].images);
+      const auto f = tracker.step(p.sceneflow[i], p.scene->triples[i].images);
       tracks += f.tracks.size();
       steps += 1;
     }
