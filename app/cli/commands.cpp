@@ -178,6 +178,14 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
       ->capture_default_str();
   run->add_option("--merge-distance", run_cmd.options.tracker.merge_distance_mm, "Tracks closer than this merge, mm")
       ->capture_default_str();
+  run->add_option("--hand-sigma", run_cmd.options.tracker.hand_sigma_mm, "The hand's mean-shift kernel sigma, mm")
+      ->capture_default_str();
+  run->add_option("--hand-distal-bias", run_cmd.options.tracker.hand_distal_bias,
+                  "Preference of the hand's mean shift for the arm's distal end, per sigma")
+      ->capture_default_str();
+  run->add_option("--hand-appearance", run_cmd.options.tracker.hand_appearance,
+                  "The hand's mean shift weights points by its grey-value model (1/0)")
+      ->capture_default_str();
   run->add_flag("--progress", progress, "Show progress on stderr");
 
   EvalCommand eval_cmd;

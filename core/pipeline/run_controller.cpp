@@ -87,7 +87,11 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   max_static_steps: " << o.tracker.max_static_steps << "\n   static_motion_mm: " << o.tracker.static_motion_mm
       << "\n   birth_distance_mm: " << o.tracker.birth_distance_mm << "\n   merge_distance_mm: " << o.tracker.merge_distance_mm
       << "\n   wrist_offset_mm: " << o.tracker.wrist_offset_mm << "\n   cluster_pull: " << o.tracker.cluster_pull
-      << "\n   ratio_weights: " << (o.tracker.mean_shift.ratio_weights ? 1 : 0) << "\n";
+      << "\n   ratio_weights: " << (o.tracker.mean_shift.ratio_weights ? 1 : 0)
+      << "\n   hand_sigma_mm: " << o.tracker.hand_sigma_mm << "\n   hand_distal_bias: " << o.tracker.hand_distal_bias
+      << "\n   hand_appearance: " << (o.tracker.hand_appearance ? 1 : 0)
+      << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
+      << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm << "\n";
   writeFileAtomic((std::filesystem::path(dir) / "tracks.csv").string(), tracks);
   writeFileAtomic((std::filesystem::path(dir) / "hand.csv").string(), hand);
   writeFileAtomic((std::filesystem::path(dir) / "options.yaml").string(), opt.str());

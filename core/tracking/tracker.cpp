@@ -30,43 +30,125 @@ int Tracker::nearestTrack(const Eigen::Vector3d& point, double max_distance) con
   return best;
 }
 
-Eigen::Vector3d Tracker::wristOf(const Track& hand, const std::vector<Eigen::Vector3f>& moving) const {
-  // [ours] The centre of the hand's ellipsoid lies in the palm; the wrist is wrist_offset_mm
-  // from it towards the arm. The arm's direction is the major axis of the moving points
-  // around the hand (hand and forearm move together), else the ellipsoid's major axis; of
-  // its two ends the one higher in cam0's image, as the forearm comes down to the workpiece
-  // from the shoulder. (Towards the nearest other track picked the wrong end about half of
-  // the time among the many body-part tracks.)
-  Eigen::Vector3d axis = hand.ellipsoid.orientation().col(0);
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  std::vector<Eigen::Vector3d> near;
-  const double r2 = options_.arm_radius_mm * options_.arm_radius_mm;
-  for (const auto& p : moving) {
+HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel& model,
+                                  const std::vector<Eigen::Vector3f>& points, const std::vector<float>& greys) const {
+  // [ours] Equation (1) at the scale of a hand, from the hand's last palm position, with a
+  // mild preference for the distal end of the arm: lower in cam0's image and nearer to it, as
+  // the hand reaches down and forward to the workpiece. With the ellipsoid of the cluster the
+  // hand's track was born from as kernel (often hand and forearm), or without the
+  // preference, it slid up the forearm, 150-400 mm off after a few transfers.
+  const Eigen::Matrix3d R0 = rig_.cam(0).R;
+  const double sigma = options_.hand_sigma_mm;
+  const double limit2 = std::pow(options_.hand_truncation * sigma, 2);
+  const Eigen::Vector3d distal = R0.transpose() * Eigen::Vector3d(0.0, 1.0, -0.5) * (options_.hand_distal_bias / sigma);
+  HandShift result;
+  result.palm = start;
+  Eigen::Vector3d c = start;
+  for (int it = 0; it < options_.mean_shift.max_iterations; ++it) {
+    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+    double mass = 0.0;
+    int count = 0;
+    for (size_t n = 0; n < points.size(); ++n) {
+      const Eigen::Vector3d q = points[n].cast<double>();
+      const Eigen::Vector3d d = q - c;
+      const double d2 = d.squaredNorm();
+      if (d2 > limit2) continue;
+      double w = std::exp(-0.5 * d2 / (sigma * sigma) + distal.dot(d));
+      if (options_.hand_appearance && !model.empty()) w *= model.probability(greys[n]);
+      sum += w * q;
+      mass += w;
+      ++count;
+    }
+    if (it == 0) result.points = count;
+    if (count < options_.hand_min_points || mass <= 0.0) return result;
+    const Eigen::Vector3d next = sum / mass;
+    const double moved = (next - c).norm();
+    c = next;
+    if (moved < options_.mean_shift.epsilon_mm) break;
+  }
+  result.palm = c;
+  result.found = true;
+  return result;
+}
+
+std::optional<Eigen::Vector3d> Tracker::handAxis(const Eigen::Vector3d& palm,
+                                                 const std::vector<Eigen::Vector3f>& points) const {
+  // The hand's own points are elongated along the hand: their major axis, turned towards the
+  // rest of the arm (the moving points around the hand are mostly forearm, as the hand is
+  // the arm's end), points from the palm to the wrist.
+  const double rh2 = options_.hand_radius_mm * options_.hand_radius_mm;
+  const double ra2 = options_.arm_radius_mm * options_.arm_radius_mm;
+  Eigen::Vector3d hand_mean = Eigen::Vector3d::Zero(), arm_mean = Eigen::Vector3d::Zero();
+  std::vector<Eigen::Vector3d> hand;
+  int arm = 0;
+  for (const auto& p : points) {
     const Eigen::Vector3d q = p.cast<double>();
-    if ((q - hand.ellipsoid.center).squaredNorm() < r2) near.push_back(q), mean += q;
+    const double d2 = (q - palm).squaredNorm();
+    if (d2 < ra2) arm_mean += q, ++arm;
+    if (d2 < rh2) hand_mean += q, hand.push_back(q);
   }
-  if (near.size() >= 20) {
-    mean /= static_cast<double>(near.size());
-    Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-    for (const auto& q : near) cov += (q - mean) * (q - mean).transpose();
-    // Lateral only: depth is the noisy direction.
-    const Eigen::Matrix3d R0 = rig_.cam(0).R;
-    Eigen::Matrix2d lateral = (R0 * cov * R0.transpose()).topLeftCorner<2, 2>();
-    Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> eig(lateral);
-    const Eigen::Vector2d major = eig.eigenvectors().col(1);
-    axis = R0.transpose() * Eigen::Vector3d(major.x(), major.y(), 0.0);
+  if (hand.size() < static_cast<size_t>(options_.hand_min_points) || arm == 0) return std::nullopt;
+  hand_mean /= static_cast<double>(hand.size());
+  arm_mean /= static_cast<double>(arm);
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (const auto& q : hand) cov += (q - hand_mean) * (q - hand_mean).transpose();
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  Eigen::Vector3d axis = eig.eigenvectors().col(2).normalized();
+  if (axis.dot(arm_mean - palm) < 0.0) axis = -axis;
+  return axis;
+}
+
+void Tracker::movePiece(Ellipsoid& e, const TargetModel& model, const SceneFlowFrame& sf,
+                        const std::vector<Eigen::Vector3f>& points, const std::vector<float>& greys) const {
+  // The point cloud holds the near surface: shift in, mean-shift, shift back.
+  const Eigen::Vector3d depth_dir = rig_.cam(0).R.row(2).transpose();  // cam0's optical axis, world
+  const Eigen::Vector3d surface = 0.5 * e.axes.z() * depth_dir;
+  Ellipsoid near = e;
+  near.center -= surface;
+  const MeanShiftResult second = pointCloudMeanShift(near, model, points, greys, options_.mean_shift);
+  if (second.weight > 0.0) {
+    Eigen::Vector3d moved = second.ellipsoid.center + surface - e.center;
+    if (moved.norm() > options_.max_depth_step_mm) moved *= options_.max_depth_step_mm / moved.norm();
+    e.center += moved;
   }
-  const Eigen::Vector3d up = -rig_.cam(0).R.row(1).transpose();  // image up, in world
-  const double sign = axis.dot(up) >= 0.0 ? 1.0 : -1.0;
-  return hand.ellipsoid.center + sign * options_.wrist_offset_mm * axis.normalized();
+  if (options_.cluster_pull > 0.0) {
+    const SceneObject* nearest = nullptr;
+    double best = options_.pull_distance_mm;
+    for (const auto& object : sf.objects) {
+      const double d = (object.ellipsoid.center - e.center).norm();
+      if (d < best) best = d, nearest = &object;
+    }
+    if (nearest) e.center += options_.cluster_pull * (nearest->ellipsoid.center - e.center);
+  }
+}
+
+void Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const std::vector<Eigen::Vector3f>& points,
+                       const std::vector<float>& greys) {
+  // The image stage has turned the hand's ellipsoid; its centre follows the hand's own
+  // point-cloud mean shift from the last palm position. Without moving points under the
+  // kernel the hand holds still (or is hidden): it stays.
+  const HandShift shift = handMeanShift(palm_, model, points, greys);
+  if (shift.found) {
+    palm_ = shift.palm;
+    hidden_steps_ = 0;
+    if (const auto axis = handAxis(palm_, points)) hand_axis_ = *axis;
+  } else {
+    ++hidden_steps_;
+  }
+  e.center = palm_;
+}
+
+void Tracker::adoptHand(Track& t, bool reinitialised, TrackerFrame& out) {
+  hand_id_ = t.id;
+  t.ellipsoid.axes = options_.hand_axes_mm;
+  palm_ = t.ellipsoid.center;
+  hidden_steps_ = 0;
+  out.hand_reinitialised = reinitialised;
 }
 
 TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3>& images) {
   TrackerFrame out;
   out.frame = sf.frame;
-  const Camera& cam0 = rig_.cam(0);
-  const Eigen::Vector3d depth_dir = cam0.R.row(2).transpose();  // cam0's optical axis, world
-
   // The moving points with their grey values, for the point-cloud stage.
   std::vector<Eigen::Vector3f> points;
   std::vector<float> greys;
@@ -83,24 +165,10 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
     const Eigen::Vector3d before = t.ellipsoid.center;
     MeanShiftResult first = imageMeanShift(t.ellipsoid, t.model, images, rig_, options_.mean_shift);
     Ellipsoid e = first.ellipsoid;
-    // The point cloud holds the near surface: shift in, mean-shift, shift back.
-    const Eigen::Vector3d surface = 0.5 * e.axes.z() * depth_dir;
-    Ellipsoid near = e;
-    near.center -= surface;
-    const MeanShiftResult second = pointCloudMeanShift(near, t.model, points, greys, options_.mean_shift);
-    if (second.weight > 0.0) {
-      Eigen::Vector3d moved = second.ellipsoid.center + surface - e.center;
-      if (moved.norm() > options_.max_depth_step_mm) moved *= options_.max_depth_step_mm / moved.norm();
-      e.center += moved;
-    }
-    if (options_.cluster_pull > 0.0) {
-      const SceneObject* nearest = nullptr;
-      double best = options_.pull_distance_mm;
-      for (const auto& object : sf.objects) {
-        const double d = (object.ellipsoid.center - e.center).norm();
-        if (d < best) best = d, nearest = &object;
-      }
-      if (nearest) e.center += options_.cluster_pull * (nearest->ellipsoid.center - e.center);
+    if (t.id == hand_id_) {
+      moveHand(e, t.model, points, greys);
+    } else {
+      movePiece(e, t.model, sf, points, greys);
     }
     t.ellipsoid = e;
     t.model.update(TargetModel::fromEllipsoid(e, images, rig_, options_.model), options_.model.update_rate);
@@ -110,20 +178,24 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
 
   // 2. Delete tracks that have not moved for too long.
   std::vector<Track> kept;
+  // The hand's track is exempt: a hand holds still while it plugs or screws, and a track
+  // deleted then was re-initialised on whatever moved elsewhere.
   for (auto& t : tracks_) {
-    if (t.static_steps > options_.max_static_steps) out.deleted.push_back(t.id);
+    if (t.static_steps > options_.max_static_steps && t.id != hand_id_) out.deleted.push_back(t.id);
     else kept.push_back(std::move(t));
   }
   tracks_ = std::move(kept);
 
-  // 3. Merge duplicates: of two tracks on one object the older stays.
-  std::sort(tracks_.begin(), tracks_.end(), [](const Track& a, const Track& b) { return a.id < b.id; });
+  // 3. Merge duplicates: of two tracks on one object the hand's stays, else the older. (Handing
+  // the hand over to an older track moved it onto the forearm or torso next to it.)
+  std::sort(tracks_.begin(), tracks_.end(), [this](const Track& a, const Track& b) {
+    if ((a.id == hand_id_) != (b.id == hand_id_)) return a.id == hand_id_;
+    return a.id < b.id;
+  });
   for (size_t i = 0; i < tracks_.size(); ++i)
     for (size_t j = i + 1; j < tracks_.size();) {
       if ((tracks_[i].ellipsoid.center - tracks_[j].ellipsoid.center).norm() < options_.merge_distance_mm) {
         out.deleted.push_back(tracks_[j].id);
-        // The hand keeps its identity through a merge.
-        if (tracks_[j].id == hand_id_) hand_id_ = tracks_[i].id;
         tracks_.erase(tracks_.begin() + static_cast<long>(j));
       } else {
         ++j;
@@ -142,27 +214,44 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
     tracks_.push_back(std::move(t));
   }
 
-  // 5. The hand: chosen once by the seed point; re-initialised when its track is lost.
-  auto handIndex = [&]() -> int {
-    for (size_t i = 0; i < tracks_.size(); ++i)
-      if (tracks_[i].id == hand_id_) return static_cast<int>(i);
-    return -1;
-  };
-  int hand = handIndex();
-  if (hand < 0) {
-    if (!hand_known_ && hand_seed_) {
-      hand = nearestTrack(*hand_seed_, options_.hand_select_distance_mm);
-    } else if (hand_known_) {
-      hand = nearestTrack(last_hand_, std::numeric_limits<double>::max());
-      out.hand_reinitialised = hand >= 0;
+  // 5. The hand: chosen in the first frame by the seed point, the track nearest it, or a
+  // track of its own at the point when none is near (the first frame has no motion yet).
+  // Hidden for more than max_hand_hidden_steps, it is re-initialised from the moving track
+  // nearest its last position, within reinit_distance_mm; until then it stays where it was.
+  if (hand_id_ < 0 && hand_seed_) {
+    const int nearest = nearestTrack(*hand_seed_, options_.hand_select_distance_mm);
+    if (nearest >= 0) {
+      adoptHand(tracks_[nearest], false, out);
+    } else {
+      Track t;
+      t.id = next_id_++;
+      t.ellipsoid.center = *hand_seed_;
+      t.ellipsoid.axes = options_.hand_axes_mm;
+      t.model = TargetModel::fromEllipsoid(t.ellipsoid, images, rig_, options_.model);
+      t.born_frame = sf.frame;
+      out.born.push_back(t.id);
+      tracks_.push_back(std::move(t));
+      adoptHand(tracks_.back(), false, out);
     }
-    if (hand >= 0) hand_id_ = tracks_[hand].id;
+    hand_seed_.reset();
+  } else if (hand_id_ >= 0 && hidden_steps_ > options_.max_hand_hidden_steps) {
+    int best = -1;
+    double best_d = options_.reinit_distance_mm;
+    for (size_t i = 0; i < tracks_.size(); ++i) {
+      const double d = (tracks_[i].ellipsoid.center - palm_).norm();
+      if (tracks_[i].id != hand_id_ && tracks_[i].static_steps == 0 && d < best_d) best_d = d, best = static_cast<int>(i);
+    }
+    if (best >= 0) {
+      const int old_id = hand_id_;
+      adoptHand(tracks_[best], true, out);
+      tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(), [&](const Track& t) { return t.id == old_id; }),
+                    tracks_.end());
+      out.deleted.push_back(old_id);
+    }
   }
-  if (hand >= 0) {
+  if (hand_id_ >= 0) {
     out.hand_track = hand_id_;
-    out.hand = wristOf(tracks_[hand], points);
-    last_hand_ = tracks_[hand].ellipsoid.center;
-    hand_known_ = true;
+    out.hand = palm_ + options_.wrist_offset_mm * hand_axis_;
   }
   out.tracks = tracks_;
   return out;

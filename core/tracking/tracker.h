@@ -29,10 +29,20 @@ struct TrackerOptions {
   double merge_distance_mm = 100.0;  // tracks closer than this are duplicates: the younger goes (with 45 mm
                                      // and 90 mm the body-part pieces made 50-100 tracks and 7 fps)
   double max_depth_step_mm = 150.0;  // the point-cloud stage may move a track at most this far per step
-  double wrist_offset_mm = 75.0;   // the hand's ellipsoid centre is the palm; the wrist lies this far along
-                                   // its major axis, towards the arm
+  double wrist_offset_mm = 75.0;   // the hand's centre is the palm; the wrist lies this far towards the arm
   double hand_select_distance_mm = 250.0;  // the hand is the track nearest the given point, within this
-  double arm_radius_mm = 200.0;      // the arm's direction at the hand: moving points within this of it
+  // [ours] The hand's own point-cloud mean shift (see Tracker::handMeanShift).
+  double hand_sigma_mm = 45.0;       // Gaussian sigma of its kernel
+  double hand_truncation = 3.0;      // kernel = 0 beyond this many sigmas
+  double hand_distal_bias = 0.1;     // preference for the arm's distal end, per sigma
+  bool hand_appearance = false;      // weight points by the hand's target model, as eq. (1): off, as the
+                                     // hand's greys match the forearm's (mean error 150 -> 87 mm, track_09)
+  int hand_min_points = 20;          // fewer moving points under the kernel: the hand holds still or is hidden
+  double hand_radius_mm = 90.0;      // the hand's own points, for its axis
+  double arm_radius_mm = 250.0;      // the arm around the hand: which end of the hand's axis is the wrist
+  Eigen::Vector3d hand_axes_mm = Eigen::Vector3d(90.0, 60.0, 45.0);  // the hand track's ellipsoid
+  int max_hand_hidden_steps = 5;     // hidden for longer: the hand is re-initialised
+  double reinit_distance_mm = 300.0; // ... from a moving track within this of its last position
   double cluster_pull = 0.5;         // [ours] after the mean shifts, a track moves this fraction of the
                                      // way to the nearest detected object within pull_distance_mm (0: off)
   double pull_distance_mm = 90.0;    // see cluster_pull
@@ -58,6 +68,13 @@ struct TrackerFrame {
   std::vector<int> born, deleted;      // track ids
 };
 
+// The outcome of the hand's mean shift.
+struct HandShift {
+  Eigen::Vector3d palm;
+  int points = 0;      // moving points under the kernel at the start
+  bool found = false;  // enough of them: palm is the new position
+};
+
 class Tracker {
  public:
   Tracker(const Rig& rig, const TrackerOptions& options);
@@ -69,7 +86,14 @@ class Tracker {
   const std::vector<Track>& tracks() const { return tracks_; }
 
  private:
-  Eigen::Vector3d wristOf(const Track& hand, const std::vector<Eigen::Vector3f>& moving) const;
+  HandShift handMeanShift(const Eigen::Vector3d& start, const TargetModel& model,
+                          const std::vector<Eigen::Vector3f>& points, const std::vector<float>& greys) const;
+  std::optional<Eigen::Vector3d> handAxis(const Eigen::Vector3d& palm, const std::vector<Eigen::Vector3f>& points) const;
+  void movePiece(Ellipsoid& e, const TargetModel& model, const SceneFlowFrame& sf,
+                 const std::vector<Eigen::Vector3f>& points, const std::vector<float>& greys) const;
+  void moveHand(Ellipsoid& e, const TargetModel& model, const std::vector<Eigen::Vector3f>& points,
+                const std::vector<float>& greys);
+  void adoptHand(Track& t, bool reinitialised, TrackerFrame& out);
   int nearestTrack(const Eigen::Vector3d& point, double max_distance) const;
 
   Rig rig_;
@@ -78,8 +102,9 @@ class Tracker {
   int next_id_ = 1;
   std::optional<Eigen::Vector3d> hand_seed_;
   int hand_id_ = -1;
-  Eigen::Vector3d last_hand_ = Eigen::Vector3d::Zero();
-  bool hand_known_ = false;
+  Eigen::Vector3d palm_ = Eigen::Vector3d::Zero();                // the hand's position
+  Eigen::Vector3d hand_axis_ = Eigen::Vector3d(0.0, -1.0, 0.0);  // unit, palm towards wrist
+  int hidden_steps_ = 0;                                          // steps without points under the hand's kernel
 };
 
 }  // namespace triact

@@ -46,35 +46,96 @@ TEST(Tracker, DuplicatesMergeAndExplainedClustersStartNoTrack) {
   EXPECT_EQ(tracker.tracks().size(), 1u);
 }
 
-TEST(Tracker, HandIsChosenByThePointAndReinitialisedWhenLost) {
+// Moving points on a synthetic arm in the ideal rig (world = cam0: y down, z depth): a
+// forearm from the elbow down to the wrist, then a denser hand below it.
+void addArm(SceneFlowFrame& f, const Eigen::Vector3d& wrist) {
+  auto add = [&](const Eigen::Vector3d& p) {
+    ScenePoint s;
+    s.world = p.cast<float>();
+    s.moving = true;
+    f.points.push_back(s);
+  };
+  for (int i = 0; i < 40; ++i)  // forearm: 260 mm up from the wrist, 30 mm thick
+    for (int k = 0; k < 3; ++k) add(wrist + Eigen::Vector3d(-15.0 + 15.0 * k, -260.0 + 6.5 * i, 0.0));
+  for (int i = 0; i < 30; ++i)  // hand: 150 mm down from the wrist, 60 mm wide
+    for (int k = 0; k < 5; ++k) add(wrist + Eigen::Vector3d(-30.0 + 15.0 * k, 5.0 + 5.0 * i, 0.0));
+}
+
+TEST(Tracker, HandHasATrackFromTheFirstFrameAtTheSeedPoint) {
+  Tracker tracker(idealRig(), TrackerOptions{});
+  tracker.setHandSeed(Eigen::Vector3d(100, 0, 2500));
+  const TrackerFrame f = tracker.step(frameWithObjects(0, {}), test::uniformImages(128));
+  ASSERT_GE(f.hand_track, 0);
+  ASSERT_EQ(f.tracks.size(), 1u);
+  EXPECT_NEAR((f.tracks[0].ellipsoid.center - Eigen::Vector3d(100, 0, 2500)).norm(), 0.0, 1e-9);
+  ASSERT_TRUE(f.hand.has_value());
+}
+
+TEST(Tracker, HandFollowsTheEndOfTheArmAndNotTheForearm) {
+  Tracker tracker(idealRig(), TrackerOptions{});
+  const Eigen::Vector3d wrist(0, 0, 2500);
+  // Seeded at the wrist, 75 mm from the palm (the hand's middle is 80 mm below the wrist).
+  tracker.setHandSeed(wrist);
+  const auto images = test::uniformImages(128);
+  TrackerFrame f;
+  Eigen::Vector3d w = wrist;
+  for (int step = 0; step < 12; ++step) {
+    SceneFlowFrame sf = frameWithObjects(step, {});
+    addArm(sf, w);
+    f = tracker.step(sf, images);
+    w += Eigen::Vector3d(12.0, 4.0, 0.0);  // the arm moves by 12.6 mm per step
+  }
+  w -= Eigen::Vector3d(12.0, 4.0, 0.0);
+  ASSERT_TRUE(f.hand.has_value());
+  // The wrist estimate is near the true wrist, not up the forearm (the plain centroid of the
+  // arm's points lies 60 mm up the arm, the forearm's middle 130 mm).
+  EXPECT_LT((*f.hand - w).norm(), 30.0) << f.hand->transpose();
+  EXPECT_FALSE(f.hand_reinitialised);
+}
+
+TEST(Tracker, HandHoldsStillWithoutPointsAndIsReinitialisedFromAMovingTrackNearIt) {
   TrackerOptions o;
-  o.max_static_steps = 1;
+  o.max_hand_hidden_steps = 2;
   Tracker tracker(idealRig(), o);
   tracker.setHandSeed(Eigen::Vector3d(410, 0, 2500));
   const auto images = test::uniformImages(128);
   TrackerFrame f = tracker.step(frameWithObjects(0, {{0, 0, 2500}, {400, 0, 2500}}), images);
   ASSERT_GE(f.hand_track, 0);
-  int hand_id = f.hand_track;
-  for (const auto& t : f.tracks) {
-    if (t.id == hand_id) {
-      EXPECT_NEAR(t.ellipsoid.center.x(), 400.0, 1e-9);
-    }
-  }
+  const int hand_id = f.hand_track;
   EXPECT_FALSE(f.hand_reinitialised);
   ASSERT_TRUE(f.hand.has_value());
   EXPECT_NEAR((*f.hand - Eigen::Vector3d(400, 0, 2500)).norm(), o.wrist_offset_mm, 1e-6);
-  // The hand's track stands still and is deleted; a new object appears nearby: the hand is
-  // re-initialised with the track nearest its last position.
-  for (int step = 1; step < 4; ++step) f = tracker.step(frameWithObjects(step, {}), images);
-  f = tracker.step(frameWithObjects(4, {{480, 60, 2500}, {-300, 0, 2500}}), images);
+  // No points: the hand stays where it was, and is not deleted for standing still.
+  for (int step = 1; step <= 3; ++step) {
+    f = tracker.step(frameWithObjects(step, {}), images);
+    EXPECT_EQ(f.hand_track, hand_id);
+    EXPECT_FALSE(f.hand_reinitialised);
+  }
+  // Hidden for more than 2 steps: a new object 210 mm away takes the hand over; one 700 mm
+  // away does not.
+  f = tracker.step(frameWithObjects(4, {{600, 60, 2500}, {-300, 0, 2500}}), images);
   ASSERT_GE(f.hand_track, 0);
   EXPECT_NE(f.hand_track, hand_id);
   EXPECT_TRUE(f.hand_reinitialised);
   for (const auto& t : f.tracks) {
+    EXPECT_NE(t.id, hand_id);
     if (t.id == f.hand_track) {
-      EXPECT_NEAR(t.ellipsoid.center.x(), 480.0, 1e-9);
+      EXPECT_NEAR(t.ellipsoid.center.x(), 600.0, 1e-9);
     }
   }
+}
+
+TEST(Tracker, AHiddenHandWithNoMovingTrackNearIsKeptNotHandedToAFarOne) {
+  TrackerOptions o;
+  o.max_hand_hidden_steps = 1;
+  Tracker tracker(idealRig(), o);
+  tracker.setHandSeed(Eigen::Vector3d(0, 0, 2500));
+  const auto images = test::uniformImages(128);
+  TrackerFrame f = tracker.step(frameWithObjects(0, {}), images);
+  const int hand_id = f.hand_track;
+  for (int step = 1; step <= 4; ++step) f = tracker.step(frameWithObjects(step, {{900, 0, 2500}}), images);
+  EXPECT_EQ(f.hand_track, hand_id);
+  EXPECT_FALSE(f.hand_reinitialised);
 }
 
 }  // namespace
