@@ -12,5 +12,6 @@ add_subdirectory(synth)
 add_subdirectory(sceneflow)
 
 add_subdirectory(tracking)
+add_subdirectory(recognition)
 add_subdirectory(eval)
 add_subdirectory(pipeline)

@@ -13,6 +13,7 @@
 #include "app/cli/progress_printer.h"
 #include "app/cli/bench_command.h"
 #include "app/cli/sceneflow_commands.h"
+#include "app/cli/recognition_commands.h"
 #include "app/cli/tracking_commands.h"
 #include "app/cli/stop.h"
 #include "core/io/sequence.h"
@@ -160,7 +161,15 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--hand", run_cmd.hand, "auto (track nearest the first ground-truth wrist) or X,Y,Z in mm")
       ->capture_default_str();
   run->add_option("--hand-at", run_cmd.hand_at, "The hand is the track nearest X,Y,Z (mm) in the first frame");
-  run->add_option("--model", run_cmd.model, "Recognition model folder (stage 3; not yet part of the pipeline)");
+  run->add_option("--model", run_cmd.model,
+                  "Recognition model folder (stage 3; default: resources/model, trained on the benchmark set's "
+                  "training sequences, when the sequence's task fits it; 'none': stages 1-2 only)");
+  run->add_option("--particles", run_cmd.options.recognition.particles, "Particles N of the recogniser")
+      ->capture_default_str();
+  run->add_option("--fresh-particles", run_cmd.options.recognition.fresh, "New particles M spread each step")
+      ->capture_default_str();
+  run->add_option("--ldt-epsilon", run_cmd.options.recognition.epsilon_mm, "LDT: points closer than this match, mm")
+      ->capture_default_str();
   run->add_option("--max-frames", run_cmd.options.max_frames, "Process at most this many frames (0: all)");
   run->add_option("--ratio-weights", run_cmd.options.tracker.mean_shift.ratio_weights,
                   "Image mean shift weights q(bin) by the bin's rarity in the search region (1/0)")
@@ -192,6 +201,14 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   auto* eval = app.add_subcommand("eval", "Score earlier runs against ground truth (tracking table, the paper's Fig. 5)");
   eval->add_option("SEQ", eval_cmd.sequences, "Sequence folders with results in SEQ/triact/")->required();
   eval->add_option("--json", eval_cmd.json, "Write the scores as JSON");
+
+  TrainCommand train_cmd;
+  auto* train = app.add_subcommand("train", "Learn the recognition model (classifiers, reference trajectories, state "
+                                            "durations) from labelled sequences; tracks them first when needed");
+  train->add_option("SEQ", train_cmd.sequences, "Labelled sequence folders (labels.csv, task.yaml)")->required();
+  train->add_option("--model", train_cmd.model, "Model folder to write")->required();
+  train->add_option("--window", train_cmd.options.window, "Window W, time steps")->capture_default_str();
+  train->add_option("--trees", train_cmd.options.forest.trees, "Trees per classifier")->capture_default_str();
 
   int bench_frames = 40;
   auto* bench = app.add_subcommand("bench", "Speed of each stage on the built-in synthetic scene (ms per frame triple)");
@@ -234,6 +251,7 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
     if (*sceneflow) return runSceneFlow(sceneflow_cmd, show_progress, out, err);
     if (*run) return runRun(run_cmd, show_progress, out, err);
     if (*eval) return runEval(eval_cmd, out, err);
+    if (*train) return runTrain(train_cmd, show_progress, out, err);
     if (*bench) return runBench(bench_frames, out, err);
     if (*pair) return runStereoPair(pair_cmd, out, err);
     if (*set) {

@@ -4,6 +4,7 @@
 #include <ostream>
 
 #include "app/cli/progress_printer.h"
+#include "app/cli/recognition_commands.h"
 #include "app/cli/stop.h"
 #include "core/eval/tracking_eval.h"
 #include "core/io/csv.h"
@@ -39,7 +40,26 @@ int runRun(const RunCommand& cmd, bool progress, std::ostream& out, std::ostream
   for (const auto& w : seq->warnings()) err << "triact: warning: " << w << "\n";
   const std::string dir = cmd.out.empty() ? (fs::path(cmd.sequence) / "triact").string() : cmd.out;
   if (fs::absolute(dir) == fs::absolute(cmd.sequence)) throw Error("run: --out must not be the sequence folder itself");
-  RunController controller(seq, cmd.options, hand);
+  // Stage 3 with the given model, or the built-in one when the sequence's task fits it.
+  std::shared_ptr<const RecognitionModel> model;
+  if (cmd.model != "none") {
+    const std::string model_dir = cmd.model.empty() ? defaultModelDir() : cmd.model;
+    if (!model_dir.empty()) {
+      auto loaded = std::make_shared<RecognitionModel>(loadModel(model_dir));
+      const bool fits = seq->hasTask() && seq->task().cycle == loaded->task.cycle &&
+                        seq->task().classNames() == loaded->task.classNames();
+      if (fits) {
+        model = loaded;
+      } else if (!cmd.model.empty()) {
+        throw Error(cmd.model + ": trained for another task than " + cmd.sequence + "'s task.yaml (actions " +
+                    joinCsv(loaded->task.cycle) + "); train one with: triact train SEQ... --model DIR");
+      } else {
+        err << "triact: note: no recognition: the built-in model's task does not fit " << cmd.sequence
+            << "'s; train one with triact train\n";
+      }
+    }
+  }
+  RunController controller(seq, cmd.options, hand, model);
   ProgressPrinter printer(err, progress);
   Progress p{printer.callback(), &stopFlag()};
   const RunResult result = controller.run(p);
@@ -49,7 +69,13 @@ int runRun(const RunCommand& cmd, bool progress, std::ostream& out, std::ostream
   for (const auto& h : result.hand) reinit += h.reinit;
   out << "wrote " << dir << ": " << result.frames << " frames in " << formatNumber(std::round(result.seconds * 10) / 10)
       << " s (" << formatNumber(std::round(10.0 * result.frames / std::max(1e-9, result.seconds)) / 10) << " fps), hand in "
-      << result.hand.size() << " frames, " << reinit << " re-initialisations\n";
+      << result.hand.size() << " frames, " << reinit << " re-initialisations";
+  if (model) {
+    int safety = 0;
+    for (const auto& r : result.recognition) safety += r.safety;
+    out << ", safety mode in " << safety << " of " << result.recognition.size() << " frames";
+  }
+  out << "\n";
   return 0;
 }
 
@@ -65,8 +91,14 @@ int runEval(const EvalCommand& cmd, std::ostream& out, std::ostream& err) {
   }
   out << "Tracking of the working hand (the paper's Fig. 5): distance of the estimated wrist to the ground truth\n";
   out << formatTrackingScores(scores);
+  RecognitionScore recognition;
+  const bool has_recognition = scoreRecognitionOf(cmd.sequences, cmd.results.empty() ? "triact" : cmd.results, recognition);
+  if (has_recognition) {
+    out << "\nRecognition of the working actions (the paper's Table 1)\n" << formatRecognitionScore(recognition);
+  }
   if (!cmd.json.empty()) {
     nlohmann::json j;
+    if (has_recognition) j["recognition"] = recognition.toJson();
     for (const auto& s : scores) j["tracking"].push_back(s.toJson());
     writeFileAtomic(cmd.json, j.dump(2) + "\n");
   }

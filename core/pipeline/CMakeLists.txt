@@ -1,2 +1,2 @@
 triact_core_library(triact_pipeline run_controller.cpp)
-target_link_libraries(triact_pipeline PUBLIC triact_tracking triact_io)
+target_link_libraries(triact_pipeline PUBLIC triact_tracking triact_recognition triact_io)

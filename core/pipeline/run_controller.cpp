@@ -5,13 +5,15 @@
 #include <sstream>
 
 #include "core/io/csv.h"
+#include "core/io/labels.h"
+#include "core/recognition/segments.h"
 #include "core/util/error.h"
 
 namespace triact {
 
 RunController::RunController(std::shared_ptr<const Sequence> sequence, const PipelineOptions& options,
-                             const HandSelection& hand)
-    : sequence_(std::move(sequence)), options_(options), hand_(hand) {
+                             const HandSelection& hand, std::shared_ptr<const RecognitionModel> model)
+    : sequence_(std::move(sequence)), options_(options), hand_(hand), model_(std::move(model)) {
   options_.check();
 }
 
@@ -30,6 +32,13 @@ RunResult RunController::run(const Progress& progress) {
     tracker.setHandSeed(first->second.wrist);
   }
   RunResult result;
+  std::unique_ptr<Recogniser> recogniser;
+  if (model_) {
+    if (!seq.hasTask()) throw Error(seq.path() + ": recognition needs task.yaml (the task's actions and their locations)");
+    const Eigen::Vector3d up = -seq.rig().cam(0).R.row(1).transpose();  // cam0's image up, world
+    recogniser = std::make_unique<Recogniser>(*model_, seq.task(), up, options_.recognition);
+    result.classes = model_->classNames();
+  }
   std::vector<int> frames = seq.frames();
   if (options_.max_frames > 0 && frames.size() > static_cast<size_t>(options_.max_frames))
     frames.resize(static_cast<size_t>(options_.max_frames));
@@ -41,6 +50,11 @@ RunResult RunController::run(const Progress& progress) {
     const TrackerFrame tf = tracker.step(sf, images);
     for (const auto& t : tf.tracks) result.tracks.push_back({frame, t.id, t.ellipsoid});
     if (tf.hand) result.hand.push_back({frame, tf.hand_track, *tf.hand, tf.hand_reinitialised});
+    if (recogniser) {
+      std::vector<TrackPosition> positions;
+      for (const auto& t : tf.tracks) positions.push_back({t.id, t.ellipsoid.center});
+      result.recognition.push_back(recogniser->step(frame, seq.timeMs(frame) / 1000.0, positions));
+    }
     ++result.frames;
     progress.report(i + 1, frames.size(), "tracking " + seq.path());
   }
@@ -92,6 +106,19 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   hand_appearance: " << (o.tracker.hand_appearance ? 1 : 0)
       << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm << "\n";
+  if (!result.classes.empty()) {
+    std::string rec = "frame,mode,action,track_id";
+    for (const auto& c : result.classes) rec += ",p_" + c;
+    rec += "\n";
+    for (const auto& r : result.recognition) {
+      rec += std::to_string(r.frame) + "," + (r.safety ? "safety" : "regular") + "," + r.action + "," +
+             std::to_string(r.track_id);
+      for (double p : r.likelihood) rec += "," + num(p, 1e4);
+      rec += "\n";
+    }
+    writeFileAtomic((std::filesystem::path(dir) / "recognition.csv").string(), rec);
+    writeLabels((std::filesystem::path(dir) / "segments.csv").string(), segmentsFromFrames(result.recognition));
+  }
   writeFileAtomic((std::filesystem::path(dir) / "tracks.csv").string(), tracks);
   writeFileAtomic((std::filesystem::path(dir) / "hand.csv").string(), hand);
   writeFileAtomic((std::filesystem::path(dir) / "options.yaml").string(), opt.str());

@@ -10,6 +10,8 @@
 #include <vector>
 
 #include "core/io/sequence.h"
+#include "core/recognition/model.h"
+#include "core/recognition/recogniser.h"
 #include "core/sceneflow/scene_flow.h"
 #include "core/tracking/tracker.h"
 #include "core/util/error.h"
@@ -20,10 +22,12 @@ namespace triact {
 struct PipelineOptions {
   SceneFlowOptions sceneflow;
   TrackerOptions tracker;
+  RecognitionOptions recognition;
   int max_frames = 0;  // process at most this many frames (0: all)
   void check() const {
     sceneflow.check();
     tracker.check();
+    recognition.check();
     if (max_frames < 0) throw Error("run option max_frames: expected a count >= 0");
   }
 };
@@ -47,13 +51,17 @@ struct HandRow {
 struct RunResult {
   std::vector<TrackRow> tracks;
   std::vector<HandRow> hand;
+  std::vector<RecognitionFrame> recognition;  // stage 3, when a model was given
+  std::vector<std::string> classes;           // of the model, for recognition.csv
   int frames = 0;
   double seconds = 0.0;
 };
 
 class RunController {
  public:
-  RunController(std::shared_ptr<const Sequence> sequence, const PipelineOptions& options, const HandSelection& hand);
+  // With a model, stage 3 runs too.
+  RunController(std::shared_ptr<const Sequence> sequence, const PipelineOptions& options, const HandSelection& hand,
+                std::shared_ptr<const RecognitionModel> model = nullptr);
   // Runs over every frame; throws triact::Error when stopped (nothing is written then).
   RunResult run(const Progress& progress = {});
 
@@ -61,9 +69,11 @@ class RunController {
   std::shared_ptr<const Sequence> sequence_;
   PipelineOptions options_;
   HandSelection hand_;
+  std::shared_ptr<const RecognitionModel> model_;
 };
 
-// Writes tracks.csv, hand.csv and options.yaml into `dir` (created), each atomically.
+// Writes tracks.csv, hand.csv, options.yaml (and with stage 3 recognition.csv and
+// segments.csv) into `dir` (created), each atomically.
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& options,
                     const std::string& sequence_path);
 

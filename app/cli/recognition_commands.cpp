@@ -1,0 +1,128 @@
+#include "app/cli/recognition_commands.h"
+
+#include <filesystem>
+#include <map>
+#include <ostream>
+
+#include "app/cli/progress_printer.h"
+#include "app/cli/stop.h"
+#include "core/eval/tracking_eval.h"
+#include "core/io/csv.h"
+#include "core/io/sequence.h"
+#include "core/pipeline/run_controller.h"
+#include "core/util/error.h"
+#include "core/util/strings.h"
+
+namespace fs = std::filesystem;
+
+namespace triact::cli {
+
+namespace {
+
+// tracks.csv: frame, track id -> centre.
+std::map<std::pair<int, int>, Eigen::Vector3d> readTrackCentres(const std::string& path) {
+  std::map<std::pair<int, int>, Eigen::Vector3d> out;
+  readCsv(path, {"frame", "track_id", "cx", "cy", "cz", "theta", "a", "b", "c"},
+          [&](int line, const std::vector<std::string>& f) {
+            const auto frame = parseInt(f[0]), id = parseInt(f[1]);
+            const auto x = parseDouble(f[2]), y = parseDouble(f[3]), z = parseDouble(f[4]);
+            if (!frame || !id || !x || !y || !z) throw lineError(path, line, "expected integers frame, track_id and numbers cx cy cz");
+            out[{static_cast<int>(*frame), static_cast<int>(*id)}] = Eigen::Vector3d(*x, *y, *z);
+          });
+  return out;
+}
+
+}  // namespace
+
+std::string defaultModelDir() {
+  const fs::path dir = fs::path(TRIACT_RESOURCE_DIR) / "model";
+  return fs::exists(dir / "model.json") ? dir.string() : std::string();
+}
+
+TrainingSequence trainingSequence(const std::string& sequence_dir, const std::string& results_dir) {
+  const auto seq = Sequence::open(sequence_dir);
+  if (!seq->hasTask()) throw Error(sequence_dir + ": has no task.yaml; training needs the task's actions");
+  if (!seq->hasLabels()) throw Error(sequence_dir + ": has no labels.csv; training needs labelled actions");
+  TrainingSequence t;
+  t.name = fs::path(sequence_dir).filename().string();
+  if (t.name.empty()) t.name = sequence_dir;
+  t.task = seq->task();
+  t.labels = seq->labels();
+  t.up = -seq->rig().cam(0).R.row(1).transpose();
+  const auto centres = readTrackCentres((fs::path(results_dir) / "tracks.csv").string());
+  const std::string hand_path = (fs::path(results_dir) / "hand.csv").string();
+  for (const auto& h : readHandCsv(hand_path)) {
+    auto it = centres.find({h.frame, h.track_id});
+    if (it == centres.end())
+      throw fileError(hand_path, "frame " + std::to_string(h.frame) + ": track " + std::to_string(h.track_id) +
+                                     " is not in tracks.csv");
+    t.frames.push_back(h.frame);
+    t.times_s.push_back(seq->timeMs(h.frame) / 1000.0);
+    t.points.push_back(it->second);
+  }
+  return t;
+}
+
+int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ostream& err) {
+  if (cmd.model.empty()) throw Error("train: --model DIR is required");
+  std::vector<TrainingSequence> sequences;
+  for (const auto& dir : cmd.sequences) {
+    const fs::path results = fs::path(dir) / "triact";
+    if (!fs::exists(results / "hand.csv") || !fs::exists(results / "tracks.csv")) {
+      // No tracking results yet: run stages 1-2 first, and keep what they give.
+      const auto seq = Sequence::open(dir);
+      PipelineOptions options;
+      RunController controller(seq, options, HandSelection{});
+      ProgressPrinter printer(err, progress);
+      Progress p{printer.callback(), &stopFlag()};
+      const RunResult result = controller.run(p);
+      printer.finish();
+      writeRunResult(results.string(), result, options, dir);
+      out << "tracked " << dir << " (" << result.frames << " frames) into " << results.string() << "\n";
+    }
+    sequences.push_back(trainingSequence(dir, results.string()));
+  }
+  const RecognitionModel model = trainModel(sequences, cmd.options);
+  saveModel(cmd.model, model);
+  out << "wrote " << cmd.model << ": " << model.states.size() << " states, " << model.references.size()
+      << " reference trajectories, from " << sequences.size() << " sequences\n";
+  for (size_t s = 0; s < model.states.size(); ++s) {
+    int refs = 0;
+    for (const auto& r : model.references) refs += r.state == static_cast<int>(s);
+    out << "  " << model.states[s].name << ": " << refs << " references, mean "
+        << formatNumber(std::round(model.states[s].duration_s * 100) / 100) << " s\n";
+  }
+  return 0;
+}
+
+bool scoreRecognitionOf(const std::vector<std::string>& sequences, const std::string& results, RecognitionScore& score) {
+  std::vector<RecognitionInput> inputs;
+  std::vector<std::string> classes;
+  for (const auto& dir : sequences) {
+    const fs::path res = fs::path(dir) / results;
+    if (!fs::exists(res / "segments.csv")) continue;
+    const auto seq = Sequence::open(dir);
+    if (!seq->hasLabels()) throw Error(dir + ": has no labels.csv to score the recognition against");
+    RecognitionInput in;
+    in.name = fs::path(dir).filename().string();
+    in.truth = seq->labels();
+    in.recognised = readLabels((res / "segments.csv").string(), seq->task());
+    for (int f : seq->frames()) in.time_ms[f] = seq->timeMs(f);
+    const std::string rec_path = (res / "recognition.csv").string();
+    std::vector<std::string> header = {"frame", "mode", "action", "track_id"};
+    for (const auto& c : seq->task().classNames()) header.push_back("p_" + c);
+    readCsv(rec_path, header, [&](int line, const std::vector<std::string>& f) {
+      const auto frame = parseInt(f[0]);
+      if (!frame || (f[1] != "regular" && f[1] != "safety"))
+        throw lineError(rec_path, line, "expected an integer frame and mode regular or safety");
+      in.safety[static_cast<int>(*frame)] = f[1] == "safety";
+    });
+    if (classes.empty()) classes = seq->task().classNames();
+    inputs.push_back(std::move(in));
+  }
+  if (inputs.empty()) return false;
+  score = scoreRecognition(inputs, classes);
+  return true;
+}
+
+}  // namespace triact::cli

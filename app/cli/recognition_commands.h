@@ -1,0 +1,33 @@
+#pragma once
+// Subcommand `triact train` (cli.md), and the recognition half of `triact eval`.
+
+#include <iosfwd>
+#include <string>
+#include <vector>
+
+#include "core/eval/recognition_eval.h"
+#include "core/recognition/training.h"
+
+namespace triact::cli {
+
+struct TrainCommand {
+  std::vector<std::string> sequences;
+  std::string model;  // output folder
+  TrainingOptions options;
+};
+int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ostream& err);
+
+// The relevant trajectory of a run for training: the centre of the hand's track in every
+// frame with a hand estimate (tracks.csv, hand.csv in `results`).
+TrainingSequence trainingSequence(const std::string& sequence_dir, const std::string& results_dir);
+
+// The model `triact run` uses when none is given: resources/model, trained on the
+// benchmark set's training sequences ("" when there is none).
+std::string defaultModelDir();
+
+// Scores the recognition results of `sequences` (SEQ/<results>/segments.csv and
+// recognition.csv against SEQ/labels.csv); sequences without segments.csv are skipped.
+// Returns false when none had recognition results.
+bool scoreRecognitionOf(const std::vector<std::string>& sequences, const std::string& results, RecognitionScore& score);
+
+}  // namespace triact::cli

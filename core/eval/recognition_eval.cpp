@@ -1,0 +1,218 @@
+#include "core/eval/recognition_eval.h"
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <sstream>
+
+namespace triact {
+
+namespace {
+
+double timeOf(const std::map<int, double>& t, int frame) {
+  auto it = t.find(frame);
+  return it != t.end() ? it->second : frame * (1000.0 / 14.0);
+}
+
+int levenshtein(const std::vector<std::string>& a, const std::vector<std::string>& b) {
+  std::vector<std::vector<int>> d(a.size() + 1, std::vector<int>(b.size() + 1));
+  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = static_cast<int>(i);
+  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = static_cast<int>(j);
+  for (size_t i = 1; i <= a.size(); ++i)
+    for (size_t j = 1; j <= b.size(); ++j)
+      d[i][j] = std::min({d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1), d[i - 1][j] + 1, d[i][j - 1] + 1});
+  return d[a.size()][b.size()];
+}
+
+bool overlaps(const Segment& a, const Segment& b) { return a.begin_frame <= b.end_frame && b.begin_frame <= a.end_frame; }
+
+double iou(const Segment& a, const Segment& b) {
+  const int inter = std::min(a.end_frame, b.end_frame) - std::max(a.begin_frame, b.begin_frame) + 1;
+  if (inter <= 0) return 0.0;
+  const int uni = std::max(a.end_frame, b.end_frame) - std::min(a.begin_frame, b.begin_frame) + 1;
+  return double(inter) / uni;
+}
+
+double meanOf(const std::vector<double>& v) {
+  double s = 0;
+  for (double x : v) s += x;
+  return v.empty() ? 0.0 : s / v.size();
+}
+double stdOf(const std::vector<double>& v) {
+  const double m = meanOf(v);
+  double s = 0;
+  for (double x : v) s += (x - m) * (x - m);
+  return v.empty() ? 0.0 : std::sqrt(s / v.size());
+}
+
+}  // namespace
+
+void alignSegments(const std::vector<Segment>& truth, const std::vector<Segment>& rec,
+                   const std::map<int, double>& time_ms, std::map<std::string, ClassScore>& per_class) {
+  const size_t n = truth.size(), m = rec.size();
+  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
+  for (size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
+  for (size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
+  for (size_t i = 1; i <= n; ++i)
+    for (size_t j = 1; j <= m; ++j)
+      d[i][j] = std::min({d[i - 1][j - 1] + (truth[i - 1].action == rec[j - 1].action ? 0 : 1), d[i - 1][j] + 1,
+                          d[i][j - 1] + 1});
+  // Backtrace; matches first, then substitutions, deletions, insertions.
+  enum class Op { kMatch, kSub, kDel, kIns };
+  std::vector<std::pair<Op, std::pair<int, int>>> ops;
+  size_t i = n, j = m;
+  while (i > 0 || j > 0) {
+    if (i > 0 && j > 0 && truth[i - 1].action == rec[j - 1].action && d[i][j] == d[i - 1][j - 1]) {
+      ops.push_back({Op::kMatch, {int(i - 1), int(j - 1)}}), --i, --j;
+    } else if (i > 0 && j > 0 && d[i][j] == d[i - 1][j - 1] + 1) {
+      ops.push_back({Op::kSub, {int(i - 1), int(j - 1)}}), --i, --j;
+    } else if (i > 0 && d[i][j] == d[i - 1][j] + 1) {
+      ops.push_back({Op::kDel, {int(i - 1), -1}}), --i;
+    } else {
+      ops.push_back({Op::kIns, {-1, int(j - 1)}}), --j;
+    }
+  }
+  std::reverse(ops.begin(), ops.end());
+  // The true segment each recognised one was matched to, for duplicates.
+  std::vector<int> matched_to(m, -1);
+  for (const auto& [op, ij] : ops)
+    if (op == Op::kMatch) matched_to[ij.second] = ij.first;
+  for (const auto& t : truth) ++per_class[t.action].total;
+  for (const auto& [op, ij] : ops) {
+    const auto [ti, ri] = ij;
+    switch (op) {
+      case Op::kMatch: {
+        ClassScore& c = per_class[truth[ti].action];
+        ++c.correct;
+        c.begin_offsets_ms.push_back(timeOf(time_ms, rec[ri].begin_frame) - timeOf(time_ms, truth[ti].begin_frame));
+        c.end_offsets_ms.push_back(timeOf(time_ms, rec[ri].end_frame) - timeOf(time_ms, truth[ti].end_frame));
+        break;
+      }
+      case Op::kSub: ++per_class[truth[ti].action].substitutions; break;
+      case Op::kDel: ++per_class[truth[ti].action].deletions; break;
+      case Op::kIns: {
+        // A duplicate: next to a recognised segment of the same action that was matched to a
+        // true segment this one overlaps too. Counted, not an error.
+        bool duplicate = false;
+        for (int k : {ri - 1, ri + 1}) {
+          if (k < 0 || k >= static_cast<int>(m) || rec[k].action != rec[ri].action || matched_to[k] < 0) continue;
+          duplicate = duplicate || overlaps(truth[matched_to[k]], rec[ri]);
+        }
+        ClassScore& c = per_class[rec[ri].action];
+        if (duplicate) ++c.duplicates;
+        else ++c.insertions;
+        break;
+      }
+    }
+  }
+}
+
+RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, const std::vector<std::string>& classes) {
+  RecognitionScore s;
+  s.classes = classes;
+  for (const auto& c : classes) s.per_class[c];
+  const double thresholds[3] = {0.10, 0.25, 0.50};
+  int tp[3] = {0, 0, 0}, fp[3] = {0, 0, 0}, fn[3] = {0, 0, 0};
+  for (const auto& in : inputs) {
+    alignSegments(in.truth, in.recognised, in.time_ms, s.per_class);
+    // Frame accuracy over the frames the truth labels.
+    for (const auto& t : in.truth)
+      for (int f = t.begin_frame; f <= t.end_frame; ++f) {
+        ++s.frames;
+        s.frames_correct += labelAt(in.recognised, f) == t.action;
+      }
+    std::vector<std::string> a, b;
+    for (const auto& t : in.truth) a.push_back(t.action);
+    for (const auto& r : in.recognised) b.push_back(r.action);
+    const size_t longer = std::max(a.size(), b.size());
+    s.edit_score += longer ? 100.0 * (1.0 - double(levenshtein(a, b)) / longer) : 100.0;
+    // F1@k: a recognised segment is a true positive when its IoU with a not yet matched true
+    // segment of its action reaches k.
+    for (int k = 0; k < 3; ++k) {
+      std::vector<bool> used(in.truth.size(), false);
+      for (const auto& r : in.recognised) {
+        int best = -1;
+        double best_iou = 0.0;
+        for (size_t t = 0; t < in.truth.size(); ++t) {
+          if (used[t] || in.truth[t].action != r.action) continue;
+          const double v = iou(r, in.truth[t]);
+          if (v > best_iou) best_iou = v, best = static_cast<int>(t);
+        }
+        if (best >= 0 && best_iou >= thresholds[k]) used[best] = true, ++tp[k];
+        else ++fp[k];
+      }
+      for (bool u : used) fn[k] += !u;
+    }
+    // Safety mode on unknown segments.
+    for (const auto& t : in.truth) {
+      if (t.action != "unknown") continue;
+      ++s.unknown_segments;
+      for (auto it = in.safety.lower_bound(t.begin_frame); it != in.safety.end() && it->first <= t.end_frame; ++it) {
+        if (!it->second) continue;
+        ++s.unknown_safety;
+        s.safety_latency_ms.push_back(std::max(0.0, timeOf(in.time_ms, it->first) - timeOf(in.time_ms, t.begin_frame)));
+        break;
+      }
+    }
+  }
+  if (!inputs.empty()) s.edit_score /= inputs.size();
+  for (int k = 0; k < 3; ++k) {
+    const double p = tp[k] + fp[k] ? double(tp[k]) / (tp[k] + fp[k]) : 0.0;
+    const double r = tp[k] + fn[k] ? double(tp[k]) / (tp[k] + fn[k]) : 0.0;
+    s.f1[k] = p + r > 0 ? 100.0 * 2 * p * r / (p + r) : 0.0;
+  }
+  return s;
+}
+
+nlohmann::json RecognitionScore::toJson() const {
+  nlohmann::json j;
+  for (const auto& name : classes) {
+    const ClassScore& c = per_class.at(name);
+    j["classes"].push_back({{"class", name},
+                            {"total", c.total},
+                            {"correct", c.correct},
+                            {"duplicates", c.duplicates},
+                            {"deletions", c.deletions},
+                            {"substitutions", c.substitutions},
+                            {"insertions", c.insertions},
+                            {"rr", c.rr()},
+                            {"wer", c.wer()},
+                            {"begin_offset_ms", {{"mean", meanOf(c.begin_offsets_ms)}, {"std", stdOf(c.begin_offsets_ms)}}},
+                            {"end_offset_ms", {{"mean", meanOf(c.end_offsets_ms)}, {"std", stdOf(c.end_offsets_ms)}}}});
+  }
+  j["frame_accuracy"] = frameAccuracy();
+  j["edit_score"] = edit_score;
+  j["f1"] = {{"10", f1[0]}, {"25", f1[1]}, {"50", f1[2]}};
+  j["unknown_segments"] = unknown_segments;
+  j["unknown_in_safety"] = unknown_safety;
+  j["safety_latency_ms"] = {{"mean", meanOf(safety_latency_ms)},
+                            {"max", safety_latency_ms.empty() ? 0.0 : *std::max_element(safety_latency_ms.begin(), safety_latency_ms.end())}};
+  return j;
+}
+
+std::string formatRecognitionScore(const RecognitionScore& s) {
+  std::ostringstream o;
+  char line[256];
+  std::snprintf(line, sizeof line, "%-10s %5s %5s %4s %4s %4s %4s %6s %6s %17s %17s\n", "class", "N", "H", "dup", "D", "S",
+                "I", "RR", "WER", "begin ms mean/std", "end ms mean/std");
+  o << line;
+  for (const auto& name : s.classes) {
+    const ClassScore& c = s.per_class.at(name);
+    std::snprintf(line, sizeof line, "%-10s %5d %5d %4d %4d %4d %4d %5.1f%% %5.1f%% %8.0f/%-8.0f %8.0f/%-8.0f\n",
+                  name.c_str(), c.total, c.correct, c.duplicates, c.deletions, c.substitutions, c.insertions,
+                  100.0 * c.rr(), 100.0 * c.wer(), meanOf(c.begin_offsets_ms), stdOf(c.begin_offsets_ms),
+                  meanOf(c.end_offsets_ms), stdOf(c.end_offsets_ms));
+    o << line;
+  }
+  std::snprintf(line, sizeof line, "frame accuracy %.1f%%, edit score %.1f, F1@{10,25,50} %.1f %.1f %.1f\n",
+                100.0 * s.frameAccuracy(), s.edit_score, s.f1[0], s.f1[1], s.f1[2]);
+  o << line;
+  const double max_latency =
+      s.safety_latency_ms.empty() ? 0.0 : *std::max_element(s.safety_latency_ms.begin(), s.safety_latency_ms.end());
+  std::snprintf(line, sizeof line, "safety mode on unknown segments: %d of %d, latency mean %.0f ms, max %.0f ms\n",
+                s.unknown_safety, s.unknown_segments, meanOf(s.safety_latency_ms), max_latency);
+  o << line;
+  return o.str();
+}
+
+}  // namespace triact

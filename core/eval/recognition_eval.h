@@ -1,0 +1,52 @@
+#pragma once
+// Recognition scores (method.md, "Scoring"; the paper's Table 1): per class, after aligning
+// the recognised segment sequence with the true one by Levenshtein (as HTK's HResults and
+// NIST's sclite do): total N, correct H, deletions D, substitutions S, insertions I,
+// duplicates, RR = H / N, WER = (S + D + I) / N, and the begin/end offsets of the matched
+// segments; plus frame accuracy, segmental edit score, F1@{10,25,50}, and how often and how
+// fast safety mode was entered on `unknown` segments.
+
+#include <map>
+#include <nlohmann/json.hpp>
+#include <string>
+#include <vector>
+
+#include "core/io/labels.h"
+
+namespace triact {
+
+// One scored sequence.
+struct RecognitionInput {
+  std::string name;
+  std::vector<Segment> truth, recognised;
+  std::map<int, bool> safety;      // frame -> in safety mode (recognition.csv)
+  std::map<int, double> time_ms;   // frame -> time
+};
+
+struct ClassScore {
+  int total = 0, correct = 0, deletions = 0, substitutions = 0, insertions = 0, duplicates = 0;
+  std::vector<double> begin_offsets_ms, end_offsets_ms;
+  double rr() const { return total ? double(correct) / total : 0.0; }
+  double wer() const { return total ? double(substitutions + deletions + insertions) / total : 0.0; }
+};
+
+struct RecognitionScore {
+  std::vector<std::string> classes;  // in the order of the rows
+  std::map<std::string, ClassScore> per_class;
+  int frames = 0, frames_correct = 0;
+  double edit_score = 0.0;          // mean over sequences, 0-100
+  double f1[3] = {0, 0, 0};         // @10, @25, @50, 0-100
+  int unknown_segments = 0, unknown_safety = 0;
+  std::vector<double> safety_latency_ms;
+  double frameAccuracy() const { return frames ? double(frames_correct) / frames : 0.0; }
+  nlohmann::json toJson() const;
+};
+
+// The alignment of one sequence: per true class H/S/D, per recognised class I and duplicates.
+void alignSegments(const std::vector<Segment>& truth, const std::vector<Segment>& recognised,
+                   const std::map<int, double>& time_ms, std::map<std::string, ClassScore>& per_class);
+
+RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, const std::vector<std::string>& classes);
+std::string formatRecognitionScore(const RecognitionScore& score);
+
+}  // namespace triact

@@ -1,0 +1,31 @@
+#pragma once
+// The features of a window of W time steps of one track's trajectory (method.md, stage 3,
+// level 1): how it moves (speed mean and spread, path length, straightness, turning) and
+// where (height, the distance to each of the task's action locations).
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/io/task.h"
+#include "core/recognition/ldt.h"
+
+namespace triact {
+
+struct Window {
+  Trajectory points;           // world, mm, oldest first
+  std::vector<double> times;   // seconds, one per point
+};
+
+// Which features a classifier sees.
+enum class FeatureSet {
+  kMotion,    // speed mean, speed std, path length, straightness, turning, height
+  kSpatial,   // motion, then the distance from the window's mean to each action location
+  kDistance,  // the distance to the nearest action location, its mean speed there, the height
+};
+
+// The features as one row (CV_32F-ready). `up` is the world direction of height (unit).
+std::vector<float> windowFeatures(const Window& window, const Task& task, const Eigen::Vector3d& up, FeatureSet set);
+int featureCount(const Task& task, FeatureSet set);
+
+}  // namespace triact

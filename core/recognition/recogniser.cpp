@@ -1,0 +1,201 @@
+#include "core/recognition/recogniser.h"
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "core/recognition/training.h"
+#include "core/util/error.h"
+
+namespace triact {
+
+void RecognitionOptions::check() const {
+  if (particles < 1 || fresh < 0 || fresh > particles)
+    throw Error("recognition options: expected particles >= 1 and 0 <= fresh <= particles");
+  if (!(epsilon_mm > 0.0)) throw Error("recognition option epsilon_mm: expected a distance > 0");
+  if (phase_offsets < 0) throw Error("recognition option phase_offsets: expected >= 0");
+  if (regular_after < 1) throw Error("recognition option regular_after: expected >= 1");
+  if (max_frame_gap < 1) throw Error("recognition option max_frame_gap: expected >= 1");
+}
+
+Recogniser::Recogniser(const RecognitionModel& model, const Task& task, const Eigen::Vector3d& up,
+                       const RecognitionOptions& options)
+    : model_(model), task_(task), up_(up), options_(options), rng_(options.seed) {
+  options_.check();
+  bool same = task.cycle == model.task.cycle && task.actions.size() == model.task.actions.size();
+  for (size_t i = 0; same && i < task.actions.size(); ++i) same = task.actions[i].name == model.task.actions[i].name;
+  if (!same)
+    throw Error("recognition: the sequence's task.yaml has other actions or another cycle than the model's (trained for " +
+                std::to_string(model.task.actions.size()) + " actions); train a model for this task");
+  references_.resize(model_.states.size());
+  for (const auto& r : model_.references) references_[r.state].push_back(r.points);
+  particles_.resize(options_.particles);
+  for (auto& p : particles_) spread(p, {});
+}
+
+void Recogniser::spread(Particle& p, const std::vector<int>& candidates) {
+  std::uniform_int_distribution<int> state(0, static_cast<int>(model_.states.size()) - 1);
+  std::uniform_real_distribution<double> phase(0.0, 1.0);
+  p.state = state(rng_);
+  p.phase = phase(rng_);
+  if (candidates.empty()) {
+    p.track = -1;
+  } else {
+    std::uniform_int_distribution<size_t> pick(0, candidates.size() - 1);
+    p.track = candidates[pick(rng_)];
+  }
+  p.weight = 1.0 / static_cast<double>(particles_.size());
+}
+
+double Recogniser::match(int track, const Trajectory& window, int state, double phase) {
+  // Phase in bins of 1/20: particles of one state and track share their matches.
+  const int bin = std::clamp(static_cast<int>(phase * 20.0), 0, 24);
+  const auto key = std::make_tuple(track, state, bin);
+  if (auto it = match_cache_.find(key); it != match_cache_.end()) return it->second;
+  const Trajectory observed = centred(window);
+  const int w = static_cast<int>(window.size());
+  double best = 0.0;
+  for (const Trajectory& ref : references_[state]) {
+    const int n = static_cast<int>(ref.size());
+    const int centre = static_cast<int>(std::lround((bin + 0.5) / 20.0 * (n - 1)));
+    for (int offset = -options_.phase_offsets; offset <= options_.phase_offsets; ++offset) {
+      const int end = std::clamp(centre + offset, std::min(w, n) - 1, n - 1);
+      const int begin = std::max(0, end - w + 1);
+      const Trajectory sub = centred(Trajectory(ref.begin() + begin, ref.begin() + end + 1));
+      best = std::max(best, ldtSimilarity(observed, sub, options_.epsilon_mm));
+      if (best >= 1.0) break;
+    }
+  }
+  match_cache_[key] = best;
+  return best;
+}
+
+RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<TrackPosition>& tracks) {
+  RecognitionFrame out;
+  out.frame = frame;
+  const auto classes = model_.classNames();
+  out.likelihood.assign(classes.size(), 0.0);
+  const bool dropped = last_frame_ >= 0 && frame - last_frame_ > options_.max_frame_gap;
+  const double dt = last_frame_ >= 0 ? std::max(1e-3, time_s - last_time_) : 0.0;
+  last_frame_ = frame;
+  last_time_ = time_s;
+  match_cache_.clear();
+
+  // Track histories: the last W positions of every track in this frame; a dropped frame
+  // breaks every window.
+  std::set<int> present;
+  for (const auto& t : tracks) {
+    present.insert(t.id);
+    History& h = histories_[t.id];
+    if (dropped) h = History{};
+    h.frames.push_back(frame);
+    h.times.push_back(time_s);
+    h.points.push_back(t.center);
+    if (h.points.size() > static_cast<size_t>(model_.window)) {
+      h.frames.erase(h.frames.begin());
+      h.times.erase(h.times.begin());
+      h.points.erase(h.points.begin());
+    }
+  }
+  for (auto it = histories_.begin(); it != histories_.end();)
+    it = present.count(it->first) ? std::next(it) : histories_.erase(it);
+  // Candidates: tracks with a full window; their discriminants.
+  std::vector<int> candidates;
+  std::map<int, std::vector<double>> discriminant;
+  std::map<int, Window> windows;
+  for (const auto& [id, h] : histories_) {
+    Window w;
+    if (!windowAt(h.frames, h.times, h.points, h.points.size() - 1, model_.window, options_.max_frame_gap, w)) continue;
+    candidates.push_back(id);
+    discriminant[id] = model_.classifiers.discriminant(w, task_, up_);
+    windows[id] = std::move(w);
+  }
+  if (candidates.empty()) {
+    // Nothing to decide on: safety, and the particles start afresh when tracks come back.
+    safety_ = true;
+    evidence_steps_ = 0;
+    out.safety = true;
+    out.action = kUnknown;
+    out.likelihood[0] = 1.0;
+    return out;
+  }
+
+  // Select: N - M by weight (systematic resampling), M spread over states and tracks.
+  const int n = options_.particles, keep = n - options_.fresh;
+  std::vector<Particle> next;
+  next.reserve(n);
+  double total = 0.0;
+  for (const auto& p : particles_) total += p.weight;
+  if (total > 0.0 && keep > 0) {
+    std::uniform_real_distribution<double> u(0.0, total / keep);
+    double target = u(rng_), acc = 0.0;
+    size_t i = 0;
+    for (int k = 0; k < keep; ++k) {
+      while (i + 1 < particles_.size() && acc + particles_[i].weight < target) acc += particles_[i++].weight;
+      next.push_back(particles_[i]);
+      target += total / keep;
+    }
+  }
+  while (static_cast<int>(next.size()) < n) {
+    Particle p;
+    spread(p, candidates);
+    next.push_back(p);
+  }
+  particles_ = std::move(next);
+
+  // Predict and update.
+  std::normal_distribution<double> noise(0.0, options_.phase_noise);
+  std::uniform_real_distribution<double> coin(0.0, 1.0);
+  double likelihood_sum = 0.0;
+  for (auto& p : particles_) {
+    if (!discriminant.count(p.track)) {
+      // Its track is gone or has no full window yet: another one takes it over.
+      std::uniform_int_distribution<size_t> pick(0, candidates.size() - 1);
+      p.track = candidates[pick(rng_)];
+    }
+    const HmmState& s = model_.states[p.state];
+    p.phase += dt / s.duration_s * std::max(0.0, 1.0 + noise(rng_));
+    // Non-stationary transitions: moving on grows likely near the end of the state.
+    const double leave = 1.0 / (1.0 + std::exp(-(p.phase - 1.0) / 0.08));
+    if (coin(rng_) < leave) {
+      p.state = s.next;
+      p.phase = 0.0;
+    }
+    const double similarity = match(p.track, windows.at(p.track).points, p.state, std::min(p.phase, 1.0));
+    const double d = discriminant.at(p.track)[model_.states[p.state].class_index];
+    p.weight = std::pow(similarity, options_.sharpness) * d;
+    likelihood_sum += p.weight;
+  }
+  const double mean_likelihood = likelihood_sum / n;
+  if (likelihood_sum <= 0.0)
+    for (auto& p : particles_) p.weight = 1.0;
+
+  // The estimate: the state with the most weight, its most likely track.
+  std::vector<double> by_state(model_.states.size(), 0.0);
+  for (const auto& p : particles_) by_state[p.state] += p.weight;
+  const int best = static_cast<int>(std::max_element(by_state.begin(), by_state.end()) - by_state.begin());
+  std::map<int, double> by_track;
+  for (const auto& p : particles_)
+    if (p.state == best) by_track[p.track] += p.weight;
+  int relevant = candidates.front();
+  double relevant_w = -1.0;
+  for (const auto& [id, w] : by_track)
+    if (w > relevant_w) relevant_w = w, relevant = id;
+  const double unknown = discriminant.at(relevant)[0];
+  double state_total = 0.0;
+  for (double w : by_state) state_total += w;
+  for (size_t s = 0; s < by_state.size(); ++s)
+    out.likelihood[model_.states[s].class_index] += (1.0 - unknown) * by_state[s] / state_total;
+  out.likelihood[0] += unknown;
+
+  // Mode: regular only with evidence for a known action, `regular_after` steps in a row.
+  const bool evidence = !dropped && unknown <= options_.unknown_threshold && mean_likelihood >= options_.min_likelihood;
+  evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
+  safety_ = evidence_steps_ < options_.regular_after;
+  out.safety = safety_;
+  out.track_id = relevant;
+  out.action = safety_ ? kUnknown : classes[model_.states[best].class_index];
+  return out;
+}
+
+}  // namespace triact

@@ -1,0 +1,90 @@
+#pragma once
+// Level 2 of stage 3: the task as a non-stationary HMM whose state a particle filter
+// (CONDENSATION) estimates. A particle is (state, phase, track): the hidden state of the
+// task, the fraction of it done, and which tracked object performs it. Each step:
+//   select  N - M particles drawn by weight, M new ones over all states and tracks;
+//   predict phase += dt / duration (with noise); moving on to the next state grows likely
+//           as the phase nears and passes 1;
+//   update  weight = LDT similarity of the track's window with the reference
+//           sub-trajectories at the phase, times the level-1 discriminant of the state's class.
+// Safety mode whenever the motion is unknown or nothing can be decided (no track with a full
+// window, a dropped frame, poor matches); regular mode only after `regular_after` steps in a
+// row with evidence for a known action.
+
+#include <Eigen/Core>
+#include <map>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "core/recognition/model.h"
+
+namespace triact {
+
+struct RecognitionOptions {
+  int particles = 500;         // N
+  int fresh = 100;             // M
+  double epsilon_mm = 40.0;    // LDT match distance
+  int phase_offsets = 2;       // sub-trajectories searched up to this many steps around the phase
+  double phase_noise = 0.25;   // relative spread of the phase advance
+  double sharpness = 3.0;      // weight uses similarity^sharpness
+  double unknown_threshold = 0.5;  // safety when the relevant track's p(unknown) is above this
+  double min_likelihood = 0.02;    // safety when the particles' mean likelihood is below this
+  int regular_after = 2;           // steps with evidence before leaving safety mode
+  int max_frame_gap = 1;           // a larger jump of the frame index is a dropped frame: safety
+  unsigned seed = 1;
+  void check() const;
+};
+
+struct TrackPosition {
+  int id = 0;
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+};
+
+struct RecognitionFrame {
+  int frame = 0;
+  bool safety = true;
+  std::string action;             // the recognised class (unknown in safety mode)
+  int track_id = -1;              // the relevant track, -1: none
+  std::vector<double> likelihood; // per class of Task::classNames(), sums to 1
+};
+
+class Recogniser {
+ public:
+  // `task` is the sequence's own (its action locations give the spatial context); its
+  // actions and cycle must be the model's.
+  Recogniser(const RecognitionModel& model, const Task& task, const Eigen::Vector3d& up,
+             const RecognitionOptions& options);
+  RecognitionFrame step(int frame, double time_s, const std::vector<TrackPosition>& tracks);
+
+ private:
+  struct Particle {
+    int state = 0;
+    double phase = 0.0;
+    int track = -1;  // track id
+    double weight = 0.0;
+  };
+  struct History {
+    std::vector<int> frames;
+    std::vector<double> times;
+    Trajectory points;
+  };
+  double match(int track, const Trajectory& window, int state, double phase);
+  void spread(Particle& p, const std::vector<int>& candidates);
+
+  const RecognitionModel& model_;
+  Task task_;
+  Eigen::Vector3d up_;
+  RecognitionOptions options_;
+  std::mt19937 rng_;
+  std::vector<Particle> particles_;
+  std::map<int, History> histories_;
+  std::vector<std::vector<Trajectory>> references_;  // per state, centred
+  std::map<std::tuple<int, int, int>, double> match_cache_;  // (track, state, phase bin) this step
+  int last_frame_ = -1;
+  double last_time_ = 0.0;
+  int evidence_steps_ = 0;
+  bool safety_ = true;
+};
+
+}  // namespace triact

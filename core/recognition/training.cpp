@@ -1,0 +1,138 @@
+#include "core/recognition/training.h"
+
+#include <cmath>
+#include <map>
+#include <random>
+
+#include "core/util/error.h"
+
+namespace triact {
+
+bool windowAt(const std::vector<int>& frames, const std::vector<double>& times, const Trajectory& points, size_t end,
+              int window, int max_gap, Window& out) {
+  if (end + 1 < static_cast<size_t>(window) || end >= frames.size()) return false;
+  const size_t begin = end + 1 - static_cast<size_t>(window);
+  for (size_t i = begin + 1; i <= end; ++i)
+    if (frames[i] - frames[i - 1] > max_gap) return false;
+  out.points.assign(points.begin() + static_cast<long>(begin), points.begin() + static_cast<long>(end) + 1);
+  out.times.assign(times.begin() + static_cast<long>(begin), times.begin() + static_cast<long>(end) + 1);
+  return true;
+}
+
+namespace {
+
+bool sameTask(const Task& a, const Task& b) {
+  if (a.cycle != b.cycle || a.actions.size() != b.actions.size()) return false;
+  for (size_t i = 0; i < a.actions.size(); ++i)
+    if (a.actions[i].name != b.actions[i].name) return false;
+  return true;
+}
+
+// The state a labelled segment belongs to: its action's state, or for a transfer the
+// transfer between the actions labelled before and after it; -1 if none (unknown, or a
+// transfer next to an interruption).
+int stateOf(const std::vector<HmmState>& states, const std::vector<Segment>& labels, size_t i) {
+  const std::string& action = labels[i].action;
+  std::string name = action;
+  if (action == kUnknown) return -1;
+  if (action == kTransfer) {
+    if (i == 0 || i + 1 >= labels.size()) return -1;
+    name = transferStateName(labels[i - 1].action, labels[i + 1].action);
+  }
+  for (size_t s = 0; s < states.size(); ++s)
+    if (states[s].name == name) return static_cast<int>(s);
+  return -1;
+}
+
+}  // namespace
+
+RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, const TrainingOptions& o) {
+  if (sequences.empty()) throw Error("train: no sequences");
+  if (o.window < 2) throw Error("train option window: expected at least 2 time steps");
+  RecognitionModel m;
+  m.task = sequences[0].task;
+  m.window = o.window;
+  m.states = taskStates(m.task);
+  const auto classes = m.task.classNames();
+  std::map<std::string, int> action_index;
+  for (size_t i = 0; i < m.task.actions.size(); ++i) action_index[m.task.actions[i].name] = static_cast<int>(i);
+
+  std::vector<std::vector<float>> known_x, transfer_x, action_x;
+  std::vector<int> known_y, transfer_y, action_y;
+  std::vector<double> duration_sum(m.states.size(), 0.0);
+  std::vector<int> duration_count(m.states.size(), 0);
+  std::mt19937 rng(17);  // deterministic: one model for one set of sequences
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  std::uniform_real_distribution<double> distance(o.far_min_mm, o.far_max_mm);
+  for (const auto& seq : sequences) {
+    if (!sameTask(seq.task, m.task))
+      throw Error(seq.name + ": its task.yaml differs from " + sequences[0].name + "'s; a model is trained for one task");
+    m.trained_from.push_back(seq.name);
+    Window w;
+    for (size_t end = 0; end < seq.frames.size(); ++end) {
+      if (!windowAt(seq.frames, seq.times_s, seq.points, end, o.window, o.max_frame_gap, w)) continue;
+      const std::string label = labelAt(seq.labels, seq.frames[end]);
+      if (label.empty()) continue;
+      const bool known = label != kUnknown;
+      known_x.push_back(windowFeatures(w, m.task, seq.up, FeatureSet::kDistance));
+      known_y.push_back(known ? 1 : 0);
+      if (known && o.far_examples > 0 && end % static_cast<size_t>(o.far_examples) == 0) {
+        // [ours] Known motion moved away from the workpiece is unknown motion: working
+        // actions happen only at their locations (the distance classifier's premise), and
+        // labelled interruptions are few.
+        Window far = w;
+        Eigen::Vector3d offset(gauss(rng), gauss(rng), gauss(rng));
+        offset = offset.normalized() * distance(rng);
+        for (auto& p : far.points) p += offset;
+        known_x.push_back(windowFeatures(far, m.task, seq.up, FeatureSet::kDistance));
+        known_y.push_back(0);
+      }
+      if (!known) continue;
+      const bool transfer = label == kTransfer;
+      transfer_x.push_back(windowFeatures(w, m.task, seq.up, FeatureSet::kMotion));
+      transfer_y.push_back(transfer ? 1 : 0);
+      if (transfer) continue;
+      action_x.push_back(windowFeatures(w, m.task, seq.up, FeatureSet::kSpatial));
+      action_y.push_back(action_index.at(label));
+    }
+    // Reference trajectories and durations from the labelled segments.
+    std::map<int, size_t> index_of_frame;
+    for (size_t i = 0; i < seq.frames.size(); ++i) index_of_frame[seq.frames[i]] = i;
+    for (size_t i = 0; i < seq.labels.size(); ++i) {
+      const int s = stateOf(m.states, seq.labels, i);
+      if (s < 0) continue;
+      const Segment& segment = seq.labels[i];
+      ReferenceTrajectory ref;
+      ref.state = s;
+      ref.sequence = seq.name;
+      ref.begin_frame = segment.begin_frame;
+      ref.end_frame = segment.end_frame;
+      double t0 = 0, t1 = 0;
+      for (auto it = index_of_frame.lower_bound(segment.begin_frame);
+           it != index_of_frame.end() && it->first <= segment.end_frame; ++it) {
+        if (ref.points.empty()) t0 = seq.times_s[it->second];
+        t1 = seq.times_s[it->second];
+        ref.points.push_back(seq.points[it->second]);
+      }
+      // A segment cut off by the sequence's start or end gives neither reference nor duration.
+      const bool whole = segment.begin_frame > seq.frames.front() && segment.end_frame < seq.frames.back();
+      if (ref.points.size() < 3 || !whole) continue;
+      duration_sum[s] += std::max(t1 - t0, 1e-3);
+      ++duration_count[s];
+      m.references.push_back(std::move(ref));
+    }
+  }
+  for (size_t s = 0; s < m.states.size(); ++s) {
+    if (duration_count[s] == 0)
+      throw Error("train: no labelled segment of state " + m.states[s].name +
+                  " lies wholly inside the sequences; every state of the cycle needs at least one");
+    m.states[s].duration_s = duration_sum[s] / duration_count[s];
+  }
+  m.classifiers.known.train(known_x, known_y, 2, o.forest, "train: the distance classifier (unknown or known)");
+  m.classifiers.transfer.train(transfer_x, transfer_y, 2, o.forest, "train: the transfer classifier");
+  m.classifiers.action.train(action_x, action_y, static_cast<int>(m.task.actions.size()), o.forest,
+                             "train: the working-action classifier");
+  return m;
+}
+
+}  // namespace triact

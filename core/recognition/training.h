@@ -1,0 +1,42 @@
+#pragma once
+// Learning a recognition model from labelled sequences (`triact train`): the level-1
+// classifiers from windows of the hand's trajectory, the reference trajectories of every
+// state cut from the labelled segments, and the mean duration of every state.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "core/io/labels.h"
+#include "core/recognition/model.h"
+
+namespace triact {
+
+// One labelled sequence: its task, labels and the trajectory of the relevant object.
+struct TrainingSequence {
+  std::string name;
+  Task task;
+  std::vector<Segment> labels;
+  std::vector<int> frames;      // frames with a position, ascending
+  std::vector<double> times_s;  // one per frame
+  Trajectory points;            // world, mm, one per frame
+  Eigen::Vector3d up = Eigen::Vector3d(0, -1, 0);  // world direction of height (cam0's image up)
+};
+
+struct TrainingOptions {
+  int window = 8;
+  ForestOptions forest;
+  int max_frame_gap = 2;  // a window spans no gap longer than this many frames
+  int far_examples = 4;   // every this many known windows, one moved far from the workpiece is an unknown example (0: none)
+  double far_min_mm = 400.0, far_max_mm = 900.0;  // how far
+};
+
+// Throws triact::Error when the sequences disagree on the task or a class has no example.
+RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, const TrainingOptions& options);
+
+// The window of `window` positions ending at index `end` of a trajectory, if its frames
+// have no gap longer than max_gap.
+bool windowAt(const std::vector<int>& frames, const std::vector<double>& times, const Trajectory& points, size_t end,
+              int window, int max_gap, Window& out);
+
+}  // namespace triact

@@ -1,0 +1,78 @@
+#include "core/eval/recognition_eval.h"
+
+#include <gtest/gtest.h>
+
+namespace triact {
+namespace {
+
+// Frames at 100 ms.
+std::map<int, double> times(int n) {
+  std::map<int, double> t;
+  for (int f = 0; f < n; ++f) t[f] = 100.0 * f;
+  return t;
+}
+
+TEST(RecognitionScoring, CountsOneOfEachErrorAndADuplicate) {
+  RecognitionInput in;
+  in.time_ms = times(200);
+  in.truth = {{0, 19, "screw"},   {20, 29, "transfer"},  {30, 59, "clean"},     {60, 69, "transfer"}, {70, 99, "plug"},
+              {100, 109, "transfer"}, {110, 139, "screw"}, {140, 149, "transfer"}, {150, 179, "clean"}};
+  in.recognised = {
+      {2, 12, "screw"},  {13, 21, "screw"},  // one true screw seen twice: a duplicate
+      {22, 29, "transfer"},
+      {30, 59, "plug"},  // the clean seen as plug: a substitution
+      {60, 69, "transfer"}, {70, 84, "plug"},
+      {85, 99, "unknown"},  // an insertion
+      {100, 109, "transfer"},
+      {110, 149, "screw"},  // the transfer 140-149 is missed: a deletion
+      {150, 179, "clean"},
+  };
+  std::map<std::string, ClassScore> c;
+  alignSegments(in.truth, in.recognised, in.time_ms, c);
+  EXPECT_EQ(c["screw"].total, 2);
+  EXPECT_EQ(c["screw"].correct, 2);
+  EXPECT_EQ(c["screw"].duplicates, 1);
+  EXPECT_EQ(c["screw"].insertions, 0);
+  EXPECT_EQ(c["clean"].total, 2);
+  EXPECT_EQ(c["clean"].correct, 1);
+  EXPECT_EQ(c["clean"].substitutions, 1);
+  EXPECT_EQ(c["unknown"].insertions, 1);
+  EXPECT_EQ(c["unknown"].total, 0);
+  EXPECT_EQ(c["transfer"].total, 4);
+  EXPECT_EQ(c["transfer"].correct, 3);
+  EXPECT_EQ(c["transfer"].deletions, 1);
+  EXPECT_EQ(c["plug"].correct, 1);
+  EXPECT_EQ(c["plug"].substitutions + c["plug"].insertions + c["plug"].deletions, 0);
+  EXPECT_DOUBLE_EQ(c["transfer"].rr(), 3.0 / 4.0);
+  EXPECT_DOUBLE_EQ(c["transfer"].wer(), 1.0 / 4.0);
+  EXPECT_DOUBLE_EQ(c["clean"].wer(), 1.0 / 2.0);
+  EXPECT_DOUBLE_EQ(c["screw"].wer(), 0.0);
+  // Offsets of the matched plug: begins on time, ends 1.5 s early.
+  ASSERT_EQ(c["plug"].begin_offsets_ms.size(), 1u);
+  EXPECT_DOUBLE_EQ(c["plug"].begin_offsets_ms[0], 0.0);
+  EXPECT_DOUBLE_EQ(c["plug"].end_offsets_ms[0], -1500.0);
+}
+
+TEST(RecognitionScoring, FrameAccuracyEditScoreF1AndSafety) {
+  RecognitionInput in;
+  in.time_ms = times(100);
+  in.truth = {{0, 49, "screw"}, {50, 59, "unknown"}, {60, 99, "plug"}};
+  in.recognised = {{0, 49, "screw"}, {50, 54, "unknown"}, {55, 99, "plug"}};
+  for (int f = 0; f < 100; ++f) in.safety[f] = f >= 52 && f <= 54;
+  const RecognitionScore s = scoreRecognition({in}, {"unknown", "screw", "plug"});
+  EXPECT_EQ(s.frames, 100);
+  EXPECT_EQ(s.frames_correct, 95);  // frames 55-59 are unknown, recognised as plug
+  EXPECT_DOUBLE_EQ(s.edit_score, 100.0);
+  // IoU: screw 1, unknown 5/10, plug 40/45: all three at 10% and 25% and 50%.
+  EXPECT_DOUBLE_EQ(s.f1[0], 100.0);
+  EXPECT_DOUBLE_EQ(s.f1[2], 100.0);
+  EXPECT_EQ(s.unknown_segments, 1);
+  EXPECT_EQ(s.unknown_safety, 1);
+  ASSERT_EQ(s.safety_latency_ms.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.safety_latency_ms[0], 200.0);
+  EXPECT_NE(formatRecognitionScore(s).find("screw"), std::string::npos);
+  EXPECT_EQ(s.toJson()["classes"].size(), 3u);
+}
+
+}  // namespace
+}  // namespace triact
