@@ -210,6 +210,16 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   train->add_option("--window", train_cmd.options.window, "Window W, time steps")->capture_default_str();
   train->add_option("--trees", train_cmd.options.forest.trees, "Trees per classifier")->capture_default_str();
 
+  RecogniseCommand recognise_cmd;
+  auto* recognise = app.add_subcommand("recognise", "Stage 3 alone over the tracks of an earlier run (SEQ/triact/tracks.csv): "
+                                                    "writes recognition.csv and segments.csv");
+  recognise->add_option("SEQ", recognise_cmd.sequences, "Sequence folders with results in SEQ/triact/")->required();
+  recognise->add_option("--model", recognise_cmd.model, "Recognition model folder (default: resources/model)");
+  recognise->add_option("--particles", recognise_cmd.options.particles, "Particles N")->capture_default_str();
+  recognise->add_option("--fresh-particles", recognise_cmd.options.fresh, "New particles M per step")->capture_default_str();
+  recognise->add_option("--ldt-epsilon", recognise_cmd.options.epsilon_mm, "LDT: points closer than this match, mm")
+      ->capture_default_str();
+
   int bench_frames = 40;
   auto* bench = app.add_subcommand("bench", "Speed of each stage on the built-in synthetic scene (ms per frame triple)");
   bench->add_option("--frames", bench_frames, "Frame triples to time")->capture_default_str();
@@ -252,6 +262,7 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
     if (*run) return runRun(run_cmd, show_progress, out, err);
     if (*eval) return runEval(eval_cmd, out, err);
     if (*train) return runTrain(train_cmd, show_progress, out, err);
+    if (*recognise) return runRecognise(recognise_cmd, show_progress, out, err);
     if (*bench) return runBench(bench_frames, out, err);
     if (*pair) return runStereoPair(pair_cmd, out, err);
     if (*set) {

@@ -39,7 +39,7 @@ std::string defaultModelDir() {
   return fs::exists(dir / "model.json") ? dir.string() : std::string();
 }
 
-TrainingSequence trainingSequence(const std::string& sequence_dir, const std::string& results_dir) {
+TrainingSequence trainingSequence(const std::string& sequence_dir, const std::string& results_dir, int window) {
   const auto seq = Sequence::open(sequence_dir);
   if (!seq->hasTask()) throw Error(sequence_dir + ": has no task.yaml; training needs the task's actions");
   if (!seq->hasLabels()) throw Error(sequence_dir + ": has no labels.csv; training needs labelled actions");
@@ -51,6 +51,7 @@ TrainingSequence trainingSequence(const std::string& sequence_dir, const std::st
   t.up = -seq->rig().cam(0).R.row(1).transpose();
   const auto centres = readTrackCentres((fs::path(results_dir) / "tracks.csv").string());
   const std::string hand_path = (fs::path(results_dir) / "hand.csv").string();
+  std::map<int, Eigen::Vector3d> hand_at;
   for (const auto& h : readHandCsv(hand_path)) {
     auto it = centres.find({h.frame, h.track_id});
     if (it == centres.end())
@@ -59,6 +60,21 @@ TrainingSequence trainingSequence(const std::string& sequence_dir, const std::st
     t.frames.push_back(h.frame);
     t.times_s.push_back(seq->timeMs(h.frame) / 1000.0);
     t.points.push_back(it->second);
+    hand_at[h.frame] = it->second;
+  }
+  // The other tracks' windows, every 4th frame, where they are 150 mm or more from the hand.
+  std::map<int, std::tuple<std::vector<int>, std::vector<double>, Trajectory>> by_track;
+  for (const auto& [key, centre] : centres) {
+    auto hand = hand_at.find(key.first);
+    if (hand == hand_at.end() || (centre - hand->second).norm() < 1.0) continue;  // the hand's own track
+    auto& [frames, times, points] = by_track[key.second];
+    frames.push_back(key.first);
+    times.push_back(seq->timeMs(key.first) / 1000.0);
+    points.push_back(centre);
+    Window w;
+    if (frames.size() % 4 == 0 && (centre - hand->second).norm() >= 150.0 &&
+        windowAt(frames, times, points, frames.size() - 1, window, 2, w))
+      t.others.push_back(std::move(w));
   }
   return t;
 }
@@ -80,7 +96,7 @@ int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ost
       writeRunResult(results.string(), result, options, dir);
       out << "tracked " << dir << " (" << result.frames << " frames) into " << results.string() << "\n";
     }
-    sequences.push_back(trainingSequence(dir, results.string()));
+    sequences.push_back(trainingSequence(dir, results.string(), cmd.options.window));
   }
   const RecognitionModel model = trainModel(sequences, cmd.options);
   saveModel(cmd.model, model);
@@ -92,6 +108,39 @@ int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ost
     out << "  " << model.states[s].name << ": " << refs << " references, mean "
         << formatNumber(std::round(model.states[s].duration_s * 100) / 100) << " s\n";
   }
+  return 0;
+}
+
+int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, std::ostream& err) {
+  const std::string model_dir = cmd.model.empty() ? defaultModelDir() : cmd.model;
+  if (model_dir.empty()) throw Error("recognise: no --model given and no built-in model in resources/model");
+  const RecognitionModel model = loadModel(model_dir);
+  ProgressPrinter printer(err, progress);
+  for (size_t k = 0; k < cmd.sequences.size(); ++k) {
+    const std::string& dir = cmd.sequences[k];
+    const auto seq = Sequence::open(dir);
+    if (!seq->hasTask()) throw Error(dir + ": recognition needs task.yaml (the task's actions and their locations)");
+    const fs::path results = cmd.results.empty() ? fs::path(dir) / "triact" : fs::path(cmd.results);
+    const std::string tracks_path = (results / "tracks.csv").string();
+    if (!fs::exists(tracks_path)) throw Error(tracks_path + ": is missing; run 'triact run " + dir + "' first");
+    std::map<int, std::vector<TrackPosition>> by_frame;
+    for (const auto& [key, centre] : readTrackCentres(tracks_path)) by_frame[key.first].push_back({key.second, centre});
+    Recogniser recogniser(model, seq->task(), -seq->rig().cam(0).R.row(1).transpose(), cmd.options);
+    std::vector<RecognitionFrame> frames;
+    const auto all = seq->frames();
+    for (size_t i = 0; i < all.size(); ++i) {
+      if (stopFlag().load()) throw Error("recognise: stopped; nothing written for " + dir);
+      const int f = all[i];
+      auto it = by_frame.find(f);
+      frames.push_back(recogniser.step(f, seq->timeMs(f) / 1000.0, it == by_frame.end() ? std::vector<TrackPosition>{} : it->second));
+      printer.update(i + 1, all.size(), "recognising " + dir);
+    }
+    writeRecognitionResult(results.string(), model.classNames(), frames, model.window);
+    int safety = 0;
+    for (const auto& r : frames) safety += r.safety;
+    out << "wrote " << results.string() << ": " << frames.size() << " frames, safety mode in " << safety << "\n";
+  }
+  printer.finish();
   return 0;
 }
 

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "core/eval/recognition_eval.h"
+#include "core/recognition/recogniser.h"
 #include "core/recognition/training.h"
 
 namespace triact::cli {
@@ -17,9 +18,18 @@ struct TrainCommand {
 };
 int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ostream& err);
 
+// `triact recognise SEQ...`: stage 3 alone, over the tracks of an earlier run.
+struct RecogniseCommand {
+  std::vector<std::string> sequences;
+  std::string model;    // default: defaultModelDir()
+  std::string results;  // default SEQ/triact
+  RecognitionOptions options;
+};
+int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, std::ostream& err);
+
 // The relevant trajectory of a run for training: the centre of the hand's track in every
 // frame with a hand estimate (tracks.csv, hand.csv in `results`).
-TrainingSequence trainingSequence(const std::string& sequence_dir, const std::string& results_dir);
+TrainingSequence trainingSequence(const std::string& sequence_dir, const std::string& results_dir, int window = 8);
 
 // The model `triact run` uses when none is given: resources/model, trained on the
 // benchmark set's training sequences ("" when there is none).

@@ -38,6 +38,7 @@ RunResult RunController::run(const Progress& progress) {
     const Eigen::Vector3d up = -seq.rig().cam(0).R.row(1).transpose();  // cam0's image up, world
     recogniser = std::make_unique<Recogniser>(*model_, seq.task(), up, options_.recognition);
     result.classes = model_->classNames();
+    result.window = model_->window;
   }
   std::vector<int> frames = seq.frames();
   if (options_.max_frames > 0 && frames.size() > static_cast<size_t>(options_.max_frames))
@@ -60,6 +61,22 @@ RunResult RunController::run(const Progress& progress) {
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+void writeRecognitionResult(const std::string& dir, const std::vector<std::string>& classes,
+                            const std::vector<RecognitionFrame>& frames, int window) {
+  auto num = [](double v, double scale) { return formatNumber(std::round(v * scale) / scale + 0.0); };
+  std::string rec = "frame,mode,action,track_id";
+  for (const auto& c : classes) rec += ",p_" + c;
+  rec += "\n";
+  for (const auto& r : frames) {
+    rec += std::to_string(r.frame) + "," + (r.safety ? "safety" : "regular") + "," + r.action + "," +
+           std::to_string(r.track_id);
+    for (double p : r.likelihood) rec += "," + num(p, 1e4);
+    rec += "\n";
+  }
+  writeFileAtomic((std::filesystem::path(dir) / "recognition.csv").string(), rec);
+  writeLabels((std::filesystem::path(dir) / "segments.csv").string(), segmentsFromFrames(frames, 3, window / 2));
 }
 
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& o,
@@ -106,18 +123,18 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   hand_appearance: " << (o.tracker.hand_appearance ? 1 : 0)
       << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm << "\n";
+  if (!result.classes.empty())
+    opt << "recognition:\n   particles: " << o.recognition.particles << "\n   fresh: " << o.recognition.fresh
+        << "\n   epsilon_mm: " << o.recognition.epsilon_mm << "\n   phase_offsets: " << o.recognition.phase_offsets
+        << "\n   phase_noise: " << o.recognition.phase_noise << "\n   sharpness: " << o.recognition.sharpness
+        << "\n   unknown_threshold: " << o.recognition.unknown_threshold
+        << "\n   min_likelihood: " << o.recognition.min_likelihood << "\n   regular_after: " << o.recognition.regular_after
+        << "\n   seed: " << o.recognition.seed << "\n";
   if (!result.classes.empty()) {
-    std::string rec = "frame,mode,action,track_id";
-    for (const auto& c : result.classes) rec += ",p_" + c;
-    rec += "\n";
-    for (const auto& r : result.recognition) {
-      rec += std::to_string(r.frame) + "," + (r.safety ? "safety" : "regular") + "," + r.action + "," +
-             std::to_string(r.track_id);
-      for (double p : r.likelihood) rec += "," + num(p, 1e4);
-      rec += "\n";
-    }
-    writeFileAtomic((std::filesystem::path(dir) / "recognition.csv").string(), rec);
-    writeLabels((std::filesystem::path(dir) / "segments.csv").string(), segmentsFromFrames(result.recognition));
+    writeRecognitionResult(dir, result.classes, result.recognition, result.window);
+  } else {
+    // Stage 3 of an earlier run would not fit these tracks.
+    for (const char* stale : {"recognition.csv", "segments.csv"}) std::filesystem::remove(std::filesystem::path(dir) / stale, ec);
   }
   writeFileAtomic((std::filesystem::path(dir) / "tracks.csv").string(), tracks);
   writeFileAtomic((std::filesystem::path(dir) / "hand.csv").string(), hand);

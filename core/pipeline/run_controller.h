@@ -53,6 +53,7 @@ struct RunResult {
   std::vector<HandRow> hand;
   std::vector<RecognitionFrame> recognition;  // stage 3, when a model was given
   std::vector<std::string> classes;           // of the model, for recognition.csv
+  int window = 0;                             // of the model
   int frames = 0;
   double seconds = 0.0;
 };
@@ -76,5 +77,10 @@ class RunController {
 // segments.csv) into `dir` (created), each atomically.
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& options,
                     const std::string& sequence_path);
+
+// Writes recognition.csv and segments.csv into `dir`, each atomically.
+// `window`: the model's W; segments are moved back by W/2 frames, the middle of the window.
+void writeRecognitionResult(const std::string& dir, const std::vector<std::string>& classes,
+                            const std::vector<RecognitionFrame>& frames, int window);
 
 }  // namespace triact

@@ -75,7 +75,7 @@ std::vector<double> Level1Classifiers::discriminant(const Window& window, const 
                                                     const Eigen::Vector3d& up) const {
   const auto t = transfer.probabilities(windowFeatures(window, task, up, FeatureSet::kMotion));
   const auto a = action.probabilities(windowFeatures(window, task, up, FeatureSet::kSpatial));
-  const auto k = known.probabilities(windowFeatures(window, task, up, FeatureSet::kDistance));
+  const auto k = known.probabilities(windowFeatures(window, task, up, FeatureSet::kSpatial));
   std::vector<double> d(2 + task.actions.size());
   d[0] = k[0];
   d[1] = k[1] * t[1];

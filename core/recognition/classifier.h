@@ -40,7 +40,7 @@ class ForestClassifier {
 struct Level1Classifiers {
   ForestClassifier transfer;  // on motion: 0 a working action, 1 transfer
   ForestClassifier action;    // on motion and spatial context: which action (task.actions order)
-  ForestClassifier known;     // on the distance to the action locations: 0 unknown, 1 known
+  ForestClassifier known;     // on motion and the distances to the action locations: 0 unknown, 1 known
   // known * transfer, known * (1 - transfer) * action, and 1 - known for unknown.
   std::vector<double> discriminant(const Window& window, const Task& task, const Eigen::Vector3d& up) const;
 };

@@ -146,7 +146,7 @@ RecognitionModel loadModel(const std::string& dir) {
   const int actions = static_cast<int>(m.task.actions.size());
   m.classifiers.transfer.load((fs::path(dir) / "transfer.yaml").string(), 2, featureCount(m.task, FeatureSet::kMotion));
   m.classifiers.action.load((fs::path(dir) / "action.yaml").string(), actions, featureCount(m.task, FeatureSet::kSpatial));
-  m.classifiers.known.load((fs::path(dir) / "known.yaml").string(), 2, featureCount(m.task, FeatureSet::kDistance));
+  m.classifiers.known.load((fs::path(dir) / "known.yaml").string(), 2, featureCount(m.task, FeatureSet::kSpatial));
   return m;
 }
 

@@ -146,7 +146,7 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   // Predict and update.
   std::normal_distribution<double> noise(0.0, options_.phase_noise);
   std::uniform_real_distribution<double> coin(0.0, 1.0);
-  double likelihood_sum = 0.0;
+  double likelihood_sum = 0.0, likelihood_max = 0.0;
   for (auto& p : particles_) {
     if (!discriminant.count(p.track)) {
       // Its track is gone or has no full window yet: another one takes it over.
@@ -165,8 +165,8 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
     const double d = discriminant.at(p.track)[model_.states[p.state].class_index];
     p.weight = std::pow(similarity, options_.sharpness) * d;
     likelihood_sum += p.weight;
+    likelihood_max = std::max(likelihood_max, p.weight);
   }
-  const double mean_likelihood = likelihood_sum / n;
   if (likelihood_sum <= 0.0)
     for (auto& p : particles_) p.weight = 1.0;
 
@@ -189,7 +189,7 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   out.likelihood[0] += unknown;
 
   // Mode: regular only with evidence for a known action, `regular_after` steps in a row.
-  const bool evidence = !dropped && unknown <= options_.unknown_threshold && mean_likelihood >= options_.min_likelihood;
+  const bool evidence = !dropped && unknown <= options_.unknown_threshold && likelihood_max >= options_.min_likelihood;
   evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
   safety_ = evidence_steps_ < options_.regular_after;
   out.safety = safety_;

@@ -9,7 +9,9 @@
 namespace triact {
 
 // Runs of one action over consecutive frames; a run shorter than min_frames joins the run
-// before it (the recogniser's flicker is no segment of its own).
-std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames = 3);
+// before it (the recogniser's flicker is no segment of its own). A frame's action is that of
+// the window ending there, whose middle lies `lag` frames earlier: the segments are moved back
+// by that much (the first begins at the first frame, the last ends at the last).
+std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames = 3, int lag = 0);
 
 }  // namespace triact

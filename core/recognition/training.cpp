@@ -74,7 +74,7 @@ RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, cons
       const std::string label = labelAt(seq.labels, seq.frames[end]);
       if (label.empty()) continue;
       const bool known = label != kUnknown;
-      known_x.push_back(windowFeatures(w, m.task, seq.up, FeatureSet::kDistance));
+      known_x.push_back(windowFeatures(w, m.task, seq.up, FeatureSet::kSpatial));
       known_y.push_back(known ? 1 : 0);
       if (known && o.far_examples > 0 && end % static_cast<size_t>(o.far_examples) == 0) {
         // [ours] Known motion moved away from the workpiece is unknown motion: working
@@ -84,7 +84,7 @@ RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, cons
         Eigen::Vector3d offset(gauss(rng), gauss(rng), gauss(rng));
         offset = offset.normalized() * distance(rng);
         for (auto& p : far.points) p += offset;
-        known_x.push_back(windowFeatures(far, m.task, seq.up, FeatureSet::kDistance));
+        known_x.push_back(windowFeatures(far, m.task, seq.up, FeatureSet::kSpatial));
         known_y.push_back(0);
       }
       if (!known) continue;
@@ -94,6 +94,10 @@ RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, cons
       if (transfer) continue;
       action_x.push_back(windowFeatures(w, m.task, seq.up, FeatureSet::kSpatial));
       action_y.push_back(action_index.at(label));
+    }
+    for (const auto& other : seq.others) {
+      known_x.push_back(windowFeatures(other, m.task, seq.up, FeatureSet::kSpatial));
+      known_y.push_back(0);
     }
     // Reference trajectories and durations from the labelled segments.
     std::map<int, size_t> index_of_frame;

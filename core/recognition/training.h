@@ -21,6 +21,10 @@ struct TrainingSequence {
   std::vector<double> times_s;  // one per frame
   Trajectory points;            // world, mm, one per frame
   Eigen::Vector3d up = Eigen::Vector3d(0, -1, 0);  // world direction of height (cam0's image up)
+  // Windows of the other tracked objects (body parts, passers-by), away from the relevant
+  // one: examples of motion that is none of the task's, so that the recogniser learns to
+  // find the relevant object among all tracks.
+  std::vector<Window> others;
 };
 
 struct TrainingOptions {
