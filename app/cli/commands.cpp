@@ -219,6 +219,12 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   recognise->add_option("--fresh-particles", recognise_cmd.options.fresh, "New particles M per step")->capture_default_str();
   recognise->add_option("--ldt-epsilon", recognise_cmd.options.epsilon_mm, "LDT: points closer than this match, mm")
       ->capture_default_str();
+  recognise->add_option("--unknown-threshold", recognise_cmd.options.unknown_threshold,
+                        "Safety mode when the relevant track's p(unknown) is above this")
+      ->capture_default_str();
+  recognise->add_option("--fresh-weight", recognise_cmd.options.fresh_weight,
+                        "Weight of the M new particles' likelihood (0-1)")
+      ->capture_default_str();
 
   int bench_frames = 40;
   auto* bench = app.add_subcommand("bench", "Speed of each stage on the built-in synthetic scene (ms per frame triple)");

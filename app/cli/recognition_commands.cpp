@@ -62,7 +62,7 @@ TrainingSequence trainingSequence(const std::string& sequence_dir, const std::st
     t.points.push_back(it->second);
     hand_at[h.frame] = it->second;
   }
-  // The other tracks' windows, every 4th frame, where they are 150 mm or more from the hand.
+  // The other tracks' windows, every 8th frame, where they are 250 mm or more from the hand.
   std::map<int, std::tuple<std::vector<int>, std::vector<double>, Trajectory>> by_track;
   for (const auto& [key, centre] : centres) {
     auto hand = hand_at.find(key.first);
@@ -72,7 +72,7 @@ TrainingSequence trainingSequence(const std::string& sequence_dir, const std::st
     times.push_back(seq->timeMs(key.first) / 1000.0);
     points.push_back(centre);
     Window w;
-    if (frames.size() % 4 == 0 && (centre - hand->second).norm() >= 150.0 &&
+    if (frames.size() % 8 == 0 && (centre - hand->second).norm() >= 250.0 &&
         windowAt(frames, times, points, frames.size() - 1, window, 2, w))
       t.others.push_back(std::move(w));
   }

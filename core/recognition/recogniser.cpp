@@ -12,6 +12,7 @@ namespace triact {
 void RecognitionOptions::check() const {
   if (particles < 1 || fresh < 0 || fresh > particles)
     throw Error("recognition options: expected particles >= 1 and 0 <= fresh <= particles");
+  if (fresh_weight < 0.0 || fresh_weight > 1.0) throw Error("recognition option fresh_weight: expected 0 to 1");
   if (!(epsilon_mm > 0.0)) throw Error("recognition option epsilon_mm: expected a distance > 0");
   if (phase_offsets < 0) throw Error("recognition option phase_offsets: expected >= 0");
   if (regular_after < 1) throw Error("recognition option regular_after: expected >= 1");
@@ -126,6 +127,7 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   next.reserve(n);
   double total = 0.0;
   for (const auto& p : particles_) total += p.weight;
+  for (auto& p : particles_) p.fresh = false;
   if (total > 0.0 && keep > 0) {
     std::uniform_real_distribution<double> u(0.0, total / keep);
     double target = u(rng_), acc = 0.0;
@@ -139,6 +141,7 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   while (static_cast<int>(next.size()) < n) {
     Particle p;
     spread(p, candidates);
+    p.fresh = true;
     next.push_back(p);
   }
   particles_ = std::move(next);
@@ -163,9 +166,10 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
     }
     const double similarity = match(p.track, windows.at(p.track).points, p.state, std::min(p.phase, 1.0));
     const double d = discriminant.at(p.track)[model_.states[p.state].class_index];
-    p.weight = std::pow(similarity, options_.sharpness) * d;
+    const double likelihood = std::pow(similarity, options_.sharpness) * d;
+    p.weight = p.fresh ? options_.fresh_weight * likelihood : likelihood;
     likelihood_sum += p.weight;
-    likelihood_max = std::max(likelihood_max, p.weight);
+    likelihood_max = std::max(likelihood_max, likelihood);
   }
   if (likelihood_sum <= 0.0)
     for (auto& p : particles_) p.weight = 1.0;

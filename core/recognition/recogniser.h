@@ -28,6 +28,8 @@ struct RecognitionOptions {
                                // for the paper's; with ours, 40 mm gave 50% frame accuracy on test_01, 80 mm 62%)
   int phase_offsets = 2;       // sub-trajectories searched up to this many steps around the phase
   double phase_noise = 0.25;   // relative spread of the phase advance
+  double fresh_weight = 0.25;  // [ours] the M new particles' likelihood counts this much: a jump out of the
+                               // task's order needs clearly better evidence than following it
   double sharpness = 3.0;      // weight uses similarity^sharpness
   double unknown_threshold = 0.5;  // safety when the relevant track's p(unknown) is above this
   double min_likelihood = 0.05;    // safety when no particle's likelihood reaches this (nothing matches)
@@ -64,6 +66,7 @@ class Recogniser {
     double phase = 0.0;
     int track = -1;  // track id
     double weight = 0.0;
+    bool fresh = false;  // spread this step
   };
   struct History {
     std::vector<int> frames;

@@ -1,6 +1,7 @@
 #include "app/cli/commands.h"
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include <filesystem>
 #include <regex>
@@ -230,6 +231,46 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   const Result missing = run({"eval", dir.file("other")});
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.err.find("run 'triact run"), std::string::npos) << missing.err;
+}
+
+TEST(Cli, TrainRecogniseAndEvalTheRecognition) {
+  test::TempDir dir;
+  const std::string seq = dir.file("seq");
+  // One whole cycle at quarter size: every state lies wholly inside the sequence.
+  ASSERT_EQ(run({"synth", seq, "--frames", "330", "--seed", "5", "--width", "320", "--height", "240", "--focal", "400",
+                 "--interruptions", "0"})
+                .status,
+            0);
+  const std::string model = dir.file("model");
+  const Result t = run({"train", seq, "--model", model});
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_NE(t.out.find("tracked"), std::string::npos) << t.out;  // it tracked the sequence first
+  EXPECT_NE(t.out.find("transfer:plug>screw1"), std::string::npos) << t.out;
+  for (const char* f : {"model.json", "task.yaml", "references.json", "transfer.yaml", "action.yaml", "known.yaml"})
+    EXPECT_TRUE(std::filesystem::exists(model + "/" + f)) << f;
+  const Result r = run({"recognise", seq, "--model", model});
+  ASSERT_EQ(r.status, 0) << r.err;
+  const std::string rec = test::readText(seq + "/triact/recognition.csv");
+  EXPECT_EQ(rec.substr(0, rec.find('\n')),
+            "frame,mode,action,track_id,p_unknown,p_transfer,p_screw1,p_screw2,p_clean,p_plug");
+  const Result e = run({"eval", seq, "--json", dir.file("eval.json")});
+  ASSERT_EQ(e.status, 0) << e.err;
+  EXPECT_NE(e.out.find("Table 1"), std::string::npos) << e.out;
+  const auto json = nlohmann::json::parse(test::readText(dir.file("eval.json")));
+  ASSERT_TRUE(json.contains("recognition"));
+  // On its own training sequence the recogniser gets most frames right.
+  EXPECT_GT(json["recognition"]["frame_accuracy"].get<double>(), 0.6) << e.out;
+  // A run with the model writes stage 3 too; a broken model is refused with its file named.
+  const Result full = run({"run", seq, "--model", model, "--max-frames", "20"});
+  ASSERT_EQ(full.status, 0) << full.err;
+  EXPECT_TRUE(std::filesystem::exists(seq + "/triact/segments.csv"));
+  test::writeText(model + "/model.json", "{\"format\": \"triact-model\", \"version\": 2}");
+  const Result bad = run({"recognise", seq, "--model", model});
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("model.json"), std::string::npos) << bad.err;
+  // A run without stage 3 leaves no stale recognition behind.
+  ASSERT_EQ(run({"run", seq, "--model", "none", "--max-frames", "10"}).status, 0);
+  EXPECT_FALSE(std::filesystem::exists(seq + "/triact/segments.csv"));
 }
 
 }  // namespace

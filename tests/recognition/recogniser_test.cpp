@@ -119,3 +119,19 @@ TEST(RecognitionModel, SavesAndLoadsAndRejectsAnotherVersion) {
 
 }  // namespace
 }  // namespace triact
+
+namespace triact {
+namespace {
+
+// The built-in model that `triact run` uses by default must load with this code (features,
+// format) and fit the default task.
+TEST(RecognitionModel, TheBuiltInModelLoadsAndFitsTheDefaultTask) {
+  const RecognitionModel m = loadModel(std::string(TRIACT_SOURCE_DIR) + "/resources/model");
+  EXPECT_EQ(m.task.cycle, Task::defaultTask().cycle);
+  EXPECT_EQ(m.classNames(), Task::defaultTask().classNames());
+  EXPECT_EQ(m.states.size(), 2 * m.task.cycle.size());
+  EXPECT_GE(m.references.size(), m.states.size());
+}
+
+}  // namespace
+}  // namespace triact
