@@ -209,6 +209,9 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   train->add_option("--model", train_cmd.model, "Model folder to write")->required();
   train->add_option("--window", train_cmd.options.window, "Window W, time steps")->capture_default_str();
   train->add_option("--trees", train_cmd.options.forest.trees, "Trees per classifier")->capture_default_str();
+  train->add_option("--with-truth", train_cmd.with_truth,
+                    "Also learn the classifiers from the ground-truth hand where there is one (1/0)")
+      ->capture_default_str();
 
   RecogniseCommand recognise_cmd;
   auto* recognise = app.add_subcommand("recognise", "Stage 3 alone over the tracks of an earlier run (SEQ/triact/tracks.csv): "

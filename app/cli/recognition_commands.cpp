@@ -79,6 +79,23 @@ TrainingSequence trainingSequence(const std::string& sequence_dir, const std::st
   return t;
 }
 
+TrainingSequence truthSequence(const std::string& sequence_dir) {
+  const auto seq = Sequence::open(sequence_dir);
+  TrainingSequence t;
+  t.name = fs::path(sequence_dir).filename().string() + " (ground truth)";
+  t.task = seq->task();
+  t.labels = seq->labels();
+  t.up = -seq->rig().cam(0).R.row(1).transpose();
+  t.references = false;
+  for (const auto& [frame, g] : seq->groundTruth()) {
+    if (!g.hasWrist() || !g.fingertip.allFinite()) continue;
+    t.frames.push_back(frame);
+    t.times_s.push_back(seq->timeMs(frame) / 1000.0);
+    t.points.push_back(g.wrist + 0.42 * (g.fingertip - g.wrist));  // the palm's centre
+  }
+  return t;
+}
+
 int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ostream& err) {
   if (cmd.model.empty()) throw Error("train: --model DIR is required");
   std::vector<TrainingSequence> sequences;
@@ -98,6 +115,9 @@ int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ost
     }
     sequences.push_back(trainingSequence(dir, results.string(), cmd.options.window));
   }
+  if (cmd.with_truth)
+    for (const auto& dir : cmd.sequences)
+      if (Sequence::open(dir)->hasGroundTruth()) sequences.push_back(truthSequence(dir));
   const RecognitionModel model = trainModel(sequences, cmd.options);
   saveModel(cmd.model, model);
   out << "wrote " << cmd.model << ": " << model.states.size() << " states, " << model.references.size()

@@ -15,8 +15,13 @@ struct TrainCommand {
   std::vector<std::string> sequences;
   std::string model;  // output folder
   TrainingOptions options;
+  bool with_truth = true;  // also learn the classifiers from the ground-truth hand of sequences that have one
 };
 int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ostream& err);
+
+// The ground-truth hand's trajectory (the palm, where the hand's track centres are) of a
+// sequence with groundtruth.csv, as classifier training data; no references, no others.
+TrainingSequence truthSequence(const std::string& sequence_dir);
 
 // `triact recognise SEQ...`: stage 3 alone, over the tracks of an earlier run.
 struct RecogniseCommand {

@@ -12,7 +12,17 @@ struct Motion {
   double speed_mean = 0, speed_std = 0, path = 0, straightness = 0, turning = 0, height = 0;
 };
 
-Motion motionOf(const Window& w, const Eigen::Vector3d& up, const Eigen::Vector3d& origin) {
+// The window with each inner point averaged with its neighbours: the tracker's jitter of a few
+// centimetres per frame would otherwise dominate speed and turning.
+Window smoothed(const Window& w) {
+  Window s = w;
+  for (size_t i = 1; i + 1 < w.points.size(); ++i)
+    s.points[i] = 0.25 * w.points[i - 1] + 0.5 * w.points[i] + 0.25 * w.points[i + 1];
+  return s;
+}
+
+Motion motionOf(const Window& raw, const Eigen::Vector3d& up, const Eigen::Vector3d& origin) {
+  const Window w = smoothed(raw);
   Motion m;
   const size_t n = w.points.size();
   if (n == 0) return m;

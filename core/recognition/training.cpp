@@ -67,7 +67,7 @@ RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, cons
   for (const auto& seq : sequences) {
     if (!sameTask(seq.task, m.task))
       throw Error(seq.name + ": its task.yaml differs from " + sequences[0].name + "'s; a model is trained for one task");
-    m.trained_from.push_back(seq.name);
+    if (seq.references) m.trained_from.push_back(seq.name);
     Window w;
     for (size_t end = 0; end < seq.frames.size(); ++end) {
       if (!windowAt(seq.frames, seq.times_s, seq.points, end, o.window, o.max_frame_gap, w)) continue;
@@ -99,6 +99,7 @@ RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, cons
       known_x.push_back(windowFeatures(other, m.task, seq.up, FeatureSet::kSpatial));
       known_y.push_back(0);
     }
+    if (!seq.references) continue;
     // Reference trajectories and durations from the labelled segments.
     std::map<int, size_t> index_of_frame;
     for (size_t i = 0; i < seq.frames.size(); ++i) index_of_frame[seq.frames[i]] = i;

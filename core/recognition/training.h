@@ -25,6 +25,7 @@ struct TrainingSequence {
   // one: examples of motion that is none of the task's, so that the recogniser learns to
   // find the relevant object among all tracks.
   std::vector<Window> others;
+  bool references = true;  // cut reference trajectories and durations from it (false: classifier data only)
 };
 
 struct TrainingOptions {
