@@ -195,6 +195,9 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--hand-appearance", run_cmd.options.tracker.hand_appearance,
                   "The hand's mean shift weights points by its grey-value model (1/0)")
       ->capture_default_str();
+  run->add_option("--hand-hidden-steps", run_cmd.options.tracker.max_hand_hidden_steps,
+                  "Steps without moving points at the hand before it is re-initialised from a moving track near it")
+      ->capture_default_str();
   run->add_flag("--progress", progress, "Show progress on stderr");
 
   EvalCommand eval_cmd;

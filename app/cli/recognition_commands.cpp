@@ -121,7 +121,7 @@ int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ost
   const RecognitionModel model = trainModel(sequences, cmd.options);
   saveModel(cmd.model, model);
   out << "wrote " << cmd.model << ": " << model.states.size() << " states, " << model.references.size()
-      << " reference trajectories, from " << sequences.size() << " sequences\n";
+      << " reference trajectories, from " << model.trained_from.size() << " sequences\n";
   for (size_t s = 0; s < model.states.size(); ++s) {
     int refs = 0;
     for (const auto& r : model.references) refs += r.state == static_cast<int>(s);

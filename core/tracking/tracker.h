@@ -41,7 +41,8 @@ struct TrackerOptions {
   double hand_radius_mm = 90.0;      // the hand's own points, for its axis
   double arm_radius_mm = 250.0;      // the arm around the hand: which end of the hand's axis is the wrist
   Eigen::Vector3d hand_axes_mm = Eigen::Vector3d(90.0, 60.0, 45.0);  // the hand track's ellipsoid
-  int max_hand_hidden_steps = 5;     // hidden for longer: the hand is re-initialised
+  int max_hand_hidden_steps = 28;    // hidden for longer (2 s at 14 fps) it is re-initialised; with 5 steps a hand
+                                     // holding still at the plug was handed to the other arm (track_05: 166 -> 53 mm)
   double reinit_distance_mm = 300.0; // ... from a moving track within this of its last position
   double cluster_pull = 0.5;         // [ours] after the mean shifts, a track moves this fraction of the
                                      // way to the nearest detected object within pull_distance_mm (0: off)
