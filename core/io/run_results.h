@@ -1,0 +1,66 @@
+#pragma once
+// The results of a run read back from their folder (sequence-format.md, "What Triact
+// writes"; by default SEQ/triact/): tracks.csv and hand.csv of stages 1-2, and
+// recognition.csv and segments.csv when stage 3 ran. The pipeline writes them
+// (core/pipeline/run_controller.h); the GUI shows them. Errors name the file and the line.
+
+#include <Eigen/Core>
+#include <string>
+#include <utility>
+#include <vector>
+
+#include "core/geometry/ellipsoid.h"
+#include "core/io/labels.h"
+
+namespace triact {
+
+// One row of tracks.csv. The ellipsoid's `reference` is left as the identity: the file
+// holds no rig, and a reader that projects it sets cam0's rotation (Ellipsoid).
+struct TrackRecord {
+  int frame = 0;
+  int track_id = 0;
+  Ellipsoid ellipsoid;
+};
+
+// One row of hand.csv: the estimated wrist (world, mm).
+struct HandRecord {
+  int frame = 0;
+  int track_id = 0;
+  Eigen::Vector3d wrist = Eigen::Vector3d::Zero();
+  bool reinit = false;  // the hand was re-initialised in this frame
+};
+
+// One row of recognition.csv.
+struct RecognitionRecord {
+  int frame = 0;
+  bool safety = false;             // mode: safety or regular
+  std::string action;              // the recognised class
+  int track_id = -1;               // the relevant track, -1: none
+  std::vector<double> likelihood;  // one per class of RunResults::classes
+};
+
+struct RunResults {
+  std::string dir;
+  std::vector<TrackRecord> tracks;  // by frame, increasing
+  std::vector<HandRecord> hand;     // by frame, increasing, one per frame at most
+  // Stage 3; empty when recognition.csv is missing (a run of stages 1-2 only).
+  std::vector<std::string> classes;  // from recognition.csv's header p_<class>
+  std::vector<RecognitionRecord> recognition;  // by frame, increasing
+  std::vector<Segment> segments;               // segments.csv; empty when missing
+
+  bool hasRecognition() const { return !classes.empty(); }
+  // The tracks of frame `frame`: a range of `tracks`, empty when it has none.
+  std::pair<const TrackRecord*, const TrackRecord*> tracksAt(int frame) const;
+  // The hand estimate of frame `frame`, or nullptr.
+  const HandRecord* handAt(int frame) const;
+  // The recognition of frame `frame`, or nullptr.
+  const RecognitionRecord* recognitionAt(int frame) const;
+};
+
+// True when `dir` holds a run's results (its tracks.csv or hand.csv).
+bool hasRunResults(const std::string& dir);
+// Reads the results in `dir`. tracks.csv and hand.csv are required, recognition.csv and
+// segments.csv optional. Throws triact::Error naming the file and line at fault.
+RunResults readRunResults(const std::string& dir);
+
+}  // namespace triact

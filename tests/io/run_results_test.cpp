@@ -1,0 +1,130 @@
+#include "core/io/run_results.h"
+
+#include <gtest/gtest.h>
+
+#include "tests/support/expect_error.h"
+#include "tests/support/temp_dir.h"
+
+namespace triact {
+namespace {
+
+using test::TempDir;
+
+// The files as writeRunResult writes them (core/pipeline/run_controller.cpp).
+const char* kTracks =
+    "frame,track_id,cx,cy,cz,theta,a,b,c\n"
+    "0,1,10.5,-20,2500,0.25,60,40,50\n"
+    "0,3,-300,100,2700,0,80,70,60\n"
+    "1,1,12,-21,2490,0.3,61,41,50\n"
+    "3,3,-290,101,2701,-0.1,80,70,60\n";
+const char* kHand =
+    "frame,track_id,x,y,z,reinit\n"
+    "0,1,15,-10,2480,1\n"
+    "1,1,16,-11,2481,0\n"
+    "3,3,-280,95,2690,1\n";
+const char* kRecognition =
+    "frame,mode,action,track_id,p_unknown,p_transfer,p_screw1\n"
+    "0,safety,unknown,-1,1,0,0\n"
+    "1,regular,screw1,1,0.1,0.2,0.7\n";
+const char* kSegments = "begin_frame,end_frame,action\n0,0,unknown\n1,3,screw1\n";
+
+void writeStages12(const TempDir& dir) {
+  test::writeText(dir.file("tracks.csv"), kTracks);
+  test::writeText(dir.file("hand.csv"), kHand);
+}
+
+TEST(RunResults, ReadsTracksAndHandWithoutRecognition) {
+  TempDir dir;
+  EXPECT_FALSE(hasRunResults(dir.path()));
+  writeStages12(dir);
+  EXPECT_TRUE(hasRunResults(dir.path()));
+  const RunResults r = readRunResults(dir.path());
+  ASSERT_EQ(r.tracks.size(), 4u);
+  EXPECT_EQ(r.tracks[0].track_id, 1);
+  EXPECT_DOUBLE_EQ(r.tracks[0].ellipsoid.center.x(), 10.5);
+  EXPECT_DOUBLE_EQ(r.tracks[0].ellipsoid.theta, 0.25);
+  EXPECT_DOUBLE_EQ(r.tracks[0].ellipsoid.axes.y(), 40.0);
+  ASSERT_EQ(r.hand.size(), 3u);
+  EXPECT_TRUE(r.hand[0].reinit);
+  EXPECT_FALSE(r.hand[1].reinit);
+  EXPECT_DOUBLE_EQ(r.hand[2].wrist.z(), 2690.0);
+  EXPECT_FALSE(r.hasRecognition());
+  EXPECT_TRUE(r.segments.empty());
+
+  auto [first, last] = r.tracksAt(0);
+  ASSERT_EQ(last - first, 2);
+  EXPECT_EQ(first[1].track_id, 3);
+  auto none = r.tracksAt(2);
+  EXPECT_EQ(none.first, none.second);
+  EXPECT_EQ(r.tracksAt(3).second - r.tracksAt(3).first, 1);
+  ASSERT_NE(r.handAt(3), nullptr);
+  EXPECT_EQ(r.handAt(3)->track_id, 3);
+  EXPECT_EQ(r.handAt(2), nullptr);
+  EXPECT_EQ(r.recognitionAt(1), nullptr);
+}
+
+TEST(RunResults, ReadsRecognitionClassesFromTheHeaderAndSegments) {
+  TempDir dir;
+  writeStages12(dir);
+  test::writeText(dir.file("recognition.csv"), kRecognition);
+  test::writeText(dir.file("segments.csv"), kSegments);
+  const RunResults r = readRunResults(dir.path());
+  ASSERT_TRUE(r.hasRecognition());
+  EXPECT_EQ(r.classes, (std::vector<std::string>{"unknown", "transfer", "screw1"}));
+  ASSERT_EQ(r.recognition.size(), 2u);
+  EXPECT_TRUE(r.recognition[0].safety);
+  EXPECT_EQ(r.recognition[0].track_id, -1);
+  ASSERT_NE(r.recognitionAt(1), nullptr);
+  EXPECT_EQ(r.recognitionAt(1)->action, "screw1");
+  EXPECT_EQ(r.recognitionAt(1)->likelihood, (std::vector<double>{0.1, 0.2, 0.7}));
+  ASSERT_EQ(r.segments.size(), 2u);
+  EXPECT_EQ(r.segments[1], (Segment{1, 3, "screw1"}));
+}
+
+TEST(RunResults, ABrokenLineIsAnErrorNamingFileAndLine) {
+  TempDir dir;
+  writeStages12(dir);
+  test::writeText(dir.file("tracks.csv"), std::string(kTracks) + "4,1,1,2,x,0,1,1,1\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "tracks.csv:6:", "cz 'x' is not a number");
+  test::writeText(dir.file("tracks.csv"), std::string(kTracks) + "2,1,1,2,3,0,1,1,1\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "tracks.csv:6:", "frame 2 is before frame 3");
+  test::writeText(dir.file("tracks.csv"), std::string(kTracks) + "3,3,1,2,3,0,1,1,1\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "tracks.csv:6:", "track 3 has a second row");
+  test::writeText(dir.file("tracks.csv"), std::string(kTracks) + "4,1,1,2,3,0,0,1,1\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "tracks.csv:6:", "a must be positive");
+  writeStages12(dir);
+
+  test::writeText(dir.file("hand.csv"), std::string(kHand) + "5,1,1,2,3,2\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "hand.csv:5:", "reinit '2'");
+  test::writeText(dir.file("hand.csv"), std::string(kHand) + "3,1,1,2,3,0\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "hand.csv:5:", "frame 3 has a second row");
+  test::writeText(dir.file("hand.csv"), std::string(kHand) + "5,1,1,2\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "hand.csv:5:", "expected 6 fields");
+  writeStages12(dir);
+
+  test::writeText(dir.file("recognition.csv"), std::string(kRecognition) + "2,regular,hammer,1,0,0,1\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "recognition.csv:4:", "action 'hammer'");
+  test::writeText(dir.file("recognition.csv"), std::string(kRecognition) + "2,fast,screw1,1,0,0,1\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "recognition.csv:4:", "mode 'fast'");
+  test::writeText(dir.file("recognition.csv"), "frame,mode,action,track_id,likelihood\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "recognition.csv:1:", "'likelihood' is not p_<class>");
+  test::writeText(dir.file("recognition.csv"), kRecognition);
+
+  test::writeText(dir.file("segments.csv"), std::string(kSegments) + "3,5,screw1\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "segments.csv:4:", "overlaps");
+  test::writeText(dir.file("segments.csv"), std::string(kSegments) + "4,5,plug\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "segments.csv:4:", "action 'plug'");
+}
+
+TEST(RunResults, MissingStageOneTwoFilesAreErrors) {
+  TempDir dir;
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "tracks.csv", "cannot be opened");
+  test::writeText(dir.file("tracks.csv"), kTracks);
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "hand.csv", "cannot be opened");
+  test::writeText(dir.file("hand.csv"), kHand);
+  test::writeText(dir.file("segments.csv"), kSegments);
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "segments.csv", "without recognition.csv");
+}
+
+}  // namespace
+}  // namespace triact
