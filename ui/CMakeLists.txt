@@ -18,6 +18,8 @@ add_library(triact_ui STATIC
   depth_cloud.cpp
   depth_cloud_view.cpp
   frame_navigator.cpp
+  camera_overlay.cpp
+  hand_error_plot.cpp
   main_window.cpp)
 set_target_properties(triact_ui PROPERTIES AUTOMOC ON)
 target_include_directories(triact_ui PUBLIC ${CMAKE_SOURCE_DIR})

@@ -2,6 +2,8 @@
 
 #include <QPaintEvent>
 #include <QPainter>
+#include <QPainterPath>
+#include <cmath>
 
 #include "core/util/strings.h"
 
@@ -12,6 +14,18 @@ constexpr QRgb kBackground = qRgb(32, 32, 32);
 constexpr QRgb kCaption = qRgb(230, 230, 230);
 constexpr QRgb kMessage = qRgb(220, 120, 80);
 constexpr int kMargin = 4;
+constexpr double kTrackPen = 1.5;  // px on screen, whatever the image's scale
+constexpr double kHandPen = 3.5;
+constexpr double kCross = 7.0;    // half size of the wrist's cross
+constexpr double kMarker = 3.5;   // radius / half size of the point markers
+
+// Text with a dark outline, readable on any grey.
+void drawLabel(QPainter& painter, const QPointF& at, const QString& text, const QColor& colour) {
+  QPainterPath path;
+  path.addText(at, painter.font(), text);
+  painter.strokePath(path, QPen(QColor(0, 0, 0, 190), 3.0));
+  painter.fillPath(path, colour);
+}
 
 }  // namespace
 
@@ -36,6 +50,17 @@ void CameraView::setMessage(const QString& message, int frame) {
   image_ = QImage();
   frame_ = frame;
   message_ = message;
+  overlay_ = {};
+  update();
+}
+
+void CameraView::setOverlay(const CameraOverlay& overlay) {
+  overlay_ = overlay;
+  update();
+}
+
+void CameraView::setOverlayVisible(OverlayKind kind, bool visible) {
+  overlay_visible_[static_cast<int>(kind)] = visible;
   update();
 }
 
@@ -53,6 +78,12 @@ QRect CameraView::imageRect() const {
   const QSize size = image_.size().scaled(area.size(), Qt::KeepAspectRatio);
   return QRect(area.x() + (area.width() - size.width()) / 2, area.y() + (area.height() - size.height()) / 2,
                size.width(), size.height());
+}
+
+QPointF CameraView::toWidget(const Eigen::Vector2d& pixel) const {
+  const QRect r = imageRect();
+  if (r.isEmpty()) return {};
+  return {r.x() + (pixel.x() + 0.5) * r.width() / image_.width(), r.y() + (pixel.y() + 0.5) * r.height() / image_.height()};
 }
 
 QSize CameraView::sizeHint() const { return {320, 240 + captionHeight()}; }
@@ -75,6 +106,61 @@ void CameraView::paintEvent(QPaintEvent* /*event*/) {
   // Smooth when shrinking (no aliasing); when enlarging, nearest shows the pixels as they are.
   painter.setRenderHint(QPainter::SmoothPixmapTransform, target.width() < image_.width());
   painter.drawImage(target, image_);
+  paintOverlay(painter, target);
+}
+
+void CameraView::paintOverlay(QPainter& painter, const QRect& target) const {
+  if (overlay_.empty()) return;
+  painter.save();
+  painter.setClipRect(target);
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  painter.setBrush(Qt::NoBrush);
+  const double scale = double(target.width()) / image_.width();
+  const bool tracks = overlayVisible(OverlayKind::kTracks), hand = overlayVisible(OverlayKind::kHand);
+  // The hand's track last, so that its highlight lies on top.
+  for (int pass = 0; pass < 2; ++pass) {
+    for (const CameraOverlay::Track& t : overlay_.tracks) {
+      const bool highlighted = t.hand && hand;
+      if (highlighted != (pass == 1) || (!highlighted && !tracks)) continue;
+      const QColor colour = highlighted ? handColour() : trackColour(t.track_id);
+      const QPointF centre = toWidget(t.ellipse.center);
+      painter.save();
+      painter.translate(centre);
+      painter.rotate(t.ellipse.angle * 180.0 / M_PI);
+      painter.setPen(QPen(colour, highlighted ? kHandPen : kTrackPen));
+      painter.drawEllipse(QPointF(0, 0), t.ellipse.major * scale, t.ellipse.minor * scale);
+      painter.restore();
+      // The id above the outline: the ellipse's half height is where its top lies.
+      const double s = std::sin(t.ellipse.angle), c = std::cos(t.ellipse.angle);
+      const double half_height = std::hypot(t.ellipse.major * s, t.ellipse.minor * c) * scale;
+      const QString label = QString::number(t.track_id);
+      drawLabel(painter, centre + QPointF(-painter.fontMetrics().horizontalAdvance(label) / 2.0, -half_height - 4),
+                label, colour);
+    }
+  }
+  if (hand && overlay_.has_wrist) {
+    const QPointF w = toWidget(overlay_.wrist);
+    painter.setPen(QPen(handColour(), 2.0));
+    painter.drawLine(w + QPointF(-kCross, -kCross), w + QPointF(kCross, kCross));
+    painter.drawLine(w + QPointF(-kCross, kCross), w + QPointF(kCross, -kCross));
+  }
+  if (overlayVisible(OverlayKind::kGroundTruth)) {
+    for (const CameraOverlay::Marker& m : overlay_.ground_truth) {
+      const QPointF p = toWidget(m.pixel);
+      painter.setPen(QPen(m.colour, 2.0));
+      painter.drawEllipse(p, kMarker, kMarker);
+      drawLabel(painter, p + QPointF(kMarker + 3, kMarker + 3), m.label, m.colour);
+    }
+  }
+  if (overlayVisible(OverlayKind::kActions)) {
+    for (const CameraOverlay::Marker& m : overlay_.actions) {
+      const QPointF p = toWidget(m.pixel);
+      painter.setPen(QPen(m.colour, 1.5));
+      painter.drawRect(QRectF(p - QPointF(kMarker, kMarker), p + QPointF(kMarker, kMarker)));
+      drawLabel(painter, p + QPointF(kMarker + 3, -kMarker - 2), m.label, m.colour);
+    }
+  }
+  painter.restore();
 }
 
 }  // namespace triact

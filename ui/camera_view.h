@@ -1,12 +1,19 @@
 #pragma once
 // One camera's 8-bit grey image, scaled to fit the widget with its aspect ratio kept, under
 // a caption that names the camera and the frame. When there is no image (nothing open, or
-// the file could not be read) it shows a message in its place.
+// the file could not be read) it shows a message in its place. Over the image it draws an
+// overlay (camera_overlay.h) whose kinds are each switched on and off.
 
 #include <QImage>
+#include <QPointF>
 #include <QString>
 #include <QWidget>
+#include <array>
 #include <opencv2/core.hpp>
+
+#include "ui/camera_overlay.h"
+
+class QPainter;
 
 namespace triact {
 
@@ -20,6 +27,14 @@ class CameraView : public QWidget {
   void setImage(const cv::Mat& grey, int frame);
   // Shows `message` instead of an image for frame `frame` (-1: no frame).
   void setMessage(const QString& message, int frame = -1);
+  // Draws `overlay` (in the image's pixels) over the image until the next one; a message
+  // hides it.
+  void setOverlay(const CameraOverlay& overlay);
+  void clearOverlay() { setOverlay({}); }
+  const CameraOverlay& overlay() const { return overlay_; }
+  // All kinds are shown at first.
+  void setOverlayVisible(OverlayKind kind, bool visible);
+  bool overlayVisible(OverlayKind kind) const { return overlay_visible_[static_cast<int>(kind)]; }
 
   const QString& cameraName() const { return camera_name_; }
   int frame() const { return frame_; }            // -1 when none
@@ -30,6 +45,8 @@ class CameraView : public QWidget {
   // Where the image is drawn: the largest rectangle of the image's aspect ratio that fits
   // below the caption, centred. Empty when there is no image.
   QRect imageRect() const;
+  // Where image pixel `pixel` (origin at the centre of the top-left pixel) is drawn.
+  QPointF toWidget(const Eigen::Vector2d& pixel) const;
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
@@ -39,11 +56,14 @@ class CameraView : public QWidget {
 
  private:
   int captionHeight() const;
+  void paintOverlay(QPainter& painter, const QRect& target) const;
 
   QString camera_name_;
   int frame_ = -1;
   QImage image_;
   QString message_;
+  CameraOverlay overlay_;
+  std::array<bool, kNumOverlayKinds> overlay_visible_{true, true, true, true};
 };
 
 }  // namespace triact

@@ -5,10 +5,12 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Test)
 
 add_executable(ui_test
   ui_test_main.cpp
+  camera_overlay_test.cpp
   camera_view_test.cpp
   depth_cloud_test.cpp
   depth_cloud_view_test.cpp
   frame_navigator_test.cpp
+  hand_error_plot_test.cpp
   main_window_test.cpp
   main_window_render_test.cpp)
 target_link_libraries(ui_test PRIVATE triact_ui triact_test_support Qt5::Test GTest::gtest)
@@ -18,7 +20,8 @@ target_compile_definitions(ui_test PRIVATE
   TRIACT_RENDER_OUTPUT_DIR="${CMAKE_CURRENT_BINARY_DIR}/render_output")
 
 find_program(XVFB_RUN xvfb-run REQUIRED)
-foreach(suite CameraViewTest DepthCloudTest DepthCloudViewTest FrameNavigatorTest MainWindowTest MainWindowRenderTest)
+foreach(suite CameraOverlayTest CameraOverlayColourTest CameraViewTest DepthCloudTest DepthCloudViewTest
+        FrameNavigatorTest HandErrorPlotTest MainWindowTest MainWindowRenderTest)
   add_test(NAME ui.${suite}
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:ui_test> --gtest_filter=${suite}.*)
   # xvfb-run -a picks a free display by looking for lock files, which two starting at

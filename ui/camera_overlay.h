@@ -1,0 +1,54 @@
+#pragma once
+// What a camera view draws over its image, in that camera's pixel coordinates: the tracks
+// of a run reprojected (the ellipsoids' outlines, paper Sec. 2), the hand's track and its
+// wrist estimate, the ground-truth hand points and the task's action locations. Built from
+// the core's data with the view's rig camera, so CameraView itself knows no geometry.
+
+#include <Eigen/Core>
+#include <QColor>
+#include <QString>
+#include <vector>
+
+#include "core/geometry/camera.h"
+#include "core/geometry/ellipsoid.h"
+
+namespace triact {
+
+class Sequence;
+struct RunResults;
+
+// The kinds of overlay, each switched on and off by itself (View menu).
+enum class OverlayKind { kTracks, kHand, kGroundTruth, kActions };
+inline constexpr int kNumOverlayKinds = 4;
+
+struct CameraOverlay {
+  struct Track {
+    ImageEllipse ellipse;  // px
+    int track_id = 0;
+    bool hand = false;  // the hand's track (hand.csv) in this frame
+  };
+  struct Marker {
+    Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+    QString label;
+    QColor colour;
+  };
+  std::vector<Track> tracks;
+  bool has_wrist = false;  // a hand estimate in this frame
+  Eigen::Vector2d wrist = Eigen::Vector2d::Zero();
+  std::vector<Marker> ground_truth;  // wrist, fingertip, forearm when known
+  std::vector<Marker> actions;       // the task's action locations
+
+  bool empty() const { return tracks.empty() && !has_wrist && ground_truth.empty() && actions.empty(); }
+};
+
+// A colour of its own for each track id, never the hand's highlight.
+QColor trackColour(int track_id);
+// The hand's track and wrist estimate.
+inline QColor handColour() { return QColor(255, 220, 0); }
+
+// The overlay of frame `frame` in camera `camera` of `sequence`'s rig; `results` may be
+// null (no run yet). Things behind the camera are left out; things outside the image are
+// kept (the view clips them).
+CameraOverlay makeCameraOverlay(const Sequence& sequence, const RunResults* results, int camera, int frame);
+
+}  // namespace triact

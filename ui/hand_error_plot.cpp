@@ -1,0 +1,196 @@
+#include "ui/hand_error_plot.h"
+
+#include <QMouseEvent>
+#include <QPaintEvent>
+#include <QPainter>
+#include <QPainterPath>
+#include <algorithm>
+#include <cmath>
+
+namespace triact {
+namespace {
+
+constexpr QRgb kBackground = qRgb(32, 32, 32);
+constexpr QRgb kAxis = qRgb(150, 150, 150);
+constexpr QRgb kText = qRgb(220, 220, 220);
+constexpr QRgb kCurve = qRgb(90, 170, 255);
+constexpr QRgb kMean = qRgb(80, 230, 120);
+constexpr QRgb kThreshold = qRgb(240, 90, 80);
+constexpr QRgb kCursor = qRgb(255, 255, 255);
+constexpr int kLeft = 48;    // room for the error labels
+constexpr int kRight = 8;
+constexpr int kTop = 6;
+constexpr int kBottom = 18;  // room for the frame labels
+constexpr int kPlotHeight = 90;
+constexpr int kBandHeight = 12;
+constexpr int kBandGap = 3;
+
+}  // namespace
+
+HandErrorPlot::HandErrorPlot(QWidget* parent) : QWidget(parent) {
+  setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
+  setCursor(Qt::PointingHandCursor);
+}
+
+void HandErrorPlot::setFrameRange(int first, int last) {
+  first_frame_ = first;
+  last_frame_ = std::max(first, last);
+  update();
+}
+
+void HandErrorPlot::setErrors(const std::vector<Point>& points) {
+  points_ = points;
+  double sum = 0.0;
+  for (const Point& p : points_) sum += p.error_mm;
+  mean_ = points_.empty() ? 0.0 : sum / points_.size();
+  update();
+}
+
+void HandErrorPlot::setActions(const std::vector<Segment>& recognised, const std::vector<Segment>& truth,
+                               const std::vector<std::string>& classes) {
+  recognised_ = recognised;
+  truth_ = truth;
+  classes_ = classes;
+  updateGeometry();  // the height follows the rows
+  update();
+}
+
+void HandErrorPlot::clear() {
+  setErrors({});
+  setActions({}, {}, {});
+}
+
+void HandErrorPlot::setThreshold(double threshold_mm) {
+  threshold_ = threshold_mm;
+  update();
+}
+
+void HandErrorPlot::setCurrentFrame(int frame) {
+  current_frame_ = frame;
+  update();
+}
+
+QColor HandErrorPlot::actionColour(const std::string& action) const {
+  auto it = std::find(classes_.begin(), classes_.end(), action);
+  if (it == classes_.end() || action == "unknown") return QColor(110, 110, 110);
+  if (action == "transfer") return QColor(170, 170, 170);
+  return QColor::fromHsv((static_cast<int>(it - classes_.begin()) * 67 + 20) % 360, 170, 230);
+}
+
+int HandErrorPlot::bandsHeight() const {
+  if (!hasActions()) return 0;
+  return 2 * (kBandHeight + kBandGap);
+}
+
+QRect HandErrorPlot::plotRect() const { return QRect(kLeft, kTop, std::max(1, width() - kLeft - kRight), kPlotHeight); }
+
+double HandErrorPlot::xOfFrame(int frame) const {
+  const QRect r = plotRect();
+  if (last_frame_ == first_frame_) return r.left() + r.width() / 2.0;
+  const int f = std::clamp(frame, first_frame_, last_frame_);
+  return r.left() + double(f - first_frame_) / (last_frame_ - first_frame_) * r.width();
+}
+
+int HandErrorPlot::frameAtX(double x) const {
+  const QRect r = plotRect();
+  const double t = std::clamp((x - r.left()) / r.width(), 0.0, 1.0);
+  return first_frame_ + static_cast<int>(std::lround(t * (last_frame_ - first_frame_)));
+}
+
+double HandErrorPlot::maxError() const {
+  double m = threshold_;
+  for (const Point& p : points_) m = std::max(m, p.error_mm);
+  return m * 1.1;
+}
+
+double HandErrorPlot::yOfError(double error_mm) const {
+  const QRect r = plotRect();
+  return r.bottom() - std::clamp(error_mm / maxError(), 0.0, 1.0) * (r.height() - 1);
+}
+
+QSize HandErrorPlot::sizeHint() const { return {600, kTop + kPlotHeight + kBottom + bandsHeight()}; }
+
+QSize HandErrorPlot::minimumSizeHint() const { return {160, sizeHint().height()}; }
+
+void HandErrorPlot::paintEvent(QPaintEvent* /*event*/) {
+  QPainter painter(this);
+  painter.fillRect(rect(), QColor(kBackground));
+  const QRect r = plotRect();
+  const QFontMetrics fm = painter.fontMetrics();
+
+  // Axes, with the error scale on the left and the frame range below.
+  painter.setPen(QColor(kAxis));
+  painter.drawLine(r.bottomLeft(), r.bottomRight());
+  painter.drawLine(r.bottomLeft(), r.topLeft());
+  painter.setPen(QColor(kText));
+  const double top_mm = maxError();
+  painter.drawText(QRect(0, r.top() - 2, kLeft - 4, fm.height()), Qt::AlignRight | Qt::AlignTop,
+                   QString::number(top_mm, 'f', 0));
+  painter.drawText(QRect(0, r.bottom() - fm.height() + 2, kLeft - 4, fm.height()), Qt::AlignRight | Qt::AlignBottom,
+                   tr("0 mm"));
+  const int labels_y = r.bottom() + 2;
+  painter.drawText(QRect(r.left(), labels_y, r.width() / 2, fm.height()), Qt::AlignLeft | Qt::AlignTop,
+                   QString::number(first_frame_));
+  painter.drawText(QRect(r.left() + r.width() / 2, labels_y, r.width() / 2, fm.height()),
+                   Qt::AlignRight | Qt::AlignTop, QString::number(last_frame_));
+
+  // Threshold and mean as lines across the plot, labelled at the left.
+  painter.setRenderHint(QPainter::Antialiasing, true);
+  const auto hline = [&](double mm, QRgb colour, Qt::PenStyle style, const QString& label) {
+    const double y = yOfError(mm);
+    painter.setPen(QPen(QColor(colour), 1.0, style));
+    painter.drawLine(QPointF(r.left(), y), QPointF(r.right(), y));
+    painter.drawText(QRectF(0, y - fm.height() / 2.0, kLeft - 4, fm.height()), Qt::AlignRight | Qt::AlignVCenter,
+                     label);
+  };
+  hline(threshold_, kThreshold, Qt::DashLine, QString::number(threshold_, 'f', 0));
+  if (!points_.empty()) hline(mean_, kMean, Qt::SolidLine, tr("mean"));
+
+  // The error curve.
+  if (!points_.empty()) {
+    QPainterPath curve;
+    curve.moveTo(xOfFrame(points_[0].frame), yOfError(points_[0].error_mm));
+    for (size_t i = 1; i < points_.size(); ++i) curve.lineTo(xOfFrame(points_[i].frame), yOfError(points_[i].error_mm));
+    painter.setPen(QPen(QColor(kCurve), 1.5));
+    painter.drawPath(curve);
+  } else {
+    painter.setPen(QColor(kText));
+    painter.drawText(r, Qt::AlignCenter, tr("no hand estimate with a ground-truth wrist"));
+  }
+  painter.setRenderHint(QPainter::Antialiasing, false);
+
+  // The bands: recognised actions above the true labels.
+  if (hasActions()) {
+    const std::vector<Segment>* rows[] = {&recognised_, &truth_};
+    for (int row = 0; row < 2; ++row) {
+      const int y = r.bottom() + kBottom + row * (kBandHeight + kBandGap);
+      painter.fillRect(QRect(r.left(), y, r.width(), kBandHeight), QColor(50, 50, 50));
+      for (const Segment& s : *rows[row]) {
+        const double x0 = xOfFrame(s.begin_frame), x1 = xOfFrame(s.end_frame + 1);
+        painter.fillRect(QRectF(x0, y, std::max(1.0, x1 - x0), kBandHeight), actionColour(s.action));
+      }
+      painter.setPen(QColor(kText));
+      painter.drawText(QRect(0, y, kLeft - 4, kBandHeight), Qt::AlignRight | Qt::AlignVCenter,
+                       row == 0 ? tr("run") : tr("labels"));
+    }
+  }
+
+  // The cursor over everything.
+  if (current_frame_ >= 0) {
+    const double x = xOfFrame(current_frame_);
+    painter.setPen(QPen(QColor(kCursor), 1.0));
+    painter.drawLine(QPointF(x, r.top()), QPointF(x, height() - 1));
+  }
+}
+
+void HandErrorPlot::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return QWidget::mousePressEvent(event);
+  emit frameClicked(frameAtX(event->localPos().x()));
+}
+
+void HandErrorPlot::mouseMoveEvent(QMouseEvent* event) {
+  if (!(event->buttons() & Qt::LeftButton)) return QWidget::mouseMoveEvent(event);
+  emit frameClicked(frameAtX(event->localPos().x()));
+}
+
+}  // namespace triact
