@@ -10,19 +10,29 @@
 #include <QKeySequence>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStringList>
 #include <QVBoxLayout>
 #include <exception>
+#include <filesystem>
 #include <vector>
 
+#include "core/io/run_results.h"
 #include "core/io/sequence.h"
 #include "ui/camera_view.h"
 #include "ui/depth_cloud_view.h"
 #include "ui/frame_navigator.h"
+#include "ui/hand_error_plot.h"
 
 namespace triact {
+namespace {
+
+// Where a run's results lie in a sequence folder (sequence-format.md, "What Triact writes").
+constexpr const char* kResultsFolder = "triact";
+
+}  // namespace
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("Triact"));
@@ -47,14 +57,19 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   splitter->setChildrenCollapsible(false);
 
   navigator_ = new FrameNavigator;
+  plot_ = new HandErrorPlot;
+  plot_->setObjectName("handErrorPlot");
+  plot_->hide();  // until a sequence with results is open
   auto* central = new QWidget;
   auto* layout = new QVBoxLayout(central);
   layout->setContentsMargins(4, 4, 4, 0);
   layout->addWidget(splitter, 1);
   layout->addWidget(navigator_);
+  layout->addWidget(plot_);
   setCentralWidget(central);
 
   connect(navigator_, &FrameNavigator::indexChanged, this, &MainWindow::showFrame);
+  connect(plot_, &HandErrorPlot::frameClicked, this, &MainWindow::showFrameNumber);
   createMenus();
   statusBar()->showMessage(tr("File > Open a sequence folder"));
 }
@@ -79,6 +94,37 @@ void MainWindow::createMenus() {
   view->addSeparator();
   QAction* reset = view->addAction(tr("&Reset 3D view"), depth_view_, &DepthCloudView::resetView);
   reset->setShortcut(Qt::Key_R);
+
+  // The overlays, each on its own; how they were left is remembered.
+  view->addSeparator();
+  const struct {
+    OverlayKind kind;
+    const char* text;
+    Qt::Key key;
+    const char* setting;
+  } overlays[] = {{OverlayKind::kTracks, "&Tracks", Qt::Key_T, "overlays/tracks"},
+                  {OverlayKind::kHand, "&Hand", Qt::Key_H, "overlays/hand"},
+                  {OverlayKind::kGroundTruth, "&Ground truth", Qt::Key_G, "overlays/ground_truth"},
+                  {OverlayKind::kActions, "&Action locations", Qt::Key_A, "overlays/actions"}};
+  QSettings settings;
+  for (const auto& o : overlays) {
+    QAction* action = view->addAction(tr(o.text));
+    action->setCheckable(true);
+    action->setShortcut(o.key);
+    action->setChecked(settings.value(o.setting, true).toBool());
+    const OverlayKind kind = o.kind;
+    const QString key = o.setting;
+    connect(action, &QAction::toggled, this, [this, kind, key](bool on) {
+      setOverlayVisible(kind, on);
+      QSettings().setValue(key, on);
+    });
+    overlay_actions_[static_cast<int>(kind)] = action;
+    setOverlayVisible(kind, action->isChecked());
+  }
+}
+
+void MainWindow::setOverlayVisible(OverlayKind kind, bool visible) {
+  for (CameraView* v : camera_views_) v->setOverlayVisible(kind, visible);
 }
 
 void MainWindow::openWithDialog() {
@@ -106,13 +152,56 @@ bool MainWindow::openSequence(const QString& path) {
   for (int frame : sequence_->frames()) times.push_back(sequence_->timeMs(frame));
   navigator_->setFrames(sequence_->frames(), times);
   depth_view_->setCamera(sequence_->rig().cam(0));
+  const QString results_error = loadResults();
   showFrame(0);
+  // Showing the frame clears the status bar; the results' problem should stay in sight.
+  if (!results_error.isEmpty()) statusBar()->showMessage(results_error);
   if (!sequence_->warnings().empty() && statusBar()->currentMessage().isEmpty()) {
     QStringList warnings;
     for (const auto& w : sequence_->warnings()) warnings << QString::fromStdString(w);
     statusBar()->showMessage(warnings.join("; "), 15000);
   }
   return true;
+}
+
+QString MainWindow::loadResults() {
+  results_.reset();
+  plot_->clear();
+  plot_->hide();
+  const std::string dir = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
+  if (!hasRunResults(dir)) return {};
+  try {
+    results_ = std::make_shared<const RunResults>(readRunResults(dir));
+  } catch (const std::exception& e) {
+    // The images are still worth seeing: the sequence stays open without results.
+    const QString title =
+        tr("Cannot read the results in %1").arg(QDir::toNativeSeparators(QString::fromStdString(dir)));
+    reportError(title, QString::fromStdString(e.what()));
+    return title + ": " + QString::fromStdString(e.what());
+  }
+
+  // The hand's error, where the frame has a ground-truth wrist.
+  std::vector<HandErrorPlot::Point> errors;
+  for (const HandRecord& h : results_->hand) {
+    auto gt = sequence_->groundTruth().find(h.frame);
+    if (gt != sequence_->groundTruth().end() && gt->second.hasWrist())
+      errors.push_back({h.frame, (h.wrist - gt->second.wrist).norm()});
+  }
+  // The recognised action of a frame lasts until the next frame with a recognition.
+  std::vector<Segment> recognised;
+  for (const RecognitionRecord& r : results_->recognition) {
+    if (!recognised.empty() && recognised.back().action == r.action)
+      recognised.back().end_frame = r.frame;
+    else
+      recognised.push_back({r.frame, r.frame, r.action});
+  }
+  for (size_t i = 0; i + 1 < recognised.size(); ++i) recognised[i].end_frame = recognised[i + 1].begin_frame - 1;
+  plot_->setFrameRange(sequence_->frames().front(), sequence_->frames().back());
+  plot_->setErrors(errors);
+  plot_->setActions(recognised, results_->hasRecognition() ? sequence_->labels() : std::vector<Segment>{},
+                    results_->hasRecognition() ? results_->classes : sequence_->task().classNames());
+  plot_->show();
+  return {};
 }
 
 void MainWindow::setFrameIndex(int index) {
@@ -140,6 +229,7 @@ void MainWindow::showFrame(int index) {
   for (int c = 0; c < kNumCameras; ++c) {
     try {
       camera_views_[c]->setImage(sequence_->image(c, frame), frame);
+      camera_views_[c]->setOverlay(makeCameraOverlay(*sequence_, results_.get(), c, frame));
     } catch (const std::exception& e) {
       camera_views_[c]->setMessage(QString::fromStdString(e.what()), frame);
       errors << QString::fromStdString(e.what());
@@ -151,6 +241,7 @@ void MainWindow::showFrame(int index) {
     depth_view_->setMessage(QString::fromStdString(e.what()), frame);
     errors << QString::fromStdString(e.what());
   }
+  plot_->setCurrentFrame(frame);
   // A stale message would blame this frame for another one's broken file.
   if (errors.isEmpty())
     statusBar()->clearMessage();

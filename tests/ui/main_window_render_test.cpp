@@ -1,4 +1,5 @@
-// The main window as a person sees it, compared with tests/baselines/main_window.png.
+// The main window as a person sees it, compared with tests/baselines/main_window.png, and
+// cam0's view with a run's overlays, compared with tests/baselines/camera_view_overlays.png.
 
 #include <gtest/gtest.h>
 
@@ -8,7 +9,9 @@
 #include "tests/support/baseline_image.h"
 #include "tests/support/pattern_sequence.h"
 #include "tests/support/temp_dir.h"
+#include "tests/ui/results_sequence.h"
 #include "tests/ui/ui_test_util.h"
+#include "ui/camera_view.h"
 #include "ui/main_window.h"
 
 namespace triact {
@@ -28,6 +31,24 @@ TEST(MainWindowRenderTest, FrameTwoOfThePatternSequenceMatchesTheBaseline) {
   const cv::Mat picture = test::grabBgr(&window);
   const test::ImageComparison result = test::compareWithBaseline(
       picture, TRIACT_SOURCE_DIR "/tests/baselines/main_window.png", TRIACT_RENDER_OUTPUT_DIR);
+  ASSERT_TRUE(result.passed) << result.message;
+  std::cout << result.message << "\n";
+}
+
+TEST(MainWindowRenderTest, OverlaysOfARunMatchTheBaseline) {
+  test::TempDir dir;
+  test::writeResultsSequence(dir.path());
+  MainWindow window;
+  window.setErrorDialogsEnabled(false);
+  // Large (within Xvfb's 1280x1024), so that a person can tell the overlays apart.
+  window.setFixedSize(1260, 1000);
+  ASSERT_TRUE(window.openSequence(QString::fromStdString(dir.path())));
+  window.setFrameIndex(8);
+  ASSERT_TRUE(test::showAndWait(&window));
+
+  const cv::Mat picture = test::grabBgr(window.cameraView(0));
+  const test::ImageComparison result = test::compareWithBaseline(
+      picture, TRIACT_SOURCE_DIR "/tests/baselines/camera_view_overlays.png", TRIACT_RENDER_OUTPUT_DIR);
   ASSERT_TRUE(result.passed) << result.message;
   std::cout << result.message << "\n";
 }

@@ -4,7 +4,9 @@
 #include <gtest/gtest.h>
 
 #include <QApplication>
+#include <QSettings>
 #include <QSurfaceFormat>
+#include <QTemporaryDir>
 #include <cstdio>
 
 int main(int argc, char** argv) {
@@ -14,6 +16,11 @@ int main(int argc, char** argv) {
   // As in triact-gui: VTK needs this format, set before QApplication exists.
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
+  // The main window remembers which overlays are on (QSettings): tests must neither read a
+  // person's settings nor leave theirs behind, so each run gets an empty store of its own.
+  QTemporaryDir settings;
+  QSettings::setPath(QSettings::NativeFormat, QSettings::UserScope, settings.path());
+  QSettings::setPath(QSettings::IniFormat, QSettings::UserScope, settings.path());
   const int result = RUN_ALL_TESTS();
   // ctest runs suites by --gtest_filter; a filter that matches nothing must not pass.
   if (::testing::UnitTest::GetInstance()->test_to_run_count() == 0) {

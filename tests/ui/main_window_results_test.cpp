@@ -1,0 +1,204 @@
+// What MainWindow shows of a run: a synthetic sequence is generated and run through stages
+// 1-2 (core/pipeline), then opened.
+
+#include <gtest/gtest.h>
+
+#include <QAction>
+#include <QSignalSpy>
+#include <QStatusBar>
+#include <filesystem>
+
+#include "core/io/run_results.h"
+#include "core/io/sequence.h"
+#include "tests/support/temp_dir.h"
+#include "tests/ui/results_sequence.h"
+#include "tests/ui/ui_test_util.h"
+#include "ui/camera_view.h"
+#include "ui/hand_error_plot.h"
+#include "ui/main_window.h"
+
+namespace fs = std::filesystem;
+
+namespace triact {
+namespace {
+
+// Pixels of the hand's highlight colour within `area` (the grey images have none).
+int highlightPixels(const QImage& image, const QRect& area) {
+  const QColor h = handColour();
+  int n = 0;
+  const QRect r = area.intersected(image.rect());
+  for (int y = r.top(); y <= r.bottom(); ++y)
+    for (int x = r.left(); x <= r.right(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      n += std::abs(c.red() - h.red()) < 16 && std::abs(c.green() - h.green()) < 16 && c.blue() < 40;
+    }
+  return n;
+}
+
+// The widget rectangle that holds the outline of `t` in `view`.
+QRect outlineBounds(const CameraView* view, const CameraOverlay::Track& t) {
+  const double scale = double(view->imageRect().width()) / view->image().width();
+  const double r = t.ellipse.major * scale + 4;
+  const QPointF c = view->toWidget(t.ellipse.center);
+  return QRectF(c.x() - r, c.y() - r, 2 * r, 2 * r).toAlignedRect();
+}
+
+int lineCount(const std::string& path) {
+  const std::string text = test::readText(path);
+  return static_cast<int>(std::count(text.begin(), text.end(), '\n'));
+}
+
+class MainWindowResultsTest : public ::testing::Test {
+ protected:
+  // Generating and running the sequence takes a few seconds: once for the suite.
+  static void SetUpTestSuite() {
+    dir_ = new test::TempDir;
+    test::writeResultsSequence(dir_->path());
+  }
+  static void TearDownTestSuite() {
+    delete dir_;
+    dir_ = nullptr;
+  }
+  void SetUp() override {
+    window_.setErrorDialogsEnabled(false);
+    window_.resize(1200, 800);
+  }
+  QString path() const { return QString::fromStdString(dir_->path()); }
+
+  // The index of the first frame whose hand track projects into every camera.
+  int handFrameIndex() {
+    const auto& frames = window_.sequence()->frames();
+    for (size_t i = 0; i < frames.size(); ++i) {
+      window_.setFrameIndex(static_cast<int>(i));
+      bool all = true;
+      for (int c = 0; c < kNumCameras; ++c) {
+        const auto& tracks = window_.cameraView(c)->overlay().tracks;
+        all = all && std::any_of(tracks.begin(), tracks.end(), [](const auto& t) { return t.hand; });
+      }
+      if (all) return static_cast<int>(i);
+    }
+    return -1;
+  }
+
+  static test::TempDir* dir_;
+  MainWindow window_;
+};
+
+test::TempDir* MainWindowResultsTest::dir_ = nullptr;
+
+TEST_F(MainWindowResultsTest, TheHandsTrackIsHighlightedInEveryCameraUntilSwitchedOff) {
+  ASSERT_TRUE(window_.openSequence(path()));
+  ASSERT_TRUE(window_.results());
+  EXPECT_FALSE(window_.results()->hasRecognition());  // no model: stages 1-2
+  ASSERT_TRUE(test::showAndWait(&window_));
+  const int index = handFrameIndex();
+  ASSERT_GE(index, 0) << "no frame with the hand's track in every camera";
+
+  for (int c = 0; c < kNumCameras; ++c) {
+    SCOPED_TRACE(testing::Message() << "cam" << c);
+    CameraView* view = window_.cameraView(c);
+    const auto& overlay = view->overlay();
+    EXPECT_TRUE(overlay.has_wrist);
+    EXPECT_EQ(overlay.ground_truth.size(), 3u);  // wrist, fingertip, forearm
+    EXPECT_EQ(overlay.actions.size(), window_.sequence()->task().actions.size());
+    const auto hand = std::find_if(overlay.tracks.begin(), overlay.tracks.end(), [](const auto& t) { return t.hand; });
+    ASSERT_NE(hand, overlay.tracks.end());
+    // The overlay's outline is the reprojected ellipsoid: its centre lies near the
+    // projection of the track's centre.
+    const int frame = window_.sequence()->frames()[index];
+    const auto [first, last] = window_.results()->tracksAt(frame);
+    const auto record = std::find_if(first, last, [&](const TrackRecord& t) { return t.track_id == hand->track_id; });
+    ASSERT_NE(record, last);
+    const Eigen::Vector2d centre = window_.sequence()->rig().cam(c).project(record->ellipsoid.center);
+    EXPECT_LT((hand->ellipse.center - centre).norm(), 0.5 * hand->ellipse.major);
+    EXPECT_GT(highlightPixels(view->grab().toImage(), outlineBounds(view, *hand)), 20);
+  }
+
+  // H switches the hand's highlight (and its wrist cross) off in every camera, and on again.
+  QAction* hand = window_.overlayAction(OverlayKind::kHand);
+  ASSERT_TRUE(hand->isChecked());
+  QTest::keyClick(window_.cameraView(0), Qt::Key_H);
+  EXPECT_FALSE(hand->isChecked());
+  for (int c = 0; c < kNumCameras; ++c) {
+    EXPECT_FALSE(window_.cameraView(c)->overlayVisible(OverlayKind::kHand));
+    const QImage shown = window_.cameraView(c)->grab().toImage();
+    EXPECT_EQ(highlightPixels(shown, shown.rect()), 0) << "cam" << c;
+  }
+  QTest::keyClick(window_.cameraView(0), Qt::Key_H);
+  EXPECT_TRUE(hand->isChecked());
+  EXPECT_GT(highlightPixels(window_.cameraView(1)->grab().toImage(), window_.cameraView(1)->rect()), 20);
+}
+
+TEST_F(MainWindowResultsTest, EachOverlayKindSwitchesByItsShortcut) {
+  ASSERT_TRUE(window_.openSequence(path()));
+  ASSERT_TRUE(test::showAndWait(&window_));
+  const std::pair<OverlayKind, Qt::Key> kinds[] = {{OverlayKind::kTracks, Qt::Key_T},
+                                                   {OverlayKind::kHand, Qt::Key_H},
+                                                   {OverlayKind::kGroundTruth, Qt::Key_G},
+                                                   {OverlayKind::kActions, Qt::Key_A}};
+  for (const auto& [kind, key] : kinds) {
+    SCOPED_TRACE(testing::Message() << "key " << QKeySequence(key).toString().toStdString());
+    QAction* action = window_.overlayAction(kind);
+    ASSERT_TRUE(action->isCheckable());
+    EXPECT_EQ(action->shortcut(), QKeySequence(key));
+    ASSERT_TRUE(action->isChecked());
+    QTest::keyClick(window_.cameraView(2), key);
+    EXPECT_FALSE(action->isChecked());
+    for (int c = 0; c < kNumCameras; ++c) EXPECT_FALSE(window_.cameraView(c)->overlayVisible(kind));
+    // Off, a kind draws nothing: the picture is the one of the image with the other kinds.
+    QTest::keyClick(window_.cameraView(2), key);
+    EXPECT_TRUE(action->isChecked());
+    for (int c = 0; c < kNumCameras; ++c) EXPECT_TRUE(window_.cameraView(c)->overlayVisible(kind));
+  }
+}
+
+TEST_F(MainWindowResultsTest, ThePlotHasAPointPerHandRowAndAClickShowsThatFrame) {
+  ASSERT_TRUE(window_.openSequence(path()));
+  ASSERT_TRUE(test::showAndWait(&window_));
+  HandErrorPlot* plot = window_.handErrorPlot();
+  ASSERT_TRUE(plot->isVisible());
+  const int rows = lineCount(dir_->file("triact/hand.csv")) - 1;  // less the header
+  ASSERT_GT(rows, 0);
+  EXPECT_EQ(static_cast<int>(plot->points().size()), rows);  // every frame has a ground-truth wrist
+  double sum = 0.0;
+  for (const HandRecord& h : window_.results()->hand)
+    sum += (h.wrist - window_.sequence()->groundTruth().at(h.frame).wrist).norm();
+  EXPECT_NEAR(plot->meanError(), sum / rows, 1e-9);
+  EXPECT_DOUBLE_EQ(plot->threshold(), 100.0);
+  EXPECT_FALSE(plot->hasActions());  // no recognition.csv
+
+  const auto& frames = window_.sequence()->frames();
+  for (int index : {7, 2, static_cast<int>(frames.size()) - 1}) {
+    const QPoint at(static_cast<int>(std::lround(plot->xOfFrame(frames[index]))), plot->plotRect().center().y());
+    QTest::mouseClick(plot, Qt::LeftButton, Qt::NoModifier, at);
+    EXPECT_EQ(window_.frameIndex(), index);
+    EXPECT_EQ(plot->currentFrame(), frames[index]);
+    EXPECT_EQ(window_.cameraView(0)->frame(), frames[index]);
+  }
+}
+
+TEST_F(MainWindowResultsTest, ABrokenResultsFileIsReportedAndTheSequenceStaysOpen) {
+  test::TempDir copy;
+  fs::copy(dir_->path(), copy.path(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  const int broken_line = lineCount(copy.file("triact/hand.csv")) + 1;
+  test::writeText(copy.file("triact/hand.csv"), test::readText(copy.file("triact/hand.csv")) + "99,1,x,0,0,0\n");
+  QSignalSpy errors(&window_, &MainWindow::errorReported);
+  ASSERT_TRUE(window_.openSequence(QString::fromStdString(copy.path())));
+  ASSERT_EQ(errors.count(), 1);
+  const QString message = errors.at(0).at(1).toString();
+  EXPECT_TRUE(message.contains(QString("hand.csv:%1:").arg(broken_line))) << message.toStdString();
+  EXPECT_TRUE(window_.statusBar()->currentMessage().contains("hand.csv")) << window_.statusBar()->currentMessage().toStdString();
+  EXPECT_FALSE(window_.results());
+  EXPECT_FALSE(window_.handErrorPlot()->isVisibleTo(&window_));
+  EXPECT_EQ(window_.frameIndex(), 0);
+  EXPECT_FALSE(window_.cameraView(0)->image().isNull());
+  EXPECT_TRUE(window_.cameraView(0)->overlay().tracks.empty());
+
+  // Opening the good sequence again brings the results back.
+  ASSERT_TRUE(window_.openSequence(path()));
+  EXPECT_TRUE(window_.results());
+  EXPECT_TRUE(window_.handErrorPlot()->isVisibleTo(&window_));
+}
+
+}  // namespace
+}  // namespace triact
