@@ -134,17 +134,21 @@ void HandErrorPlot::paintEvent(QPaintEvent* /*event*/) {
   painter.drawText(QRect(r.left() + r.width() / 2, labels_y, r.width() / 2, fm.height()),
                    Qt::AlignRight | Qt::AlignTop, QString::number(last_frame_));
 
-  // Threshold and mean as lines across the plot, labelled at the left.
+  // Threshold and mean as lines across the plot: the threshold labelled on the error scale,
+  // the mean inside the plot on the right, so that the two labels never overlap.
   painter.setRenderHint(QPainter::Antialiasing, true);
-  const auto hline = [&](double mm, QRgb colour, Qt::PenStyle style, const QString& label) {
-    const double y = yOfError(mm);
-    painter.setPen(QPen(QColor(colour), 1.0, style));
-    painter.drawLine(QPointF(r.left(), y), QPointF(r.right(), y));
-    painter.drawText(QRectF(0, y - fm.height() / 2.0, kLeft - 4, fm.height()), Qt::AlignRight | Qt::AlignVCenter,
-                     label);
-  };
-  hline(threshold_, kThreshold, Qt::DashLine, QString::number(threshold_, 'f', 0));
-  if (!points_.empty()) hline(mean_, kMean, Qt::SolidLine, tr("mean"));
+  const double threshold_y = yOfError(threshold_);
+  painter.setPen(QPen(QColor(kThreshold), 1.0, Qt::DashLine));
+  painter.drawLine(QPointF(r.left(), threshold_y), QPointF(r.right(), threshold_y));
+  painter.drawText(QRectF(0, threshold_y - fm.height() / 2.0, kLeft - 4, fm.height()),
+                   Qt::AlignRight | Qt::AlignVCenter, QString::number(threshold_, 'f', 0));
+  if (!points_.empty()) {
+    const double mean_y = yOfError(mean_);
+    painter.setPen(QPen(QColor(kMean), 1.0));
+    painter.drawLine(QPointF(r.left(), mean_y), QPointF(r.right(), mean_y));
+    painter.drawText(QRectF(r.left(), mean_y - fm.height(), r.width() - 4, fm.height()), Qt::AlignRight | Qt::AlignBottom,
+                     tr("mean %1 mm").arg(mean_, 0, 'f', 0));
+  }
 
   // The error curve.
   if (!points_.empty()) {
