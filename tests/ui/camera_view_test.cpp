@@ -84,5 +84,61 @@ TEST(CameraViewTest, MessageReplacesTheImage) {
   EXPECT_FALSE(view.message().isEmpty());
 }
 
+// Pixels within 16 of `colour` in every channel.
+int pixelsNear(const QImage& image, const QColor& colour) {
+  int n = 0;
+  for (int y = 0; y < image.height(); ++y)
+    for (int x = 0; x < image.width(); ++x) {
+      const QColor c = image.pixelColor(x, y);
+      n += std::abs(c.red() - colour.red()) < 16 && std::abs(c.green() - colour.green()) < 16 &&
+           std::abs(c.blue() - colour.blue()) < 16;
+    }
+  return n;
+}
+
+TEST(CameraViewTest, DrawsItsOverlayKindsUntilEachIsSwitchedOff) {
+  CameraView view("cam0");
+  view.resize(340, 280);
+  view.setImage(cv::Mat(120, 160, CV_8UC1, cv::Scalar(90)), 0);
+  CameraOverlay overlay;
+  CameraOverlay::Track hand, other;
+  hand.ellipse.center = Eigen::Vector2d(50, 60);
+  hand.ellipse.major = 20;
+  hand.ellipse.minor = 12;
+  hand.track_id = 1;
+  hand.hand = true;
+  other = hand;
+  other.ellipse.center = Eigen::Vector2d(120, 50);
+  other.track_id = 6;  // a magenta, far from the action markers' orange
+  other.hand = false;
+  overlay.tracks = {hand, other};
+  overlay.has_wrist = true;
+  overlay.wrist = Eigen::Vector2d(52, 70);
+  overlay.actions = {{Eigen::Vector2d(100, 100), "plug", QColor(255, 150, 60)}};
+  view.setOverlay(overlay);
+  const QColor track = trackColour(6), action(255, 150, 60);
+
+  const int with_hand = pixelsNear(view.grab().toImage(), handColour());
+  EXPECT_GT(with_hand, 100);  // outline, id and wrist cross
+  EXPECT_GT(pixelsNear(view.grab().toImage(), track), 30);
+  EXPECT_GT(pixelsNear(view.grab().toImage(), action), 10);
+
+  // Without the hand's kind its track is drawn as any other track: in its own colour.
+  view.setOverlayVisible(OverlayKind::kHand, false);
+  EXPECT_EQ(pixelsNear(view.grab().toImage(), handColour()), 0);
+  EXPECT_GT(pixelsNear(view.grab().toImage(), trackColour(1)), 30);
+  // Without tracks only the hand's highlight is left.
+  view.setOverlayVisible(OverlayKind::kHand, true);
+  view.setOverlayVisible(OverlayKind::kTracks, false);
+  EXPECT_EQ(pixelsNear(view.grab().toImage(), track), 0);
+  EXPECT_EQ(pixelsNear(view.grab().toImage(), handColour()), with_hand);
+  view.setOverlayVisible(OverlayKind::kActions, false);
+  EXPECT_EQ(pixelsNear(view.grab().toImage(), action), 0);
+
+  // A message takes the overlay with the image.
+  view.setMessage("gone", 1);
+  EXPECT_TRUE(view.overlay().empty());
+}
+
 }  // namespace
 }  // namespace triact

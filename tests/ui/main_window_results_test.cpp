@@ -10,6 +10,7 @@
 
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
+#include "core/pipeline/run_controller.h"
 #include "tests/support/temp_dir.h"
 #include "tests/ui/results_sequence.h"
 #include "tests/ui/ui_test_util.h"
@@ -175,6 +176,35 @@ TEST_F(MainWindowResultsTest, ThePlotHasAPointPerHandRowAndAClickShowsThatFrame)
     EXPECT_EQ(plot->currentFrame(), frames[index]);
     EXPECT_EQ(window_.cameraView(0)->frame(), frames[index]);
   }
+}
+
+TEST_F(MainWindowResultsTest, RecognisedActionsAndTheTrueLabelsAreBandsUnderThePlot) {
+  // Stage 3's files as writeRecognitionResult writes them, for a copy of the run.
+  test::TempDir copy;
+  fs::copy(dir_->path(), copy.path(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  const auto seq = Sequence::open(copy.path());
+  const std::vector<std::string> classes = seq->task().classNames();
+  std::vector<RecognitionFrame> frames;
+  for (int f : seq->frames()) {
+    RecognitionFrame r;
+    r.frame = f;
+    r.safety = f < seq->frames()[4];
+    r.action = r.safety ? "unknown" : classes[2];
+    r.track_id = r.safety ? -1 : 1;
+    r.likelihood.assign(classes.size(), 1.0 / classes.size());
+    frames.push_back(r);
+  }
+  writeRecognitionResult(copy.file("triact"), classes, frames, 2);
+
+  ASSERT_TRUE(window_.openSequence(QString::fromStdString(copy.path())));
+  ASSERT_TRUE(window_.results());
+  ASSERT_TRUE(window_.results()->hasRecognition());
+  const HandErrorPlot* plot = window_.handErrorPlot();
+  ASSERT_TRUE(plot->hasActions());
+  ASSERT_EQ(plot->recognisedSegments().size(), 2u);
+  EXPECT_EQ(plot->recognisedSegments()[0], (Segment{seq->frames()[0], seq->frames()[4] - 1, "unknown"}));
+  EXPECT_EQ(plot->recognisedSegments()[1], (Segment{seq->frames()[4], seq->frames().back(), classes[2]}));
+  EXPECT_EQ(plot->trueSegments(), seq->labels());
 }
 
 TEST_F(MainWindowResultsTest, ABrokenResultsFileIsReportedAndTheSequenceStaysOpen) {

@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QAction>
 #include <QApplication>
 #include <QLabel>
 #include <QMessageBox>
@@ -19,6 +20,7 @@
 #include "ui/camera_view.h"
 #include "ui/depth_cloud_view.h"
 #include "ui/frame_navigator.h"
+#include "ui/hand_error_plot.h"
 
 namespace fs = std::filesystem;
 
@@ -107,6 +109,30 @@ TEST_F(MainWindowTest, SliderSpinBoxKeysAndCallsMoveEveryView) {
   expectAllViewsShow(4);
   window_.setFrameIndex(-7);
   expectAllViewsShow(0);
+}
+
+TEST_F(MainWindowTest, OverlaySwitchesAreRememberedForTheNextWindow) {
+  QAction* tracks = window_.overlayAction(OverlayKind::kTracks);
+  ASSERT_TRUE(tracks->isChecked());
+  tracks->setChecked(false);
+  {
+    MainWindow next;
+    EXPECT_FALSE(next.overlayAction(OverlayKind::kTracks)->isChecked());
+    EXPECT_FALSE(next.cameraView(0)->overlayVisible(OverlayKind::kTracks));
+    EXPECT_TRUE(next.overlayAction(OverlayKind::kHand)->isChecked());
+  }
+  tracks->setChecked(true);  // as the other tests expect
+  MainWindow last;
+  EXPECT_TRUE(last.overlayAction(OverlayKind::kTracks)->isChecked());
+}
+
+TEST_F(MainWindowTest, ASequenceWithoutResultsHasNoPlotAndNoTracks) {
+  ASSERT_TRUE(window_.openSequence(path()));
+  EXPECT_FALSE(window_.results());
+  EXPECT_FALSE(window_.handErrorPlot()->isVisibleTo(&window_));
+  EXPECT_TRUE(window_.cameraView(0)->overlay().tracks.empty());
+  // The pattern sequence has a task.yaml: its action locations are shown.
+  EXPECT_EQ(window_.cameraView(0)->overlay().actions.size(), window_.sequence()->task().actions.size());
 }
 
 TEST_F(MainWindowTest, ABrokenSequenceIsReportedAndTheOpenOneKept) {
