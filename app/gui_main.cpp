@@ -41,6 +41,7 @@ int main(int argc, char** argv) {
   QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setApplicationName("triact-gui");
+  QApplication::setOrganizationName("triact");  // QSettings: ~/.config/triact/triact-gui.conf
 
   // QApplication has taken its own options out of the arguments.
   QStringList args = QApplication::arguments();
