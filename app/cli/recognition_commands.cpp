@@ -6,8 +6,8 @@
 
 #include "app/cli/progress_printer.h"
 #include "app/cli/stop.h"
-#include "core/eval/tracking_eval.h"
 #include "core/io/csv.h"
+#include "core/io/run_results.h"
 #include "core/io/sequence.h"
 #include "core/pipeline/run_controller.h"
 #include "core/util/error.h"
@@ -17,22 +17,6 @@ namespace fs = std::filesystem;
 
 namespace triact::cli {
 
-namespace {
-
-// tracks.csv: frame, track id -> centre.
-std::map<std::pair<int, int>, Eigen::Vector3d> readTrackCentres(const std::string& path) {
-  std::map<std::pair<int, int>, Eigen::Vector3d> out;
-  readCsv(path, {"frame", "track_id", "cx", "cy", "cz", "theta", "a", "b", "c"},
-          [&](int line, const std::vector<std::string>& f) {
-            const auto frame = parseInt(f[0]), id = parseInt(f[1]);
-            const auto x = parseDouble(f[2]), y = parseDouble(f[3]), z = parseDouble(f[4]);
-            if (!frame || !id || !x || !y || !z) throw lineError(path, line, "expected integers frame, track_id and numbers cx cy cz");
-            out[{static_cast<int>(*frame), static_cast<int>(*id)}] = Eigen::Vector3d(*x, *y, *z);
-          });
-  return out;
-}
-
-}  // namespace
 
 std::string defaultModelDir() {
   const fs::path dir = fs::path(TRIACT_RESOURCE_DIR) / "model";
@@ -49,10 +33,12 @@ TrainingSequence trainingSequence(const std::string& sequence_dir, const std::st
   t.task = seq->task();
   t.labels = seq->labels();
   t.up = -seq->rig().cam(0).R.row(1).transpose();
-  const auto centres = readTrackCentres((fs::path(results_dir) / "tracks.csv").string());
+  const RunResults results = readRunResults(results_dir);
+  std::map<std::pair<int, int>, Eigen::Vector3d> centres;  // frame, track id -> centre
+  for (const auto& r : results.tracks) centres[{r.frame, r.track_id}] = r.ellipsoid.center;
   const std::string hand_path = (fs::path(results_dir) / "hand.csv").string();
   std::map<int, Eigen::Vector3d> hand_at;
-  for (const auto& h : readHandCsv(hand_path)) {
+  for (const auto& h : results.hand) {
     auto it = centres.find({h.frame, h.track_id});
     if (it == centres.end())
       throw fileError(hand_path, "frame " + std::to_string(h.frame) + ": track " + std::to_string(h.track_id) +
@@ -141,10 +127,10 @@ int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, 
     const auto seq = Sequence::open(dir);
     if (!seq->hasTask()) throw Error(dir + ": recognition needs task.yaml (the task's actions and their locations)");
     const fs::path results = cmd.results.empty() ? fs::path(dir) / "triact" : fs::path(cmd.results);
-    const std::string tracks_path = (results / "tracks.csv").string();
-    if (!fs::exists(tracks_path)) throw Error(tracks_path + ": is missing; run 'triact run " + dir + "' first");
+    if (!hasRunResults(results.string()))
+      throw Error((results / "tracks.csv").string() + ": is missing; run 'triact run " + dir + "' first");
     std::map<int, std::vector<TrackPosition>> by_frame;
-    for (const auto& [key, centre] : readTrackCentres(tracks_path)) by_frame[key.first].push_back({key.second, centre});
+    for (const auto& r : readRunResults(results.string()).tracks) by_frame[r.frame].push_back({r.track_id, r.ellipsoid.center});
     Recogniser recogniser(model, seq->task(), -seq->rig().cam(0).R.row(1).transpose(), cmd.options);
     std::vector<RecognitionFrame> frames;
     const auto all = seq->frames();
@@ -175,17 +161,10 @@ bool scoreRecognitionOf(const std::vector<std::string>& sequences, const std::st
     RecognitionInput in;
     in.name = fs::path(dir).filename().string();
     in.truth = seq->labels();
-    in.recognised = readLabels((res / "segments.csv").string(), seq->task());
+    const RunResults run = readRunResults(res.string());
+    in.recognised = run.segments;
     for (int f : seq->frames()) in.time_ms[f] = seq->timeMs(f);
-    const std::string rec_path = (res / "recognition.csv").string();
-    std::vector<std::string> header = {"frame", "mode", "action", "track_id"};
-    for (const auto& c : seq->task().classNames()) header.push_back("p_" + c);
-    readCsv(rec_path, header, [&](int line, const std::vector<std::string>& f) {
-      const auto frame = parseInt(f[0]);
-      if (!frame || (f[1] != "regular" && f[1] != "safety"))
-        throw lineError(rec_path, line, "expected an integer frame and mode regular or safety");
-      in.safety[static_cast<int>(*frame)] = f[1] == "safety";
-    });
+    for (const auto& r : run.recognition) in.safety[r.frame] = r.safety;
     if (classes.empty()) classes = seq->task().classNames();
     inputs.push_back(std::move(in));
   }
