@@ -198,10 +198,16 @@ std::string formatRecognitionScore(const RecognitionScore& s) {
   o << line;
   for (const auto& name : s.classes) {
     const ClassScore& c = s.per_class.at(name);
-    std::snprintf(line, sizeof line, "%-10s %5d %5d %4d %4d %4d %4d %5.1f%% %5.1f%% %8.0f/%-8.0f %8.0f/%-8.0f\n",
-                  name.c_str(), c.total, c.correct, c.duplicates, c.deletions, c.substitutions, c.insertions,
-                  100.0 * c.rr(), 100.0 * c.wer(), meanOf(c.begin_offsets_ms), stdOf(c.begin_offsets_ms),
-                  meanOf(c.end_offsets_ms), stdOf(c.end_offsets_ms));
+    // Without true instances RR and WER are undefined: "-" (insertions still count).
+    char rr[16] = "     -", wer[16] = "     -";
+    if (c.total > 0) {
+      std::snprintf(rr, sizeof rr, "%5.1f%%", 100.0 * c.rr());
+      std::snprintf(wer, sizeof wer, "%5.1f%%", 100.0 * c.wer());
+    }
+    std::snprintf(line, sizeof line, "%-10s %5d %5d %4d %4d %4d %4d %s %s %8.0f/%-8.0f %8.0f/%-8.0f\n", name.c_str(),
+                  c.total, c.correct, c.duplicates, c.deletions, c.substitutions, c.insertions, rr, wer,
+                  meanOf(c.begin_offsets_ms), stdOf(c.begin_offsets_ms), meanOf(c.end_offsets_ms),
+                  stdOf(c.end_offsets_ms));
     o << line;
   }
   std::snprintf(line, sizeof line, "frame accuracy %.1f%%, edit score %.1f, F1@{10,25,50} %.1f %.1f %.1f\n",
