@@ -46,9 +46,7 @@ int runRun(const RunCommand& cmd, bool progress, std::ostream& out, std::ostream
     const std::string model_dir = cmd.model.empty() ? defaultModelDir() : cmd.model;
     if (!model_dir.empty()) {
       auto loaded = std::make_shared<RecognitionModel>(loadModel(model_dir));
-      const bool fits = seq->hasTask() && seq->task().cycle == loaded->task.cycle &&
-                        seq->task().classNames() == loaded->task.classNames();
-      if (fits) {
+      if (modelFitsSequence(*loaded, *seq)) {
         model = loaded;
       } else if (!cmd.model.empty()) {
         throw Error(cmd.model + ": trained for another task than " + cmd.sequence + "'s task.yaml (actions " +

@@ -63,6 +63,11 @@ RunResult RunController::run(const Progress& progress) {
   return result;
 }
 
+bool modelFitsSequence(const RecognitionModel& model, const Sequence& sequence) {
+  return sequence.hasTask() && sequence.task().cycle == model.task.cycle &&
+         sequence.task().classNames() == model.task.classNames();
+}
+
 void writeRecognitionResult(const std::string& dir, const std::vector<std::string>& classes,
                             const std::vector<RecognitionFrame>& frames, int window) {
   auto num = [](double v, double scale) { return formatNumber(std::round(v * scale) / scale + 0.0); };

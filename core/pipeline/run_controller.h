@@ -73,6 +73,10 @@ class RunController {
   std::shared_ptr<const RecognitionModel> model_;
 };
 
+// True when `model` was trained for `sequence`'s task (task.yaml: the same cycle of actions,
+// the same classes), so stage 3 can run with it; false when the sequence has no task.
+bool modelFitsSequence(const RecognitionModel& model, const Sequence& sequence);
+
 // Writes tracks.csv, hand.csv, options.yaml (and with stage 3 recognition.csv and
 // segments.csv) into `dir` (created), each atomically.
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& options,
