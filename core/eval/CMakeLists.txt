@@ -1,2 +1,2 @@
-triact_core_library(triact_eval sceneflow_eval.cpp tracking_eval.cpp recognition_eval.cpp)
+triact_core_library(triact_eval sceneflow_eval.cpp tracking_eval.cpp tracking_events.cpp recognition_eval.cpp)
 target_link_libraries(triact_eval PUBLIC triact_sceneflow nlohmann_json::nlohmann_json)

@@ -1,0 +1,106 @@
+#include "core/eval/tracking_events.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <tuple>
+
+#include "core/util/error.h"
+#include "core/io/csv.h"
+
+namespace triact {
+namespace {
+
+std::string mm(double v) { return formatNumber(std::round(v)) + " mm"; }
+
+}  // namespace
+
+void TrackingEventOptions::check() const {
+  if (!(error_threshold_mm >= 0.0)) throw Error("event option error_threshold_mm: expected a distance >= 0");
+  if (!(jump_mm >= 0.0)) throw Error("event option jump_mm: expected a distance >= 0");
+  if (!(near_hand_mm >= 0.0)) throw Error("event option near_hand_mm: expected a distance >= 0");
+}
+
+std::string trackingEventKindName(TrackingEventKind kind) {
+  switch (kind) {
+    case TrackingEventKind::kHandError: return "hand error";
+    case TrackingEventKind::kReinit: return "re-initialised";
+    case TrackingEventKind::kJump: return "jump";
+    case TrackingEventKind::kTrackBorn: return "track born";
+    case TrackingEventKind::kTrackDeleted: return "track deleted";
+  }
+  return "?";
+}
+
+std::vector<TrackingEvent> trackingEvents(const RunResults& results, const GroundTruth& ground_truth,
+                                          const TrackingEventOptions& options) {
+  options.check();
+  std::vector<TrackingEvent> events;
+
+  // The hand: error runs, re-initialisations, jumps.
+  struct ErrorRun {
+    int frame = 0, frames = 0;
+    double max = 0.0;
+  };
+  ErrorRun run;
+  auto endRun = [&] {
+    if (run.frames == 0) return;
+    events.push_back({run.frame, TrackingEventKind::kHandError,
+                      "hand error above " + mm(options.error_threshold_mm) + " for " + std::to_string(run.frames) +
+                          (run.frames == 1 ? " frame" : " frames") + " (max " + mm(run.max) + ")"});
+    run = {};
+  };
+  for (size_t i = 0; i < results.hand.size(); ++i) {
+    const HandRecord& h = results.hand[i];
+    const auto gt = ground_truth.find(h.frame);
+    const double error =
+        gt != ground_truth.end() && gt->second.hasWrist() ? (h.wrist - gt->second.wrist).norm() : -1.0;
+    if (error > options.error_threshold_mm) {
+      if (run.frames == 0) run.frame = h.frame;
+      ++run.frames;
+      run.max = std::max(run.max, error);
+    } else {
+      endRun();
+    }
+    if (h.reinit)
+      events.push_back({h.frame, TrackingEventKind::kReinit, "hand re-initialised on track " + std::to_string(h.track_id)});
+    if (i > 0) {
+      const double jump = (h.wrist - results.hand[i - 1].wrist).norm();
+      if (jump > options.jump_mm)
+        events.push_back({h.frame, TrackingEventKind::kJump,
+                          "hand jumped " + mm(jump) + " since frame " + std::to_string(results.hand[i - 1].frame)});
+    }
+  }
+  endRun();
+
+  // The tracks: first and last frame of each id, near the hand.
+  if (!results.tracks.empty()) {
+    const int first_frame = results.tracks.front().frame, last_frame = results.tracks.back().frame;
+    std::map<int, std::pair<const TrackRecord*, const TrackRecord*>> span;  // id -> first, last row
+    for (const TrackRecord& t : results.tracks) {
+      auto [it, inserted] = span.try_emplace(t.track_id, &t, &t);
+      if (!inserted) it->second.second = &t;
+    }
+    auto nearHand = [&](const TrackRecord& t, double& distance) {
+      const HandRecord* h = results.handAt(t.frame);
+      if (h == nullptr) return false;
+      distance = (t.ellipsoid.center - h->wrist).norm();
+      return distance <= options.near_hand_mm;
+    };
+    for (const auto& [id, rows] : span) {
+      double d = 0.0;
+      if (rows.first->frame != first_frame && nearHand(*rows.first, d))
+        events.push_back({rows.first->frame, TrackingEventKind::kTrackBorn,
+                          "track " + std::to_string(id) + " born " + mm(d) + " from the hand"});
+      if (rows.second->frame != last_frame && nearHand(*rows.second, d))
+        events.push_back({rows.second->frame, TrackingEventKind::kTrackDeleted,
+                          "track " + std::to_string(id) + " deleted " + mm(d) + " from the hand (last seen)"});
+    }
+  }
+  std::stable_sort(events.begin(), events.end(), [](const TrackingEvent& a, const TrackingEvent& b) {
+    return std::tie(a.frame, a.kind) < std::tie(b.frame, b.kind);
+  });
+  return events;
+}
+
+}  // namespace triact
