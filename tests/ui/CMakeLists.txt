@@ -9,6 +9,7 @@ add_executable(ui_test
   camera_view_test.cpp
   depth_cloud_test.cpp
   depth_cloud_view_test.cpp
+  event_list_test.cpp
   frame_navigator_test.cpp
   hand_error_plot_test.cpp
   main_window_test.cpp
@@ -23,7 +24,7 @@ target_compile_definitions(ui_test PRIVATE
 
 find_program(XVFB_RUN xvfb-run REQUIRED)
 foreach(suite CameraOverlayTest CameraOverlayColourTest CameraViewTest DepthCloudTest DepthCloudViewTest
-        FrameNavigatorTest HandErrorPlotTest MainWindowTest MainWindowResultsTest MainWindowRenderTest)
+        EventListTest FrameNavigatorTest HandErrorPlotTest MainWindowTest MainWindowResultsTest MainWindowRenderTest)
   add_test(NAME ui.${suite}
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:ui_test> --gtest_filter=${suite}.*)
   # xvfb-run -a picks a free display by looking for lock files, which two starting at
