@@ -11,5 +11,5 @@ target_link_libraries(triact PRIVATE triact_cli)
 # --- triact-gui (Qt 5 + VTK 9; triact_ui comes from ui/) ---------------------------------
 if(TRIACT_BUILD_GUI)
   add_executable(triact-gui gui_main.cpp)
-  target_link_libraries(triact-gui PRIVATE triact_ui)
+  target_link_libraries(triact-gui PRIVATE triact_ui triact_cli)
 endif()

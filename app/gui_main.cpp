@@ -9,6 +9,7 @@
 #include <cstdio>
 #include <cstring>
 
+#include "app/cli/recognition_commands.h"
 #include "ui/main_window.h"
 
 namespace {
@@ -68,6 +69,8 @@ int main(int argc, char** argv) {
   }
 
   triact::MainWindow window;
+  // Run > Run pipeline uses the built-in model where it fits, as `triact run` does.
+  window.setModelDir(QString::fromStdString(triact::cli::defaultModelDir()));
   window.resize(1280, 900);
   window.show();
   if (!screenshot.isEmpty()) window.setErrorDialogsEnabled(false);

@@ -1,5 +1,5 @@
 # The Qt widgets and VTK views of triact-gui. Qt and VTK live only here and in app/;
-# the widgets reach the core only through core/io and core/eval (the events).
+# the widgets reach the core only through core/io, core/pipeline and core/eval (the events).
 find_package(Qt5 5.15 REQUIRED COMPONENTS Widgets OpenGL)
 # Debian's VTK package needs jsoncpp found first (shared/notes/debian-build.md).
 find_package(jsoncpp CONFIG)
@@ -21,10 +21,11 @@ add_library(triact_ui STATIC
   frame_navigator.cpp
   camera_overlay.cpp
   hand_error_plot.cpp
-  main_window.cpp)
+  main_window.cpp
+  pipeline_thread.cpp)
 set_target_properties(triact_ui PROPERTIES AUTOMOC ON)
 target_include_directories(triact_ui PUBLIC ${CMAKE_SOURCE_DIR})
-target_link_libraries(triact_ui PUBLIC triact_eval triact_io Qt5::Widgets Qt5::OpenGL ${VTK_LIBRARIES})
+target_link_libraries(triact_ui PUBLIC triact_pipeline triact_eval triact_io Qt5::Widgets Qt5::OpenGL ${VTK_LIBRARIES})
 # Registers VTK's object factories (OpenGL render window, interactor style, fonts) when
 # triact_ui is linked; without it vtkRenderWindow::New() would return nothing usable.
 vtk_module_autoinit(TARGETS triact_ui MODULES ${VTK_LIBRARIES})

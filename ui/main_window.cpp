@@ -10,21 +10,26 @@
 #include <QKeySequence>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QProgressBar>
 #include <QSettings>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStringList>
+#include <QToolButton>
 #include <QVBoxLayout>
 #include <exception>
 #include <filesystem>
 #include <vector>
 
+#include "core/eval/tracking_events.h"
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
 #include "ui/camera_view.h"
 #include "ui/depth_cloud_view.h"
+#include "ui/event_list.h"
 #include "ui/frame_navigator.h"
 #include "ui/hand_error_plot.h"
+#include "ui/pipeline_thread.h"
 
 namespace triact {
 namespace {
@@ -59,22 +64,46 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   navigator_ = new FrameNavigator;
   plot_ = new HandErrorPlot;
   plot_->setObjectName("handErrorPlot");
-  plot_->hide();  // until a sequence with results is open
+  events_ = new EventList;
+  events_->setObjectName("eventList");
+  // The events beside the plot, as tall as it: the views above keep their size.
+  results_row_ = new QWidget;
+  results_row_->setObjectName("resultsRow");
+  auto* results_layout = new QHBoxLayout(results_row_);
+  results_layout->setContentsMargins(0, 0, 0, 0);
+  results_layout->addWidget(plot_, 1);
+  results_layout->addWidget(events_);
+  results_row_->hide();  // until a sequence with results is open
   auto* central = new QWidget;
   auto* layout = new QVBoxLayout(central);
   layout->setContentsMargins(4, 4, 4, 0);
   layout->addWidget(splitter, 1);
   layout->addWidget(navigator_);
-  layout->addWidget(plot_);
+  layout->addWidget(results_row_);
   setCentralWidget(central);
 
   connect(navigator_, &FrameNavigator::indexChanged, this, &MainWindow::showFrame);
   connect(plot_, &HandErrorPlot::frameClicked, this, &MainWindow::showFrameNumber);
+  connect(events_, &EventList::frameClicked, this, &MainWindow::showFrameNumber);
   createMenus();
+
+  // A run's progress and its Cancel button, at the right of the status bar while it goes.
+  run_progress_ = new QProgressBar;
+  run_progress_->setObjectName("runProgressBar");
+  run_progress_->setMaximumWidth(240);
+  run_progress_->hide();
+  statusBar()->addPermanentWidget(run_progress_);
+  auto* cancel = new QToolButton;
+  cancel->setObjectName("cancelRunButton");
+  cancel->setDefaultAction(cancel_run_);
+  cancel->hide();
+  statusBar()->addPermanentWidget(cancel);
+  connect(cancel_run_, &QAction::changed, cancel, [this, cancel] { cancel->setVisible(cancel_run_->isEnabled()); });
   statusBar()->showMessage(tr("File > Open a sequence folder"));
 }
 
-MainWindow::~MainWindow() = default;
+// The worker must have stopped before the window it reports to is gone.
+MainWindow::~MainWindow() { delete run_thread_; }
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -91,6 +120,10 @@ void MainWindow::createMenus() {
   previous_frame_->setShortcut(Qt::Key_Left);
   next_frame_ = view->addAction(tr("&Next frame"), navigator_, [this] { navigator_->step(1); });
   next_frame_->setShortcut(Qt::Key_Right);
+  previous_event_ = view->addAction(tr("Previous &event"), this, [this] { stepEvent(-1); });
+  previous_event_->setShortcut(Qt::Key_P);
+  next_event_ = view->addAction(tr("Ne&xt event"), this, [this] { stepEvent(1); });
+  next_event_->setShortcut(Qt::Key_N);
   view->addSeparator();
   QAction* reset = view->addAction(tr("&Reset 3D view"), depth_view_, &DepthCloudView::resetView);
   reset->setShortcut(Qt::Key_R);
@@ -121,10 +154,26 @@ void MainWindow::createMenus() {
     overlay_actions_[static_cast<int>(kind)] = action;
     setOverlayVisible(kind, action->isChecked());
   }
+
+  QMenu* run = menuBar()->addMenu(tr("&Run"));
+  run_ = run->addAction(tr("Run &pipeline"), this, [this] { runPipeline(); });
+  run_->setShortcut(Qt::CTRL | Qt::Key_R);
+  cancel_run_ = run->addAction(tr("&Cancel run"), this, &MainWindow::cancelRun);
+  cancel_run_->setShortcut(Qt::Key_Escape);
+  cancel_run_->setEnabled(false);
 }
 
 void MainWindow::setOverlayVisible(OverlayKind kind, bool visible) {
   for (CameraView* v : camera_views_) v->setOverlayVisible(kind, visible);
+}
+
+void MainWindow::stepEvent(int direction) {
+  if (!sequence_ || events_->events().empty()) return;
+  const int frame = sequence_->frames()[navigator_->index()];
+  const int index = direction > 0 ? events_->nextEvent(frame) : events_->previousEvent(frame);
+  if (index < 0) return;
+  showFrameNumber(events_->events()[index].frame);
+  events_->selectEvent(index);
 }
 
 void MainWindow::openWithDialog() {
@@ -167,7 +216,8 @@ bool MainWindow::openSequence(const QString& path) {
 QString MainWindow::loadResults() {
   results_.reset();
   plot_->clear();
-  plot_->hide();
+  events_->clearEvents();
+  results_row_->hide();
   const std::string dir = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
   if (!hasRunResults(dir)) return {};
   try {
@@ -200,7 +250,8 @@ QString MainWindow::loadResults() {
   plot_->setErrors(errors);
   plot_->setActions(recognised, results_->hasRecognition() ? sequence_->labels() : std::vector<Segment>{},
                     results_->hasRecognition() ? results_->classes : sequence_->task().classNames());
-  plot_->show();
+  events_->setEvents(trackingEvents(*results_, sequence_->groundTruth()));
+  results_row_->show();
   return {};
 }
 
@@ -248,6 +299,80 @@ void MainWindow::showFrame(int index) {
   else
     statusBar()->showMessage(errors.join("; "));
   emit frameShown(index);
+}
+
+bool MainWindow::runPipeline() {
+  if (run_thread_) return false;  // one run at a time
+  if (!sequence_) {
+    reportError(tr("Cannot run the pipeline"), tr("no sequence is open (File > Open)"));
+    return false;
+  }
+  // Stage 3 with the model when it was trained for this task (as `triact run` does with
+  // the built-in one); without one, stages 1-2.
+  std::shared_ptr<const RecognitionModel> model;
+  QString note;
+  if (!model_dir_.isEmpty()) {
+    try {
+      auto loaded = std::make_shared<const RecognitionModel>(loadModel(QDir::cleanPath(model_dir_).toStdString()));
+      if (modelFitsSequence(*loaded, *sequence_))
+        model = loaded;
+      else
+        note = tr(" (no recognition: the model's task does not fit the sequence's)");
+    } catch (const std::exception& e) {
+      reportError(tr("Cannot read the recognition model %1").arg(QDir::toNativeSeparators(model_dir_)),
+                  QString::fromStdString(e.what()));
+      return false;
+    }
+  }
+  const std::string out = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
+  run_thread_ = new PipelineThread(sequence_, pipeline_options_, model, out, this);
+  connect(run_thread_, &PipelineThread::progressed, this, [this](int done, int total, const QString&) {
+    run_progress_->setRange(0, total);
+    run_progress_->setValue(done);
+  });
+  connect(run_thread_, &PipelineThread::succeeded, this, [this](int frames, double seconds) {
+    const std::string out = run_thread_->outDir();
+    QString status = tr("Run finished: %1 frames in %2 s").arg(frames).arg(seconds, 0, 'f', 1);
+    // The window may have opened another sequence meanwhile: only its own results are shown.
+    if (sequence_ && (std::filesystem::path(sequence_->path()) / kResultsFolder).string() == out) {
+      const QString results_error = loadResults();
+      showFrame(navigator_->index());
+      if (!results_error.isEmpty()) status = results_error;
+    }
+    endRun(status);
+    emit runFinished("finished");
+  });
+  connect(run_thread_, &PipelineThread::cancelled, this, [this] {
+    endRun(tr("Run cancelled"));
+    emit runFinished("cancelled");
+  });
+  connect(run_thread_, &PipelineThread::failed, this, [this](const QString& message) {
+    endRun(QString());
+    reportError(tr("The run failed"), message);
+    emit runFinished("failed");
+  });
+  run_->setEnabled(false);
+  cancel_run_->setEnabled(true);
+  run_progress_->setRange(0, 0);  // busy until the first frame is done
+  run_progress_->show();
+  statusBar()->showMessage(tr("Running the pipeline on %1").arg(QString::fromStdString(sequence_->path())) + note);
+  run_thread_->start();
+  return true;
+}
+
+void MainWindow::cancelRun() {
+  if (run_thread_) run_thread_->stop();
+}
+
+void MainWindow::endRun(const QString& status) {
+  // The worker has sent its last signal and is returning from run().
+  run_thread_->wait();
+  run_thread_->deleteLater();
+  run_thread_ = nullptr;
+  run_progress_->hide();
+  cancel_run_->setEnabled(false);
+  run_->setEnabled(true);
+  if (!status.isEmpty()) statusBar()->showMessage(status);
 }
 
 void MainWindow::reportError(const QString& title, const QString& message) {

@@ -3,7 +3,11 @@
 // side, cam0's depth as a point cloud below them, and a frame navigator. When the sequence
 // has a run's results (SEQ/triact/), the camera images show them as overlays and a plot of
 // the hand's error (and the recognised actions) lies below the navigator. Opening a broken
-// sequence, results file or image is reported, never fatal.
+// sequence, results file or image is reported, never fatal. Run > Run pipeline runs the
+// pipeline over the open sequence in a worker thread (PipelineThread), with its progress in
+// the status bar, and shows the results it writes into SEQ/triact/. Beside the plot, the
+// run's events (EventList): a click shows an event's frame, N / P step to the next or
+// previous event.
 
 #include <QMainWindow>
 #include <QString>
@@ -11,16 +15,20 @@
 #include <memory>
 
 #include "core/geometry/rig.h"
+#include "core/pipeline/run_controller.h"
 #include "ui/camera_overlay.h"
 
 class QAction;
+class QProgressBar;
 
 namespace triact {
 
 class CameraView;
 class DepthCloudView;
+class EventList;
 class FrameNavigator;
 class HandErrorPlot;
+class PipelineThread;
 class Sequence;
 struct RunResults;
 
@@ -45,6 +53,20 @@ class MainWindow : public QMainWindow {
   // The run's results of the open sequence; null when it has none (or broken ones).
   std::shared_ptr<const RunResults> results() const { return results_; }
 
+  // Runs the pipeline over the open sequence in a worker thread and returns at once; the
+  // results go to SEQ/triact/ and are shown when it is done (runFinished). Stage 3 runs
+  // with the model in modelDir() when it was trained for the sequence's task. Returns false
+  // (and reports why) when nothing is open, a run is going or the model cannot be read.
+  bool runPipeline();
+  // Asks a run that is going to stop; it writes nothing ("Run cancelled").
+  void cancelRun();
+  bool isRunning() const { return run_thread_ != nullptr; }
+  // The options of runs started from the window (default: the pipeline's defaults).
+  void setPipelineOptions(const PipelineOptions& options) { pipeline_options_ = options; }
+  // The recognition model stage 3 may use ("" : none, stages 1-2 only).
+  void setModelDir(const QString& dir) { model_dir_ = dir; }
+  QString modelDir() const { return model_dir_; }
+
   // Message boxes are modal and would block a test; tests turn them off and watch
   // errorReported instead. On by default.
   void setErrorDialogsEnabled(bool enabled) { error_dialogs_ = enabled; }
@@ -53,10 +75,16 @@ class MainWindow : public QMainWindow {
   DepthCloudView* depthCloudView() const { return depth_view_; }
   FrameNavigator* frameNavigator() const { return navigator_; }
   HandErrorPlot* handErrorPlot() const { return plot_; }
+  EventList* eventList() const { return events_; }
   // The View menu's checkable action that shows or hides one kind of overlay.
   QAction* overlayAction(OverlayKind kind) const { return overlay_actions_.at(static_cast<int>(kind)); }
   QAction* nextFrameAction() const { return next_frame_; }
   QAction* previousFrameAction() const { return previous_frame_; }
+  QAction* nextEventAction() const { return next_event_; }
+  QAction* previousEventAction() const { return previous_event_; }
+  QAction* runAction() const { return run_; }
+  QAction* cancelRunAction() const { return cancel_run_; }
+  QProgressBar* runProgressBar() const { return run_progress_; }
 
  signals:
   // A sequence or its results could not be read (title: what failed; message: the file
@@ -64,6 +92,8 @@ class MainWindow : public QMainWindow {
   void errorReported(const QString& title, const QString& message);
   // Frame index `index` is now shown in every view.
   void frameShown(int index);
+  // A run started by runPipeline ended: `outcome` is "finished", "cancelled" or "failed".
+  void runFinished(const QString& outcome);
 
  private slots:
   void openWithDialog();
@@ -74,7 +104,12 @@ class MainWindow : public QMainWindow {
   // Reads `sequence_`'s results, if any; returns what went wrong ("" when nothing did).
   QString loadResults();
   void setOverlayVisible(OverlayKind kind, bool visible);
+  // Shows the frame of the event after (+1) or before (-1) the frame shown.
+  void stepEvent(int direction);
   void reportError(const QString& title, const QString& message);
+  // Ends the run in the GUI thread: the worker is released and the controls are reset.
+  // `status`: what the status bar says then ("": left as it is).
+  void endRun(const QString& status);
 
   std::shared_ptr<const Sequence> sequence_;
   std::shared_ptr<const RunResults> results_;
@@ -83,9 +118,19 @@ class MainWindow : public QMainWindow {
   DepthCloudView* depth_view_ = nullptr;
   FrameNavigator* navigator_ = nullptr;
   HandErrorPlot* plot_ = nullptr;
+  EventList* events_ = nullptr;
+  QWidget* results_row_ = nullptr;  // the plot and the events, shown with results
   std::array<QAction*, kNumOverlayKinds> overlay_actions_{};
   QAction* next_frame_ = nullptr;
   QAction* previous_frame_ = nullptr;
+  QAction* next_event_ = nullptr;
+  QAction* previous_event_ = nullptr;
+  QAction* run_ = nullptr;
+  QAction* cancel_run_ = nullptr;
+  QProgressBar* run_progress_ = nullptr;
+  PipelineThread* run_thread_ = nullptr;  // while a run is going
+  PipelineOptions pipeline_options_;
+  QString model_dir_;
 };
 
 }  // namespace triact

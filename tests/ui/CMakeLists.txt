@@ -14,6 +14,7 @@ add_executable(ui_test
   hand_error_plot_test.cpp
   main_window_test.cpp
   main_window_results_test.cpp
+  main_window_run_test.cpp
   main_window_render_test.cpp)
 # The pipeline and the generator make the run whose results the window shows.
 target_link_libraries(ui_test PRIVATE triact_ui triact_pipeline triact_synth triact_test_support Qt5::Test GTest::gtest)
@@ -24,7 +25,7 @@ target_compile_definitions(ui_test PRIVATE
 
 find_program(XVFB_RUN xvfb-run REQUIRED)
 foreach(suite CameraOverlayTest CameraOverlayColourTest CameraViewTest DepthCloudTest DepthCloudViewTest
-        EventListTest FrameNavigatorTest HandErrorPlotTest MainWindowTest MainWindowResultsTest MainWindowRenderTest)
+        EventListTest FrameNavigatorTest HandErrorPlotTest MainWindowTest MainWindowResultsTest MainWindowRunTest MainWindowRenderTest)
   add_test(NAME ui.${suite}
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:ui_test> --gtest_filter=${suite}.*)
   # xvfb-run -a picks a free display by looking for lock files, which two starting at

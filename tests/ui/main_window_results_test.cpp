@@ -7,6 +7,8 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <filesystem>
+#include <set>
+#include <sstream>
 
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
@@ -15,6 +17,7 @@
 #include "tests/ui/results_sequence.h"
 #include "tests/ui/ui_test_util.h"
 #include "ui/camera_view.h"
+#include "ui/event_list.h"
 #include "ui/hand_error_plot.h"
 #include "ui/main_window.h"
 
@@ -228,6 +231,62 @@ TEST_F(MainWindowResultsTest, ABrokenResultsFileIsReportedAndTheSequenceStaysOpe
   ASSERT_TRUE(window_.openSequence(path()));
   EXPECT_TRUE(window_.results());
   EXPECT_TRUE(window_.handErrorPlot()->isVisibleTo(&window_));
+}
+
+TEST_F(MainWindowResultsTest, AClickOnAnEventShowsItsFrameAndNAndPStepThroughTheEvents) {
+  // A copy whose hand is marked re-initialised in two frames: events there for sure.
+  test::TempDir copy;
+  fs::copy(dir_->path(), copy.path(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  const auto seq = Sequence::open(copy.path());
+  const std::set<int> marked = {seq->frames()[3], seq->frames()[8]};
+  std::istringstream in(test::readText(copy.file("triact/hand.csv")));
+  std::string line, text;
+  std::getline(in, line);
+  text = line + "\n";
+  while (std::getline(in, line)) {
+    if (marked.count(std::stoi(line.substr(0, line.find(','))))) line.back() = '1';
+    text += line + "\n";
+  }
+  test::writeText(copy.file("triact/hand.csv"), text);
+
+  ASSERT_TRUE(window_.openSequence(QString::fromStdString(copy.path())));
+  ASSERT_TRUE(test::showAndWait(&window_));
+  EventList* list = window_.eventList();
+  ASSERT_TRUE(list->isVisible());
+  const std::vector<TrackingEvent> events = list->events();
+  ASSERT_EQ(list->count(), static_cast<int>(events.size()));
+  for (int frame : marked)
+    EXPECT_TRUE(std::any_of(events.begin(), events.end(), [&](const TrackingEvent& e) {
+      return e.frame == frame && e.kind == TrackingEventKind::kReinit;
+    })) << "no re-initialisation event at frame " << frame;
+
+  // A click on an event shows its frame.
+  for (int i : {static_cast<int>(events.size()) - 1, 0}) {
+    list->scrollToItem(list->item(i));
+    QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::NoModifier, list->visualItemRect(list->item(i)).center());
+    EXPECT_EQ(window_.cameraView(0)->frame(), events[i].frame) << "event " << i;
+    EXPECT_EQ(window_.handErrorPlot()->currentFrame(), events[i].frame);
+  }
+
+  // N steps to each later event's frame in turn, P back; nothing beyond the last or first.
+  std::vector<int> frames;
+  for (const TrackingEvent& e : events)
+    if (e.frame > seq->frames().front() && (frames.empty() || frames.back() != e.frame)) frames.push_back(e.frame);
+  ASSERT_GE(frames.size(), 2u);
+  EXPECT_EQ(window_.nextEventAction()->shortcut(), QKeySequence(Qt::Key_N));
+  EXPECT_EQ(window_.previousEventAction()->shortcut(), QKeySequence(Qt::Key_P));
+  window_.setFrameIndex(0);
+  for (int frame : frames) {
+    QTest::keyClick(window_.cameraView(1), Qt::Key_N);
+    EXPECT_EQ(window_.cameraView(0)->frame(), frame);
+  }
+  QTest::keyClick(window_.cameraView(1), Qt::Key_N);
+  EXPECT_EQ(window_.cameraView(0)->frame(), frames.back());
+  for (int k = static_cast<int>(frames.size()) - 2; k >= 0; --k) {
+    QTest::keyClick(window_.cameraView(1), Qt::Key_P);
+    EXPECT_EQ(window_.cameraView(0)->frame(), frames[k]);
+  }
+  EXPECT_EQ(list->currentRow() >= 0 ? list->events()[list->currentRow()].frame : -1, frames.front());
 }
 
 }  // namespace

@@ -12,7 +12,8 @@
 
 namespace triact::test {
 
-inline std::string writeResultsSequence(const std::string& dir, int frames = 12, unsigned seed = 3) {
+// The short synthetic sequence alone, without results (what a run from the window starts on).
+inline std::string writeSmallSequence(const std::string& dir, int frames = 12, unsigned seed = 3) {
   synth::SynthOptions o;
   o.seed = seed;
   o.frames = frames;
@@ -20,6 +21,11 @@ inline std::string writeResultsSequence(const std::string& dir, int frames = 12,
   o.height = 240;
   o.focal_px = 400.0;
   synth::generateSequence(dir, o);
+  return dir;
+}
+
+inline std::string writeResultsSequence(const std::string& dir, int frames = 12, unsigned seed = 3) {
+  writeSmallSequence(dir, frames, seed);
   const PipelineOptions options;
   RunController controller(Sequence::open(dir), options, HandSelection{}, nullptr);
   writeRunResult(dir + "/triact", controller.run(), options, dir);
