@@ -88,17 +88,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   createMenus();
 
   // A run's progress and its Cancel button, at the right of the status bar while it goes.
-  run_progress_ = new QProgressBar;
+  // They join the status bar only then: hidden there, they would still make it taller.
+  run_progress_ = new QProgressBar(this);
   run_progress_->setObjectName("runProgressBar");
   run_progress_->setMaximumWidth(240);
   run_progress_->hide();
-  statusBar()->addPermanentWidget(run_progress_);
-  auto* cancel = new QToolButton;
-  cancel->setObjectName("cancelRunButton");
-  cancel->setDefaultAction(cancel_run_);
-  cancel->hide();
-  statusBar()->addPermanentWidget(cancel);
-  connect(cancel_run_, &QAction::changed, cancel, [this, cancel] { cancel->setVisible(cancel_run_->isEnabled()); });
+  cancel_button_ = new QToolButton(this);
+  cancel_button_->setObjectName("cancelRunButton");
+  cancel_button_->setDefaultAction(cancel_run_);
+  cancel_button_->hide();
   statusBar()->showMessage(tr("File > Open a sequence folder"));
 }
 
@@ -354,7 +352,10 @@ bool MainWindow::runPipeline() {
   run_->setEnabled(false);
   cancel_run_->setEnabled(true);
   run_progress_->setRange(0, 0);  // busy until the first frame is done
+  statusBar()->addPermanentWidget(run_progress_);
+  statusBar()->addPermanentWidget(cancel_button_);
   run_progress_->show();
+  cancel_button_->show();
   statusBar()->showMessage(tr("Running the pipeline on %1").arg(QString::fromStdString(sequence_->path())) + note);
   run_thread_->start();
   return true;
@@ -369,7 +370,8 @@ void MainWindow::endRun(const QString& status) {
   run_thread_->wait();
   run_thread_->deleteLater();
   run_thread_ = nullptr;
-  run_progress_->hide();
+  statusBar()->removeWidget(run_progress_);  // hides them
+  statusBar()->removeWidget(cancel_button_);
   cancel_run_->setEnabled(false);
   run_->setEnabled(true);
   if (!status.isEmpty()) statusBar()->showMessage(status);

@@ -20,6 +20,7 @@
 
 class QAction;
 class QProgressBar;
+class QToolButton;
 
 namespace triact {
 
@@ -85,6 +86,7 @@ class MainWindow : public QMainWindow {
   QAction* runAction() const { return run_; }
   QAction* cancelRunAction() const { return cancel_run_; }
   QProgressBar* runProgressBar() const { return run_progress_; }
+  QToolButton* cancelRunButton() const { return cancel_button_; }
 
  signals:
   // A sequence or its results could not be read (title: what failed; message: the file
@@ -128,6 +130,7 @@ class MainWindow : public QMainWindow {
   QAction* run_ = nullptr;
   QAction* cancel_run_ = nullptr;
   QProgressBar* run_progress_ = nullptr;
+  QToolButton* cancel_button_ = nullptr;
   PipelineThread* run_thread_ = nullptr;  // while a run is going
   PipelineOptions pipeline_options_;
   QString model_dir_;

@@ -9,6 +9,7 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <QTest>
+#include <QToolButton>
 #include <filesystem>
 
 #include "core/io/run_results.h"
@@ -54,6 +55,7 @@ TEST_F(MainWindowRunTest, RunPipelineWritesTheResultsAndShowsThem) {
   QTest::keyClick(&window_, Qt::Key_R, Qt::ControlModifier);
   ASSERT_TRUE(window_.isRunning());
   EXPECT_TRUE(window_.runProgressBar()->isVisible());
+  EXPECT_TRUE(window_.cancelRunButton()->isVisible());
   EXPECT_TRUE(window_.cancelRunAction()->isEnabled());
   EXPECT_FALSE(window_.runAction()->isEnabled());
   // The GUI thread is free while the worker runs: the window still steps frames.
@@ -65,6 +67,7 @@ TEST_F(MainWindowRunTest, RunPipelineWritesTheResultsAndShowsThem) {
   EXPECT_EQ(errors.count(), 0) << (errors.isEmpty() ? "" : errors.at(0).at(1).toString().toStdString());
   EXPECT_FALSE(window_.isRunning());
   EXPECT_FALSE(window_.runProgressBar()->isVisible());
+  EXPECT_FALSE(window_.cancelRunButton()->isVisible());
   EXPECT_TRUE(window_.runAction()->isEnabled());
   EXPECT_TRUE(window_.statusBar()->currentMessage().startsWith("Run finished"))
       << window_.statusBar()->currentMessage().toStdString();
@@ -110,7 +113,8 @@ TEST_F(MainWindowRunTest, ACancelledRunWritesNothingAndTheWindowStaysUsable) {
   EXPECT_EQ(window_.frameIndex(), 1);
   EXPECT_EQ(window_.cameraView(0)->frame(), window_.sequence()->frames()[1]);
   ASSERT_TRUE(window_.runPipeline());
-  window_.cancelRun();
+  ASSERT_TRUE(window_.cancelRunButton()->isVisible());
+  QTest::mouseClick(window_.cancelRunButton(), Qt::LeftButton);
   ASSERT_TRUE(finished.wait(kRunTimeoutMs));
   EXPECT_EQ(finished.at(1).at(0).toString(), "cancelled");
   EXPECT_FALSE(fs::exists(dir_.file("triact/tracks.csv")));
