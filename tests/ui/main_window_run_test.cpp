@@ -11,6 +11,7 @@
 #include <QTest>
 #include <QToolButton>
 #include <filesystem>
+#include <iostream>
 
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
@@ -136,6 +137,24 @@ TEST_F(MainWindowRunTest, RunningWithoutASequenceOrWithABrokenModelIsReported) {
   EXPECT_TRUE(window_.runAction()->isEnabled());
 }
 
+TEST_F(MainWindowRunTest, AFailingRunIsReportedAndWritesNothing) {
+  // Without groundtruth.csv the hand cannot be chosen automatically: the worker's run throws.
+  test::writeSmallSequence(dir_.path(), 4);
+  fs::remove(dir_.file("groundtruth.csv"));
+  ASSERT_TRUE(window_.openSequence(QString::fromStdString(dir_.path())));
+  QSignalSpy finished(&window_, &MainWindow::runFinished);
+  QSignalSpy errors(&window_, &MainWindow::errorReported);
+  ASSERT_TRUE(window_.runPipeline());
+  ASSERT_TRUE(finished.wait(kRunTimeoutMs));
+  EXPECT_EQ(finished.at(0).at(0).toString(), "failed");
+  ASSERT_EQ(errors.count(), 1);
+  EXPECT_TRUE(errors.at(0).at(1).toString().contains("groundtruth.csv")) << errors.at(0).at(1).toString().toStdString();
+  EXPECT_TRUE(window_.statusBar()->currentMessage().contains("groundtruth.csv"));
+  EXPECT_FALSE(fs::exists(dir_.file("triact")));
+  EXPECT_FALSE(window_.isRunning());
+  EXPECT_TRUE(window_.runAction()->isEnabled());
+}
+
 TEST_F(MainWindowRunTest, TheBuiltInModelRunsStageThreeWhereTheTaskFits) {
   const std::string model = std::string(TRIACT_SOURCE_DIR) + "/resources/model";
   if (!fs::exists(model + "/model.json")) GTEST_SKIP() << "no built-in model in resources/model";
@@ -148,6 +167,7 @@ TEST_F(MainWindowRunTest, TheBuiltInModelRunsStageThreeWhereTheTaskFits) {
   EXPECT_EQ(finished.at(0).at(0).toString(), "finished");
   ASSERT_TRUE(window_.results());
   const bool fits = modelFitsSequence(loadModel(model), *window_.sequence());
+  std::cout << "the built-in model " << (fits ? "fits" : "does not fit") << " the synthetic task\n";
   EXPECT_EQ(window_.results()->hasRecognition(), fits);
   EXPECT_EQ(fs::exists(dir_.file("triact/recognition.csv")), fits);
 }
