@@ -118,6 +118,16 @@ void MainWindow::createMenus() {
   previous_frame_->setShortcut(Qt::Key_Left);
   next_frame_ = view->addAction(tr("&Next frame"), navigator_, [this] { navigator_->step(1); });
   next_frame_->setShortcut(Qt::Key_Right);
+  QAction* play = view->addAction(tr("&Play / pause"), navigator_, [this] { navigator_->togglePlaying(); });
+  play->setShortcut(Qt::Key_Space);
+  QAction* back_second = view->addAction(tr("Back one second"), navigator_, [this] { navigator_->stepSeconds(-1.0); });
+  back_second->setShortcut(Qt::SHIFT + Qt::Key_Left);
+  QAction* on_second = view->addAction(tr("On one second"), navigator_, [this] { navigator_->stepSeconds(1.0); });
+  on_second->setShortcut(Qt::SHIFT + Qt::Key_Right);
+  QAction* first = view->addAction(tr("First frame"), navigator_, [this] { navigator_->toFirst(); });
+  first->setShortcut(Qt::Key_Home);
+  QAction* last = view->addAction(tr("Last frame"), navigator_, [this] { navigator_->toLast(); });
+  last->setShortcut(Qt::Key_End);
   previous_event_ = view->addAction(tr("Previous &event"), this, [this] { stepEvent(-1); });
   previous_event_->setShortcut(Qt::Key_P);
   next_event_ = view->addAction(tr("Ne&xt event"), this, [this] { stepEvent(1); });

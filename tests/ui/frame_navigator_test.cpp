@@ -2,7 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <QComboBox>
+#include <QElapsedTimer>
 #include <QLabel>
+#include <QToolButton>
 #include <QSignalSpy>
 #include <QSlider>
 #include <QSpinBox>
@@ -109,6 +112,56 @@ TEST(FrameNavigatorTest, NoFramesDisableTheControls) {
   nav.clear();
   EXPECT_EQ(nav.count(), 0);
   EXPECT_EQ(nav.label()->text(), "no frames");
+}
+
+TEST(FrameNavigatorTest, PlaysThroughTheFramesAtTheirTimesAndStopsAtTheEnd) {
+  FrameNavigator nav;
+  nav.setFrames(kFrames, kTimes);  // 710 ms from the first frame to the last
+  nav.setSpeed(4.0);
+  EXPECT_DOUBLE_EQ(nav.speed(), 4.0);
+  EXPECT_EQ(nav.speedBox()->currentText(), "4x");
+  QSignalSpy playing(&nav, &FrameNavigator::playingChanged);
+  QSignalSpy changed(&nav, &FrameNavigator::indexChanged);
+  QElapsedTimer clock;
+  clock.start();
+  nav.playButton()->click();
+  EXPECT_TRUE(nav.isPlaying());
+  QTRY_VERIFY_WITH_TIMEOUT(!nav.isPlaying(), 5000);
+  const qint64 elapsed = clock.elapsed();
+  EXPECT_EQ(nav.index(), 5);
+  EXPECT_EQ(changed.count(), 5);  // every frame shown on the way
+  EXPECT_EQ(playing.count(), 2);  // started, stopped at the end
+  EXPECT_FALSE(nav.playButton()->isChecked());
+  // 710 ms at 4x is about 180 ms; at 1x it would be 710 ms.
+  EXPECT_GE(elapsed, 150);
+  EXPECT_LT(elapsed, 700);
+  // At the end, play starts again from the first frame; pause stops where it is.
+  nav.setSpeed(0.1);
+  nav.setPlaying(true);
+  EXPECT_EQ(nav.index(), 0);
+  nav.setPlaying(false);
+  QTest::qWait(200);
+  EXPECT_EQ(nav.index(), 0);
+  // Speeds snap to those offered.
+  nav.setSpeed(3.0);
+  EXPECT_DOUBLE_EQ(nav.speed(), 4.0);
+  nav.setSpeed(0.3);
+  EXPECT_DOUBLE_EQ(nav.speed(), 0.25);
+}
+
+TEST(FrameNavigatorTest, StepsBySecondsAndJumpsToTheEnds) {
+  FrameNavigator nav;
+  nav.setFrames(kFrames, kTimes);
+  nav.stepSeconds(0.3);  // 300 ms: frame 4 at 284 ms is nearest
+  EXPECT_EQ(nav.frame(), 4);
+  nav.stepSeconds(1.0);  // 1284 ms: beyond the last frame, which is nearest
+  EXPECT_EQ(nav.frame(), 10);
+  nav.stepSeconds(-0.5);  // 210 ms: frame 2 (142 ms) is 68 ms away, frame 4 (284 ms) 74
+  EXPECT_EQ(nav.frame(), 2);
+  nav.toLast();
+  EXPECT_EQ(nav.index(), 5);
+  nav.toFirst();
+  EXPECT_EQ(nav.index(), 0);
 }
 
 }  // namespace
