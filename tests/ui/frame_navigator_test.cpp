@@ -132,9 +132,15 @@ TEST(FrameNavigatorTest, PlaysThroughTheFramesAtTheirTimesAndStopsAtTheEnd) {
   EXPECT_EQ(changed.count(), 5);  // every frame shown on the way
   EXPECT_EQ(playing.count(), 2);  // started, stopped at the end
   EXPECT_FALSE(nav.playButton()->isChecked());
-  // 710 ms at 4x is about 180 ms; at 1x it would be 710 ms.
-  EXPECT_GE(elapsed, 150);
-  EXPECT_LT(elapsed, 700);
+  EXPECT_GE(elapsed, 150);  // 710 ms at 4x is 178 ms (lower bounds only: a busy machine is late, never early)
+  // At a quarter of the speed the same frames take 2.84 s (at 1x they would take 0.71 s).
+  nav.setIndex(0);
+  nav.setSpeed(0.25);
+  clock.restart();
+  nav.setPlaying(true);
+  QTRY_VERIFY_WITH_TIMEOUT(!nav.isPlaying(), 15000);
+  EXPECT_GE(clock.elapsed(), 2500);
+  EXPECT_EQ(nav.index(), 5);
   // At the end, play starts again from the first frame; pause stops where it is.
   nav.setSpeed(0.1);
   nav.setPlaying(true);
