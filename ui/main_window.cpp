@@ -7,7 +7,10 @@
 #include <QFileDialog>
 #include <QFileInfo>
 #include <QHBoxLayout>
+#include <QDialog>
+#include <QHeaderView>
 #include <QKeySequence>
+#include <QTableWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
@@ -169,6 +172,46 @@ void MainWindow::createMenus() {
   cancel_run_ = run->addAction(tr("&Cancel run"), this, &MainWindow::cancelRun);
   cancel_run_->setShortcut(Qt::Key_Escape);
   cancel_run_->setEnabled(false);
+
+  QMenu* help = menuBar()->addMenu(tr("&Help"));
+  QAction* shortcuts = help->addAction(tr("&Shortcuts"), this, [this] { showShortcuts(); });
+  shortcuts->setShortcut(Qt::Key_F1);
+}
+
+std::vector<std::pair<QString, QString>> MainWindow::shortcutList() const {
+  std::vector<std::pair<QString, QString>> out;
+  for (QAction* menu_action : menuBar()->actions()) {
+    QMenu* menu = menu_action->menu();
+    if (!menu) continue;
+    for (QAction* a : menu->actions()) {
+      if (a->isSeparator() || a->shortcut().isEmpty()) continue;
+      out.emplace_back(menu->title().remove('&') + " > " + a->text().remove('&'),
+                       a->shortcut().toString(QKeySequence::NativeText));
+    }
+  }
+  return out;
+}
+
+void MainWindow::showShortcuts() {
+  auto* dialog = new QDialog(this);
+  dialog->setObjectName("shortcutsDialog");
+  dialog->setWindowTitle(tr("Shortcuts"));
+  dialog->setAttribute(Qt::WA_DeleteOnClose);
+  const auto list = shortcutList();
+  auto* table = new QTableWidget(static_cast<int>(list.size()), 2, dialog);
+  table->setObjectName("shortcutsTable");
+  table->setHorizontalHeaderLabels({tr("Action"), tr("Key")});
+  table->verticalHeader()->hide();
+  table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+  for (int row = 0; row < static_cast<int>(list.size()); ++row) {
+    table->setItem(row, 0, new QTableWidgetItem(list[row].first));
+    table->setItem(row, 1, new QTableWidgetItem(list[row].second));
+  }
+  table->resizeColumnsToContents();
+  auto* layout = new QVBoxLayout(dialog);
+  layout->addWidget(table);
+  dialog->resize(420, 480);
+  dialog->show();  // not modal: it can stay open beside the window
 }
 
 void MainWindow::setOverlayVisible(OverlayKind kind, bool visible) {

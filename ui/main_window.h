@@ -13,6 +13,8 @@
 #include <QString>
 #include <array>
 #include <memory>
+#include <utility>
+#include <vector>
 
 #include "core/geometry/rig.h"
 #include "core/pipeline/run_controller.h"
@@ -87,6 +89,9 @@ class MainWindow : public QMainWindow {
   QAction* cancelRunAction() const { return cancel_run_; }
   QProgressBar* runProgressBar() const { return run_progress_; }
   QToolButton* cancelRunButton() const { return cancel_button_; }
+  // Every menu action with a shortcut: (menu > action, shortcut), in menu order; what
+  // Help > Shortcuts lists.
+  std::vector<std::pair<QString, QString>> shortcutList() const;
 
  signals:
   // A sequence or its results could not be read (title: what failed; message: the file
@@ -108,6 +113,7 @@ class MainWindow : public QMainWindow {
   void setOverlayVisible(OverlayKind kind, bool visible);
   // Shows the frame of the event after (+1) or before (-1) the frame shown.
   void stepEvent(int direction);
+  void showShortcuts();
   void reportError(const QString& title, const QString& message);
   // Ends the run in the GUI thread: the worker is released and the controls are reset.
   // `status`: what the status bar says then ("": left as it is).

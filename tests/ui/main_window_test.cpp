@@ -3,6 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QTest>
+#include <QTableWidget>
+#include <QMenu>
+#include <QMenuBar>
 #include <QApplication>
 #include <QLabel>
 #include <QMessageBox>
@@ -109,6 +113,35 @@ TEST_F(MainWindowTest, SliderSpinBoxKeysAndCallsMoveEveryView) {
   expectAllViewsShow(4);
   window_.setFrameIndex(-7);
   expectAllViewsShow(0);
+}
+
+TEST_F(MainWindowTest, HelpShortcutsListsEveryActionWithAKey) {
+  const auto list = window_.shortcutList();
+  auto has = [&](const QString& action, const QString& key) {
+    for (const auto& [a, k] : list)
+      if (a == action && k == key) return true;
+    return false;
+  };
+  EXPECT_TRUE(has("View > Play / pause", "Space"));
+  EXPECT_TRUE(has("View > Next frame", "Right"));
+  EXPECT_TRUE(has("Run > Run pipeline", "Ctrl+R"));
+  EXPECT_TRUE(has("Help > Shortcuts", "F1"));
+  // Every action of every menu that has a key is listed, and no key twice.
+  int with_keys = 0;
+  QStringList keys;
+  for (QAction* m : window_.menuBar()->actions())
+    for (QAction* a : m->menu()->actions())
+      if (!a->isSeparator() && !a->shortcut().isEmpty()) ++with_keys, keys << a->shortcut().toString();
+  EXPECT_EQ(static_cast<int>(list.size()), with_keys);
+  EXPECT_EQ(keys.removeDuplicates(), 0) << keys.join(' ').toStdString();
+  // Help > Shortcuts (F1, as listed above) opens the dialog with the same rows.
+  for (QAction* m : window_.menuBar()->actions())
+    for (QAction* a : m->menu()->actions())
+      if (a->shortcut() == QKeySequence(Qt::Key_F1)) a->trigger();
+  auto* table = window_.findChild<QTableWidget*>("shortcutsTable");
+  ASSERT_NE(table, nullptr);
+  EXPECT_EQ(table->rowCount(), static_cast<int>(list.size()));
+  table->window()->close();
 }
 
 TEST_F(MainWindowTest, OverlaySwitchesAreRememberedForTheNextWindow) {
