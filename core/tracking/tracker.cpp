@@ -59,7 +59,6 @@ HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel
       mass += w;
       ++count;
     }
-    if (it == 0) result.points = count;
     if (count < options_.hand_min_points || mass <= 0.0) return result;
     const Eigen::Vector3d next = sum / mass;
     const double moved = (next - c).norm();
@@ -138,6 +137,17 @@ void Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const std::vector
   e.center = palm_;
 }
 
+Track& Tracker::startTrack(const Ellipsoid& e, const std::array<cv::Mat, 3>& images, int frame, TrackerFrame& out) {
+  Track t;
+  t.id = next_id_++;
+  t.ellipsoid = e;
+  t.model = TargetModel::fromEllipsoid(e, images, rig_, options_.model);
+  t.born_frame = frame;
+  out.born.push_back(t.id);
+  tracks_.push_back(std::move(t));
+  return tracks_.back();
+}
+
 void Tracker::adoptHand(Track& t, bool reinitialised, TrackerFrame& out) {
   hand_id_ = t.id;
   t.ellipsoid.axes = options_.hand_axes_mm;
@@ -205,13 +215,7 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
   // 4. Births: clusters that no track explains.
   for (const auto& object : sf.objects) {
     if (nearestTrack(object.ellipsoid.center, options_.birth_distance_mm) >= 0) continue;
-    Track t;
-    t.id = next_id_++;
-    t.ellipsoid = object.ellipsoid;
-    t.model = TargetModel::fromEllipsoid(t.ellipsoid, images, rig_, options_.model);
-    t.born_frame = sf.frame;
-    out.born.push_back(t.id);
-    tracks_.push_back(std::move(t));
+    startTrack(object.ellipsoid, images, sf.frame, out);
   }
 
   // 5. The hand: chosen in the first frame by the seed point, the track nearest it, or a
@@ -223,15 +227,10 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
     if (nearest >= 0) {
       adoptHand(tracks_[nearest], false, out);
     } else {
-      Track t;
-      t.id = next_id_++;
-      t.ellipsoid.center = *hand_seed_;
-      t.ellipsoid.axes = options_.hand_axes_mm;
-      t.model = TargetModel::fromEllipsoid(t.ellipsoid, images, rig_, options_.model);
-      t.born_frame = sf.frame;
-      out.born.push_back(t.id);
-      tracks_.push_back(std::move(t));
-      adoptHand(tracks_.back(), false, out);
+      Ellipsoid e;
+      e.center = *hand_seed_;
+      e.axes = options_.hand_axes_mm;
+      adoptHand(startTrack(e, images, sf.frame, out), false, out);
     }
     hand_seed_.reset();
   } else if (hand_id_ >= 0 && hidden_steps_ > options_.max_hand_hidden_steps) {

@@ -72,8 +72,7 @@ struct TrackerFrame {
 // The outcome of the hand's mean shift.
 struct HandShift {
   Eigen::Vector3d palm;
-  int points = 0;      // moving points under the kernel at the start
-  bool found = false;  // enough of them: palm is the new position
+  bool found = false;  // enough moving points under the kernel: palm is the new position
 };
 
 class Tracker {
@@ -94,6 +93,8 @@ class Tracker {
                  const std::vector<Eigen::Vector3f>& points, const std::vector<float>& greys) const;
   void moveHand(Ellipsoid& e, const TargetModel& model, const std::vector<Eigen::Vector3f>& points,
                 const std::vector<float>& greys);
+  // A new track on `e`, its model from the frame's images; recorded as born in `out`.
+  Track& startTrack(const Ellipsoid& e, const std::array<cv::Mat, 3>& images, int frame, TrackerFrame& out);
   void adoptHand(Track& t, bool reinitialised, TrackerFrame& out);
   int nearestTrack(const Eigen::Vector3d& point, double max_distance) const;
 
