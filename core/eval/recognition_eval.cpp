@@ -14,16 +14,6 @@ double timeOf(const std::map<int, double>& t, int frame) {
   return it != t.end() ? it->second : frame * (1000.0 / 14.0);
 }
 
-int levenshtein(const std::vector<std::string>& a, const std::vector<std::string>& b) {
-  std::vector<std::vector<int>> d(a.size() + 1, std::vector<int>(b.size() + 1));
-  for (size_t i = 0; i <= a.size(); ++i) d[i][0] = static_cast<int>(i);
-  for (size_t j = 0; j <= b.size(); ++j) d[0][j] = static_cast<int>(j);
-  for (size_t i = 1; i <= a.size(); ++i)
-    for (size_t j = 1; j <= b.size(); ++j)
-      d[i][j] = std::min({d[i - 1][j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1), d[i - 1][j] + 1, d[i][j - 1] + 1});
-  return d[a.size()][b.size()];
-}
-
 bool overlaps(const Segment& a, const Segment& b) { return a.begin_frame <= b.end_frame && b.begin_frame <= a.end_frame; }
 
 double iou(const Segment& a, const Segment& b) {
@@ -47,8 +37,8 @@ double stdOf(const std::vector<double>& v) {
 
 }  // namespace
 
-void alignSegments(const std::vector<Segment>& truth, const std::vector<Segment>& rec,
-                   const std::map<int, double>& time_ms, std::map<std::string, ClassScore>& per_class) {
+int alignSegments(const std::vector<Segment>& truth, const std::vector<Segment>& rec,
+                  const std::map<int, double>& time_ms, std::map<std::string, ClassScore>& per_class) {
   const size_t n = truth.size(), m = rec.size();
   std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
   for (size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
@@ -105,6 +95,7 @@ void alignSegments(const std::vector<Segment>& truth, const std::vector<Segment>
       }
     }
   }
+  return d[n][m];
 }
 
 RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, const std::vector<std::string>& classes) {
@@ -114,18 +105,16 @@ RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, c
   const double thresholds[3] = {0.10, 0.25, 0.50};
   int tp[3] = {0, 0, 0}, fp[3] = {0, 0, 0}, fn[3] = {0, 0, 0};
   for (const auto& in : inputs) {
-    alignSegments(in.truth, in.recognised, in.time_ms, s.per_class);
+    const int edits = alignSegments(in.truth, in.recognised, in.time_ms, s.per_class);
     // Frame accuracy over the frames the truth labels.
     for (const auto& t : in.truth)
       for (int f = t.begin_frame; f <= t.end_frame; ++f) {
         ++s.frames;
         s.frames_correct += labelAt(in.recognised, f) == t.action;
       }
-    std::vector<std::string> a, b;
-    for (const auto& t : in.truth) a.push_back(t.action);
-    for (const auto& r : in.recognised) b.push_back(r.action);
-    const size_t longer = std::max(a.size(), b.size());
-    s.edit_score += longer ? 100.0 * (1.0 - double(levenshtein(a, b)) / longer) : 100.0;
+    // Segmental edit score: the alignment's edit count over the longer segment sequence.
+    const size_t longer = std::max(in.truth.size(), in.recognised.size());
+    s.edit_score += longer ? 100.0 * (1.0 - double(edits) / longer) : 100.0;
     // F1@k: a recognised segment is a true positive when its IoU with a not yet matched true
     // segment of its action reaches k.
     for (int k = 0; k < 3; ++k) {

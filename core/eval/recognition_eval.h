@@ -43,8 +43,9 @@ struct RecognitionScore {
 };
 
 // The alignment of one sequence: per true class H/S/D, per recognised class I and duplicates.
-void alignSegments(const std::vector<Segment>& truth, const std::vector<Segment>& recognised,
-                   const std::map<int, double>& time_ms, std::map<std::string, ClassScore>& per_class);
+// Returns the Levenshtein distance of the two label sequences (S + D + I, duplicates included).
+int alignSegments(const std::vector<Segment>& truth, const std::vector<Segment>& recognised,
+                  const std::map<int, double>& time_ms, std::map<std::string, ClassScore>& per_class);
 
 RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, const std::vector<std::string>& classes);
 std::string formatRecognitionScore(const RecognitionScore& score);

@@ -68,9 +68,15 @@ bool modelFitsSequence(const RecognitionModel& model, const Sequence& sequence) 
          sequence.task().classNames() == model.task.classNames();
 }
 
+namespace {
+
+// `v` rounded to 1/scale, without a negative zero.
+std::string num(double v, double scale) { return formatNumber(std::round(v * scale) / scale + 0.0); }
+
+}  // namespace
+
 void writeRecognitionResult(const std::string& dir, const std::vector<std::string>& classes,
                             const std::vector<RecognitionFrame>& frames, int window) {
-  auto num = [](double v, double scale) { return formatNumber(std::round(v * scale) / scale + 0.0); };
   std::string rec = "frame,mode,action,track_id";
   for (const auto& c : classes) rec += ",p_" + c;
   rec += "\n";
@@ -89,7 +95,6 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw fileError(dir, "cannot be created: " + ec.message());
-  auto num = [](double v, double scale) { return formatNumber(std::round(v * scale) / scale + 0.0); };
   std::string tracks = "frame,track_id,cx,cy,cz,theta,a,b,c\n";
   for (const auto& r : result.tracks) {
     const Ellipsoid& e = r.ellipsoid;
