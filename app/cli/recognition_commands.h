@@ -9,6 +9,10 @@
 #include "core/recognition/recogniser.h"
 #include "core/recognition/training.h"
 
+namespace triact {
+class Sequence;
+}
+
 namespace triact::cli {
 
 struct TrainCommand {
@@ -21,7 +25,7 @@ int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ost
 
 // The ground-truth hand's trajectory (the palm, where the hand's track centres are) of a
 // sequence with groundtruth.csv, as classifier training data; no references, no others.
-TrainingSequence truthSequence(const std::string& sequence_dir);
+TrainingSequence truthSequence(const Sequence& sequence);
 
 // `triact recognise SEQ...`: stage 3 alone, over the tracks of an earlier run.
 struct RecogniseCommand {
@@ -34,7 +38,7 @@ int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, 
 
 // The relevant trajectory of a run for training: the centre of the hand's track in every
 // frame with a hand estimate (tracks.csv, hand.csv in `results`).
-TrainingSequence trainingSequence(const std::string& sequence_dir, const std::string& results_dir, int window = 8);
+TrainingSequence trainingSequence(const Sequence& sequence, const std::string& results_dir, int window = 8);
 
 // The model `triact run` uses when none is given: resources/model, trained on the
 // benchmark set's training sequences ("" when there is none).
