@@ -154,8 +154,9 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   sceneflow->add_flag("--progress", progress, "Show progress on stderr");
 
   RunCommand run_cmd;
-  auto* run = app.add_subcommand("run", "Run the pipeline (stages 1-2: scene flow, 3D tracking of all moving objects and "
-                                        "the hand) and write tracks.csv, hand.csv, options.yaml to SEQ/triact/");
+  auto* run = app.add_subcommand("run", "Run the pipeline (scene flow, 3D tracking of all moving objects and the hand, "
+                                        "recognition of the working actions) and write tracks.csv, hand.csv, "
+                                        "recognition.csv, segments.csv, options.yaml to SEQ/triact/");
   run->add_option("SEQ", run_cmd.sequence, "Sequence folder")->required();
   run->add_option("--out", run_cmd.out, "Results folder (default SEQ/triact)");
   run->add_option("--hand", run_cmd.hand, "auto (track nearest the first ground-truth wrist) or X,Y,Z in mm")

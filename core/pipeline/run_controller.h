@@ -1,5 +1,5 @@
 #pragma once
-// Runs the pipeline over a sequence (stages 1-2 so far): a controller with run(), a
+// Runs the pipeline over a sequence (stages 1-2, and 3 with a model): a controller with run(), a
 // progress callback and a stop flag, knowing nothing of threads (the command line and the
 // GUI's worker thread drive it). Writes the results of sequence-format.md ("What Triact
 // writes") into a folder of their own, each file atomically, and only when the run finished.
