@@ -7,7 +7,7 @@ PACKAGES=(
   # toolchain
   build-essential cmake ninja-build ccache pkg-config git
   # core libraries
-  libopencv-dev libopencv-contrib-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libnanoflann-dev
+  libopencv-dev libopencv-contrib-dev libeigen3-dev nlohmann-json3-dev libcli11-dev libnanoflann-dev libpugixml-dev
   # GUI
   qtbase5-dev libqt5opengl5-dev libvtk9-dev libvtk9-qt-dev
   # tests and benchmarks

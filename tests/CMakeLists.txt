@@ -17,6 +17,7 @@ triact_test(geometry_test SOURCES geometry/camera_test.cpp geometry/rig_test.cpp
             LIBS triact_geometry ${OpenCV_LIBS})
 triact_test(io_test SOURCES io/csv_test.cpp io/rig_io_test.cpp io/task_test.cpp io/labels_test.cpp
             io/groundtruth_test.cpp io/sequence_test.cpp io/run_results_test.cpp
+            io/label_edits_test.cpp io/eaf_test.cpp
             LIBS triact_io triact_test_support)
 triact_test(synth_test SOURCES synth/texture_test.cpp synth/primitive_test.cpp synth/renderer_test.cpp
             synth/scene_test.cpp synth/generator_test.cpp
