@@ -14,6 +14,8 @@ find_package(VTK 9 REQUIRED COMPONENTS
   RenderingOpenGL2)
 
 add_library(triact_ui STATIC
+  action_palette.cpp
+  agreement_view.cpp
   camera_view.cpp
   depth_cloud.cpp
   depth_cloud_view.cpp
@@ -21,6 +23,8 @@ add_library(triact_ui STATIC
   frame_navigator.cpp
   camera_overlay.cpp
   hand_error_plot.cpp
+  label_document.cpp
+  label_lanes.cpp
   main_window.cpp
   pipeline_thread.cpp)
 set_target_properties(triact_ui PROPERTIES AUTOMOC ON)

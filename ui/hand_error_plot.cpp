@@ -7,6 +7,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "ui/action_palette.h"
+
 namespace triact {
 namespace {
 
@@ -71,10 +73,7 @@ void HandErrorPlot::setCurrentFrame(int frame) {
 }
 
 QColor HandErrorPlot::actionColour(const std::string& action) const {
-  auto it = std::find(classes_.begin(), classes_.end(), action);
-  if (it == classes_.end() || action == "unknown") return QColor(110, 110, 110);
-  if (action == "transfer") return QColor(170, 170, 170);
-  return QColor::fromHsv((static_cast<int>(it - classes_.begin()) * 67 + 20) % 360, 170, 230);
+  return ActionPalette(classes_).colour(action);
 }
 
 int HandErrorPlot::bandsHeight() const {
@@ -168,7 +167,7 @@ void HandErrorPlot::paintEvent(QPaintEvent* /*event*/) {
     const std::vector<Segment>* rows[] = {&recognised_, &truth_};
     for (int row = 0; row < 2; ++row) {
       const int y = r.bottom() + kBottom + row * (kBandHeight + kBandGap);
-      painter.fillRect(QRect(r.left(), y, r.width(), kBandHeight), QColor(50, 50, 50));
+      painter.fillRect(QRect(r.left(), y, r.width(), kBandHeight), QColor(210, 210, 210));  // light: screw2 is black
       for (const Segment& s : *rows[row]) {
         const double x0 = xOfFrame(s.begin_frame), x1 = xOfFrame(s.end_frame + 1);
         painter.fillRect(QRectF(x0, y, std::max(1.0, x1 - x0), kBandHeight), actionColour(s.action));

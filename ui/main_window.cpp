@@ -3,6 +3,8 @@
 #include <algorithm>
 
 #include <QAction>
+#include <QCloseEvent>
+#include <QDateTime>
 #include <QDir>
 #include <QFileDialog>
 #include <QFileInfo>
@@ -19,19 +21,24 @@
 #include <QStatusBar>
 #include <QStringList>
 #include <QToolButton>
+#include <QUndoStack>
 #include <QVBoxLayout>
 #include <exception>
 #include <filesystem>
 #include <vector>
 
 #include "core/eval/tracking_events.h"
+#include "core/io/eaf.h"
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
+#include "ui/agreement_view.h"
 #include "ui/camera_view.h"
 #include "ui/depth_cloud_view.h"
 #include "ui/event_list.h"
 #include "ui/frame_navigator.h"
 #include "ui/hand_error_plot.h"
+#include "ui/label_document.h"
+#include "ui/label_lanes.h"
 #include "ui/pipeline_thread.h"
 
 namespace triact {
@@ -77,17 +84,37 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   results_layout->addWidget(plot_, 1);
   results_layout->addWidget(events_);
   results_row_->hide();  // until a sequence with results is open
+  // The label lanes under the timeline, the agreement of the run with them beside.
+  labels_ = new LabelDocument(this);
+  lanes_ = new LabelLanes;
+  lanes_->setObjectName("labelLanes");
+  lanes_->setDocument(labels_);
+  agreement_ = new AgreementView;
+  agreement_->setObjectName("agreementView");
+  labels_row_ = new QWidget;
+  labels_row_->setObjectName("labelsRow");
+  auto* labels_layout = new QHBoxLayout(labels_row_);
+  labels_layout->setContentsMargins(0, 0, 0, 0);
+  labels_layout->addWidget(lanes_, 1);
+  labels_layout->addWidget(agreement_);
+  agreement_->setFixedHeight(lanes_->sizeHint().height());
+  labels_row_->hide();  // until a sequence is open
   auto* central = new QWidget;
   auto* layout = new QVBoxLayout(central);
   layout->setContentsMargins(4, 4, 4, 0);
   layout->addWidget(splitter, 1);
   layout->addWidget(navigator_);
+  layout->addWidget(labels_row_);
   layout->addWidget(results_row_);
   setCentralWidget(central);
 
   connect(navigator_, &FrameNavigator::indexChanged, this, &MainWindow::showFrame);
   connect(plot_, &HandErrorPlot::frameClicked, this, &MainWindow::showFrameNumber);
   connect(events_, &EventList::frameClicked, this, &MainWindow::showFrameNumber);
+  connect(lanes_, &LabelLanes::frameClicked, this, &MainWindow::showFrameNumber);
+  connect(lanes_, &LabelLanes::editRefused, this, [this](const QString& why) { statusBar()->showMessage(why, 5000); });
+  connect(labels_, &LabelDocument::changed, this, &MainWindow::labelsChanged);
+  connect(labels_, &LabelDocument::modifiedChanged, this, &QWidget::setWindowModified);
   createMenus();
 
   // A run's progress and its Cancel button, at the right of the status bar while it goes.
@@ -103,8 +130,36 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   statusBar()->showMessage(tr("File > Open a sequence folder"));
 }
 
-// The worker must have stopped before the window it reports to is gone.
+// The worker must have stopped before the window it reports to is gone. The labels'
+// recovery file stays: a window that goes without closeEvent has not asked the user.
 MainWindow::~MainWindow() { delete run_thread_; }
+
+QMessageBox::StandardButton MainWindow::ask(const QString& title, const QString& text,
+                                            QMessageBox::StandardButtons buttons) {
+  if (ask_) return ask_(title, text, buttons);
+  return QMessageBox::question(this, title, text, buttons);
+}
+
+void MainWindow::closeEvent(QCloseEvent* event) {
+  if (confirmLabelsSaved())
+    event->accept();
+  else
+    event->ignore();
+}
+
+bool MainWindow::confirmLabelsSaved() {
+  if (!labels_->isModified()) return true;
+  const auto answer = ask(tr("Unsaved labels"),
+                          tr("The labels of %1 have changes that are not saved. Save them?")
+                              .arg(QDir::toNativeSeparators(labels_->labelsPath())),
+                          QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel);
+  if (answer == QMessageBox::Save) return saveLabels();
+  if (answer == QMessageBox::Discard) {
+    labels_->discardRecovery();
+    return true;
+  }
+  return false;
+}
 
 void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
@@ -166,6 +221,8 @@ void MainWindow::createMenus() {
     setOverlayVisible(kind, action->isChecked());
   }
 
+  createLabelsMenu(menuBar()->addMenu(tr("&Labels")));
+
   QMenu* run = menuBar()->addMenu(tr("&Run"));
   run_ = run->addAction(tr("Run &pipeline"), this, [this] { runPipeline(); });
   run_->setShortcut(Qt::CTRL | Qt::Key_R);
@@ -176,6 +233,181 @@ void MainWindow::createMenus() {
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   QAction* shortcuts = help->addAction(tr("&Shortcuts"), this, [this] { showShortcuts(); });
   shortcuts->setShortcut(Qt::Key_F1);
+}
+
+void MainWindow::createLabelsMenu(QMenu* labels) {
+  labels_menu_ = labels;
+  // "Label <class>" actions for the open task's classes go first (setLabelClasses).
+  label_keys_end_ = labels->addAction(tr("&End segment"), this, [this] {
+    if (sequence_) labels_->finish(sequence_->frames()[navigator_->index()]);
+  });
+  label_keys_end_->setShortcut(Qt::Key_E);
+  labels->addSeparator();
+  labels->addAction(tr("&Split at current frame"), lanes_, &LabelLanes::splitAtCurrentFrame)->setShortcut(Qt::Key_S);
+  labels->addAction(tr("&Merge with next segment"), lanes_, &LabelLanes::mergeWithNext)->setShortcut(Qt::Key_M);
+  labels->addAction(tr("&Delete segment"), lanes_, &LabelLanes::deleteSegment)->setShortcut(QKeySequence::Delete);
+  labels->addAction(tr("Nudge boundary earlier"), lanes_, [this] { lanes_->nudgeBoundary(-1); })
+      ->setShortcut(Qt::Key_BracketLeft);
+  labels->addAction(tr("Nudge boundary later"), lanes_, [this] { lanes_->nudgeBoundary(1); })
+      ->setShortcut(Qt::Key_BracketRight);
+  const auto jump = [this](int direction) {
+    const int frame = lanes_->boundaryFrom(direction);
+    if (frame < 0) return;
+    showFrameNumber(frame);
+    lanes_->selectBoundaryAt(frame);
+  };
+  labels->addAction(tr("Previous boundary"), lanes_, [jump] { jump(-1); })->setShortcut(Qt::CTRL | Qt::Key_Left);
+  labels->addAction(tr("Next boundary"), lanes_, [jump] { jump(1); })->setShortcut(Qt::CTRL | Qt::Key_Right);
+  labels->addSeparator();
+  undo_ = labels_->undoStack()->createUndoAction(this, tr("&Undo"));
+  undo_->setShortcut(QKeySequence::Undo);
+  redo_ = labels_->undoStack()->createRedoAction(this, tr("&Redo"));
+  redo_->setShortcut(QKeySequence::Redo);
+  labels->addAction(undo_);
+  labels->addAction(redo_);
+  labels->addSeparator();
+  labels->addAction(tr("&Take the run's segments"), this, [this] { takeRecognisedSegments(); });
+  labels->addAction(tr("&Compare with labels file..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Compare with labels"), QString(),
+                                                      tr("Labels (*.csv *.eaf);;All files (*)"));
+    if (!path.isEmpty()) loadComparison(path);
+  });
+  labels->addAction(tr("&Import labels..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Import labels"), QString(),
+                                                      tr("ELAN (*.eaf);;Labels CSV (*.csv);;All files (*)"));
+    if (!path.isEmpty()) importLabels(path);
+  });
+  labels->addAction(tr("E&xport labels..."), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Export labels"), QString(),
+                                                      tr("ELAN (*.eaf);;Labels CSV (*.csv)"));
+    if (!path.isEmpty()) exportLabels(path);
+  });
+  QAction* save = labels->addAction(tr("Sa&ve labels"), this, [this] { saveLabels(); });
+  save->setShortcut(QKeySequence::Save);
+}
+
+QString MainWindow::labelKey(int class_index) {
+  // unknown 0, transfer 1, the task's actions 2..9 (classNames() order).
+  return class_index >= 0 && class_index <= 9 ? QString::number(class_index) : QString();
+}
+
+void MainWindow::setLabelClasses(const std::vector<std::string>& classes) {
+  for (auto& [name, action] : label_actions_) delete action;
+  label_actions_.clear();
+  std::vector<QString> keys;
+  for (int i = 0; i < static_cast<int>(classes.size()); ++i) {
+    const std::string name = classes[i];
+    auto* action = new QAction(tr("Label %1").arg(QString::fromStdString(name)), this);
+    const QString key = labelKey(i);
+    if (!key.isEmpty()) action->setShortcut(QKeySequence(key));
+    connect(action, &QAction::triggered, this, [this, name] {
+      if (sequence_) labels_->press(name, sequence_->frames()[navigator_->index()]);
+    });
+    labels_menu_->insertAction(label_keys_end_, action);
+    label_actions_[name] = action;
+    keys.push_back(key);
+  }
+  lanes_->setPalette(ActionPalette(classes), keys);
+}
+
+QAction* MainWindow::labelAction(const std::string& action) const {
+  auto it = label_actions_.find(action);
+  return it == label_actions_.end() ? nullptr : it->second;
+}
+
+void MainWindow::labelsChanged() {
+  if (!sequence_) return;
+  const std::vector<Segment> recognised = results_ ? results_->segments : std::vector<Segment>{};
+  const auto classes = results_ && results_->hasRecognition() ? results_->classes : sequence_->task().classNames();
+  agreement_->setSegments(labels_->segments(), recognised, classes, times_);
+  if (results_)
+    plot_->setActions(recognised, results_->hasRecognition() ? labels_->segments() : std::vector<Segment>{}, classes);
+}
+
+std::vector<Segment> MainWindow::readLabelsFile(const QString& path, QString* tier_note) const {
+  const std::string file = QDir::cleanPath(path).toStdString();
+  if (!path.endsWith(".eaf", Qt::CaseInsensitive)) return readLabels(file, sequence_->task());
+  std::vector<double> times;
+  for (int f : sequence_->frames()) times.push_back(sequence_->timeMs(f));
+  const auto tiers = readEaf(file, FrameClock(sequence_->frames(), times), sequence_->task());
+  auto it = std::find_if(tiers.begin(), tiers.end(), [](const EafTier& t) { return t.name == "labels"; });
+  if (it == tiers.end()) it = tiers.begin();
+  if (tier_note && tiers.size() > 1)
+    *tier_note = tr(" (tier '%1' of %2)").arg(QString::fromStdString(it->name)).arg(tiers.size());
+  return it->segments;
+}
+
+bool MainWindow::saveLabels() {
+  if (!sequence_) return false;
+  try {
+    labels_->save();
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot save the labels"), QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("Saved %1").arg(QDir::toNativeSeparators(labels_->labelsPath())), 5000);
+  return true;
+}
+
+bool MainWindow::importLabels(const QString& path) {
+  if (!sequence_) return false;
+  QString note;
+  std::vector<Segment> segments;
+  try {
+    segments = readLabelsFile(path, &note);
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot import %1").arg(QDir::toNativeSeparators(path)), QString::fromStdString(e.what()));
+    return false;
+  }
+  const QString name = QFileInfo(path).fileName();
+  if (!labels_->apply(segments, tr("Import %1").arg(name)))
+    statusBar()->showMessage(tr("%1 holds the labels as they are: nothing changed").arg(name), 5000);
+  else
+    statusBar()->showMessage(tr("Imported %1 segments from %2%3").arg(segments.size()).arg(name, note), 5000);
+  return true;
+}
+
+bool MainWindow::exportLabels(const QString& path) {
+  if (!sequence_) return false;
+  try {
+    const std::string file = QDir::cleanPath(path).toStdString();
+    if (path.endsWith(".eaf", Qt::CaseInsensitive)) {
+      std::vector<EafTier> tiers = {{"labels", labels_->segments()}};
+      if (results_ && !results_->segments.empty()) tiers.push_back({"run", results_->segments});
+      if (lanes_->hasComparison()) tiers.push_back({"comparison", lanes_->comparison()});
+      std::vector<double> times;
+      for (int f : sequence_->frames()) times.push_back(sequence_->timeMs(f));
+      writeEaf(file, tiers, FrameClock(sequence_->frames(), times), sequence_->task());
+    } else {
+      writeLabels(file, labels_->segments());
+    }
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot export to %1").arg(QDir::toNativeSeparators(path)), QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("Exported the labels to %1").arg(QDir::toNativeSeparators(path)), 5000);
+  return true;
+}
+
+bool MainWindow::loadComparison(const QString& path) {
+  if (!sequence_) return false;
+  try {
+    lanes_->setComparison(readLabelsFile(path, nullptr), QFileInfo(path).completeBaseName());
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot read %1").arg(QDir::toNativeSeparators(path)), QString::fromStdString(e.what()));
+    return false;
+  }
+  agreement_->setFixedHeight(lanes_->sizeHint().height());
+  return true;
+}
+
+bool MainWindow::takeRecognisedSegments() {
+  if (!sequence_ || !results_ || results_->segments.empty()) {
+    reportError(tr("No recognised segments"), tr("run the pipeline with a recognition model first (Run > Run pipeline)"));
+    return false;
+  }
+  labels_->apply(results_->segments, tr("Take the run's segments"));
+  return true;
 }
 
 std::vector<std::pair<QString, QString>> MainWindow::shortcutList() const {
@@ -244,15 +476,40 @@ bool MainWindow::openSequence(const QString& path) {
     reportError(tr("Cannot open sequence %1").arg(QDir::toNativeSeparators(path)), QString::fromStdString(e.what()));
     return false;
   }
+  if (!confirmLabelsSaved()) return false;
   sequence_ = sequence;
-  setWindowTitle(tr("Triact - %1").arg(QFileInfo(QString::fromStdString(sequence_->path())).fileName()));
+  setWindowTitle(tr("Triact - %1[*]").arg(QFileInfo(QString::fromStdString(sequence_->path())).fileName()));
 
   std::vector<double> times;
   times.reserve(sequence_->numFrames());
-  for (int frame : sequence_->frames()) times.push_back(sequence_->timeMs(frame));
+  times_.clear();
+  for (int frame : sequence_->frames()) {
+    times.push_back(sequence_->timeMs(frame));
+    times_[frame] = times.back();
+  }
   navigator_->setFrames(sequence_->frames(), times);
   depth_view_->setCamera(sequence_->rig().cam(0));
   const QString results_error = loadResults();
+  const QString sequence_dir = QString::fromStdString(sequence_->path());
+  lanes_->setFrameRange(sequence_->frames().front(), sequence_->frames().back());
+  lanes_->setComparison({}, QString());
+  setLabelClasses(sequence_->task().classNames());
+  labels_->reset(sequence_dir, sequence_->task(), sequence_->labels());
+  labels_row_->show();
+  if (LabelDocument::hasRecovery(sequence_dir)) {
+    const QString when = QFileInfo(labels_->recoveryPath()).lastModified().toString(Qt::ISODate);
+    const auto answer = ask(tr("Recover labels"),
+                            tr("Labels of this sequence were not saved when Triact last stopped (%1). Recover them?").arg(when),
+                            QMessageBox::Yes | QMessageBox::No);
+    try {
+      if (answer == QMessageBox::Yes)
+        labels_->recover();
+      else
+        labels_->discardRecovery();
+    } catch (const std::exception& e) {
+      reportError(tr("Cannot recover the labels"), QString::fromStdString(e.what()));
+    }
+  }
   showFrame(0);
   // Showing the frame clears the status bar; the results' problem should stay in sight.
   if (!results_error.isEmpty()) statusBar()->showMessage(results_error);
@@ -269,6 +526,7 @@ QString MainWindow::loadResults() {
   plot_->clear();
   events_->clearEvents();
   results_row_->hide();
+  lanes_->setRecognised({});
   const std::string dir = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
   if (!hasRunResults(dir)) return {};
   try {
@@ -288,19 +546,12 @@ QString MainWindow::loadResults() {
     if (gt != sequence_->groundTruth().end() && gt->second.hasWrist())
       errors.push_back({h.frame, (h.wrist - gt->second.wrist).norm()});
   }
-  // The recognised action of a frame lasts until the next frame with a recognition.
-  std::vector<Segment> recognised;
-  for (const RecognitionRecord& r : results_->recognition) {
-    if (!recognised.empty() && recognised.back().action == r.action)
-      recognised.back().end_frame = r.frame;
-    else
-      recognised.push_back({r.frame, r.frame, r.action});
-  }
-  for (size_t i = 0; i + 1 < recognised.size(); ++i) recognised[i].end_frame = recognised[i + 1].begin_frame - 1;
   plot_->setFrameRange(sequence_->frames().front(), sequence_->frames().back());
   plot_->setErrors(errors);
-  plot_->setActions(recognised, results_->hasRecognition() ? sequence_->labels() : std::vector<Segment>{},
-                    results_->hasRecognition() ? results_->classes : sequence_->task().classNames());
+  const auto classes = results_->hasRecognition() ? results_->classes : sequence_->task().classNames();
+  plot_->setActions(results_->segments, results_->hasRecognition() ? labels_->segments() : std::vector<Segment>{},
+                    classes);
+  lanes_->setRecognised(results_->segments);
   events_->setEvents(trackingEvents(*results_, sequence_->groundTruth()));
   results_row_->show();
   return {};
@@ -344,6 +595,8 @@ void MainWindow::showFrame(int index) {
     errors << QString::fromStdString(e.what());
   }
   plot_->setCurrentFrame(frame);
+  labels_->advanceTo(frame);  // a key's segment follows playback
+  lanes_->setCurrentFrame(frame);
   // A stale message would blame this frame for another one's broken file.
   if (errors.isEmpty())
     statusBar()->clearMessage();
@@ -387,6 +640,7 @@ bool MainWindow::runPipeline() {
     // The window may have opened another sequence meanwhile: only its own results are shown.
     if (sequence_ && (std::filesystem::path(sequence_->path()) / kResultsFolder).string() == out) {
       const QString results_error = loadResults();
+      labelsChanged();  // the agreement with the new run
       showFrame(navigator_->index());
       if (!results_error.isEmpty()) status = results_error;
     }

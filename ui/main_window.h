@@ -10,24 +10,33 @@
 // previous event.
 
 #include <QMainWindow>
+#include <QMessageBox>
 #include <QString>
 #include <array>
+#include <functional>
+#include <map>
 #include <memory>
+#include <string>
 #include <utility>
 #include <vector>
 
 #include "core/geometry/rig.h"
+#include "core/io/labels.h"
 #include "core/pipeline/run_controller.h"
 #include "ui/camera_overlay.h"
 
 class QAction;
+class QMenu;
 class QProgressBar;
 class QToolButton;
 
 namespace triact {
 
+class AgreementView;
 class CameraView;
 class DepthCloudView;
+class LabelDocument;
+class LabelLanes;
 class EventList;
 class FrameNavigator;
 class HandErrorPlot;
@@ -42,9 +51,18 @@ class MainWindow : public QMainWindow {
   explicit MainWindow(QWidget* parent = nullptr);
   ~MainWindow() override;
 
+  // What the window asks the user (unsaved labels, a recovery file): a title, a question
+  // and the buttons offered; returns the button chosen. By default a QMessageBox; tests
+  // answer themselves.
+  using QuestionHandler = std::function<QMessageBox::StandardButton(const QString& title, const QString& text,
+                                                                    QMessageBox::StandardButtons buttons)>;
+  void setQuestionHandler(QuestionHandler handler) { ask_ = std::move(handler); }
+
   // Opens the sequence in folder `path` and shows its first frame. When it cannot be
   // opened, reports why (errorReported; a message box too when error dialogs are on),
-  // keeps what was open and returns false. A run's results in `path`/triact are shown
+  // keeps what was open and returns false. Unsaved label edits of the open sequence are
+  // saved or discarded first as the user chooses (Cancel keeps it open, returns false); a
+  // recovery file of the new sequence's labels is offered back. A run's results in `path`/triact are shown
   // with it; broken ones are reported and left out, the sequence still opens.
   bool openSequence(const QString& path);
   // Shows frame index `index` (clamped) of the open sequence; the navigator follows.
@@ -70,6 +88,23 @@ class MainWindow : public QMainWindow {
   void setModelDir(const QString& dir) { model_dir_ = dir; }
   QString modelDir() const { return model_dir_; }
 
+  // The labels of the open sequence (Labels menu). Each returns false and reports why when
+  // it could not be done; none of them changes the labels then.
+  // Writes SEQ/labels.csv (the previous one kept as labels.csv.bak).
+  bool saveLabels();
+  // Replaces the labels by those of an ELAN file (its tier "labels", else its first) or a
+  // labels CSV, as one undoable edit.
+  bool importLabels(const QString& path);
+  // Writes the labels to an ELAN file (tiers: labels, run, and the comparison when one is
+  // shown) or, for any other name, a labels CSV.
+  bool exportLabels(const QString& path);
+  // Shows a second labels file (CSV or ELAN's first tier) read-only under the others.
+  bool loadComparison(const QString& path);
+  // Takes the run's recognised segments as the labels (pre-labelling), one undoable edit.
+  bool takeRecognisedSegments();
+  // The key of the class `action` in the Labels menu ("" when it has none).
+  static QString labelKey(int class_index);
+
   // Message boxes are modal and would block a test; tests turn them off and watch
   // errorReported instead. On by default.
   void setErrorDialogsEnabled(bool enabled) { error_dialogs_ = enabled; }
@@ -79,6 +114,13 @@ class MainWindow : public QMainWindow {
   FrameNavigator* frameNavigator() const { return navigator_; }
   HandErrorPlot* handErrorPlot() const { return plot_; }
   EventList* eventList() const { return events_; }
+  LabelDocument* labelDocument() const { return labels_; }
+  LabelLanes* labelLanes() const { return lanes_; }
+  AgreementView* agreementView() const { return agreement_; }
+  // The Labels menu's action that labels with class `action` (nullptr when it has none).
+  QAction* labelAction(const std::string& action) const;
+  QAction* undoAction() const { return undo_; }
+  QAction* redoAction() const { return redo_; }
   // The View menu's checkable action that shows or hides one kind of overlay.
   QAction* overlayAction(OverlayKind kind) const { return overlay_actions_.at(static_cast<int>(kind)); }
   QAction* nextFrameAction() const { return next_frame_; }
@@ -102,12 +144,23 @@ class MainWindow : public QMainWindow {
   // A run started by runPipeline ended: `outcome` is "finished", "cancelled" or "failed".
   void runFinished(const QString& outcome);
 
+ protected:
+  void closeEvent(QCloseEvent* event) override;
+
  private slots:
   void openWithDialog();
   void showFrame(int index);
 
  private:
   void createMenus();
+  void createLabelsMenu(QMenu* labels);
+  // The Labels menu's key per class, for the open sequence's task.
+  void setLabelClasses(const std::vector<std::string>& classes);
+  void labelsChanged();
+  // Unsaved label edits: asks whether to save them; false when the user cancels.
+  bool confirmLabelsSaved();
+  QMessageBox::StandardButton ask(const QString& title, const QString& text, QMessageBox::StandardButtons buttons);
+  std::vector<Segment> readLabelsFile(const QString& path, QString* tier_note) const;
   // Reads `sequence_`'s results, if any; returns what went wrong ("" when nothing did).
   QString loadResults();
   void setOverlayVisible(OverlayKind kind, bool visible);
@@ -140,6 +193,18 @@ class MainWindow : public QMainWindow {
   PipelineThread* run_thread_ = nullptr;  // while a run is going
   PipelineOptions pipeline_options_;
   QString model_dir_;
+
+  LabelDocument* labels_ = nullptr;
+  LabelLanes* lanes_ = nullptr;
+  AgreementView* agreement_ = nullptr;
+  QWidget* labels_row_ = nullptr;  // the lanes and the agreement, shown with a sequence
+  QMenu* labels_menu_ = nullptr;
+  QAction* label_keys_end_ = nullptr;  // the class actions are inserted before this one
+  std::map<std::string, QAction*> label_actions_;
+  QAction* undo_ = nullptr;
+  QAction* redo_ = nullptr;
+  std::map<int, double> times_;  // frame -> time, ms
+  QuestionHandler ask_;
 };
 
 }  // namespace triact

@@ -204,9 +204,13 @@ TEST_F(MainWindowResultsTest, RecognisedActionsAndTheTrueLabelsAreBandsUnderTheP
   ASSERT_TRUE(window_.results()->hasRecognition());
   const HandErrorPlot* plot = window_.handErrorPlot();
   ASSERT_TRUE(plot->hasActions());
-  ASSERT_EQ(plot->recognisedSegments().size(), 2u);
-  EXPECT_EQ(plot->recognisedSegments()[0], (Segment{seq->frames()[0], seq->frames()[4] - 1, "unknown"}));
-  EXPECT_EQ(plot->recognisedSegments()[1], (Segment{seq->frames()[4], seq->frames().back(), classes[2]}));
+  // The bands are the run's segments (segments.csv), as triact eval scores them.
+  const auto segments = readRunResults(copy.file("triact")).segments;
+  ASSERT_EQ(segments.size(), 2u);
+  EXPECT_EQ(plot->recognisedSegments(), segments);
+  EXPECT_EQ(segments[0].action, "unknown");
+  EXPECT_EQ(segments[1].action, classes[2]);
+  EXPECT_EQ(segments[1].end_frame, seq->frames().back());
   EXPECT_EQ(plot->trueSegments(), seq->labels());
 }
 
