@@ -7,7 +7,7 @@
 
 #include "core/eval/recognition_eval.h"
 #include "core/recognition/recogniser.h"
-#include "core/recognition/training.h"
+#include "core/pipeline/recognition_run.h"
 
 namespace triact {
 class Sequence;
@@ -23,10 +23,6 @@ struct TrainCommand {
 };
 int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ostream& err);
 
-// The ground-truth hand's trajectory (the palm, where the hand's track centres are) of a
-// sequence with groundtruth.csv, as classifier training data; no references, no others.
-TrainingSequence truthSequence(const Sequence& sequence);
-
 // `triact recognise SEQ...`: stage 3 alone, over the tracks of an earlier run.
 struct RecogniseCommand {
   std::vector<std::string> sequences;
@@ -35,10 +31,6 @@ struct RecogniseCommand {
   RecognitionOptions options;
 };
 int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, std::ostream& err);
-
-// The relevant trajectory of a run for training: the centre of the hand's track in every
-// frame with a hand estimate (tracks.csv, hand.csv in `results`).
-TrainingSequence trainingSequence(const Sequence& sequence, const std::string& results_dir, int window = 8);
 
 // The model `triact run` uses when none is given: resources/model, trained on the
 // benchmark set's training sequences ("" when there is none).

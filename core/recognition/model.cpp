@@ -50,11 +50,15 @@ void saveModel(const std::string& dir, const RecognitionModel& m) {
     nlohmann::json pts = nlohmann::json::array();
     for (const auto& p : r.points)
       pts.push_back({std::round(p.x() * 10) / 10, std::round(p.y() * 10) / 10, std::round(p.z() * 10) / 10});
-    refs.push_back({{"state", m.states[r.state].name},
-                    {"sequence", r.sequence},
-                    {"begin_frame", r.begin_frame},
-                    {"end_frame", r.end_frame},
-                    {"points", pts}});
+    nlohmann::json ref = {{"state", m.states[r.state].name},
+                          {"sequence", r.sequence},
+                          {"begin_frame", r.begin_frame},
+                          {"end_frame", r.end_frame},
+                          {"points", pts}};
+    // Optional keys, written only when set: models without them read as before.
+    if (!r.name.empty()) ref["name"] = r.name;
+    if (r.recorded) ref["recorded"] = true;
+    refs.push_back(std::move(ref));
   }
   writeFileAtomic((fs::path(dir) / "references.json").string(), refs.dump(1) + "\n");
   // OpenCV writes the forests itself: to temporary names, then renamed.
@@ -128,6 +132,8 @@ RecognitionModel loadModel(const std::string& dir) {
       t.sequence = r.value("sequence", "");
       t.begin_frame = r.at("begin_frame").get<int>();
       t.end_frame = r.at("end_frame").get<int>();
+      t.name = r.value("name", "");
+      t.recorded = r.value("recorded", false);
       for (const auto& p : r.at("points")) {
         if (!p.is_array() || p.size() != 3) throw fileError(refs_path, "expected points as [x, y, z]");
         t.points.emplace_back(p[0].get<double>(), p[1].get<double>(), p[2].get<double>());

@@ -31,6 +31,8 @@ struct ReferenceTrajectory {
   std::string sequence;  // where it was cut from
   int begin_frame = 0, end_frame = 0;
   Trajectory points;     // world, mm, one per frame of the segment
+  std::string name;      // a user's name for it (optional)
+  bool recorded = false;  // recorded by a user (kept when the model is retrained), not cut by training
 };
 
 // The cyclic task as states: a1, transfer a1>a2, a2, ..., an, transfer an>a1.

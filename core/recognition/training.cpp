@@ -28,10 +28,9 @@ bool sameTask(const Task& a, const Task& b) {
   return true;
 }
 
-// The state a labelled segment belongs to: its action's state, or for a transfer the
-// transfer between the actions labelled before and after it; -1 if none (unknown, or a
-// transfer next to an interruption).
-int stateOf(const std::vector<HmmState>& states, const std::vector<Segment>& labels, size_t i) {
+}  // namespace
+
+int segmentState(const std::vector<HmmState>& states, const std::vector<Segment>& labels, size_t i) {
   const std::string& action = labels[i].action;
   std::string name = action;
   if (action == kUnknown) return -1;
@@ -43,8 +42,6 @@ int stateOf(const std::vector<HmmState>& states, const std::vector<Segment>& lab
     if (states[s].name == name) return static_cast<int>(s);
   return -1;
 }
-
-}  // namespace
 
 RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, const TrainingOptions& o) {
   if (sequences.empty()) throw Error("train: no sequences");
@@ -104,7 +101,7 @@ RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, cons
     std::map<int, size_t> index_of_frame;
     for (size_t i = 0; i < seq.frames.size(); ++i) index_of_frame[seq.frames[i]] = i;
     for (size_t i = 0; i < seq.labels.size(); ++i) {
-      const int s = stateOf(m.states, seq.labels, i);
+      const int s = segmentState(m.states, seq.labels, i);
       if (s < 0) continue;
       const Segment& segment = seq.labels[i];
       ReferenceTrajectory ref;

@@ -39,6 +39,11 @@ struct TrainingOptions {
 // Throws triact::Error when the sequences disagree on the task or a class has no example.
 RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, const TrainingOptions& options);
 
+// The state of the HMM that labelled segment `i` belongs to: its action's state, or for a
+// transfer the transfer between the actions labelled before and after it; -1 if none
+// (unknown, or a transfer next to an interruption or at either end).
+int segmentState(const std::vector<HmmState>& states, const std::vector<Segment>& labels, size_t i);
+
 // The window of `window` positions ending at index `end` of a trajectory, if its frames
 // have no gap longer than max_gap.
 bool windowAt(const std::vector<int>& frames, const std::vector<double>& times, const Trajectory& points, size_t end,

@@ -1,0 +1,170 @@
+#include "core/pipeline/recognition_run.h"
+
+#include <filesystem>
+#include <map>
+#include <tuple>
+
+#include "core/io/sequence.h"
+#include "core/pipeline/run_controller.h"
+#include "core/util/error.h"
+
+namespace fs = std::filesystem;
+
+namespace triact {
+namespace {
+
+std::string nameOf(const std::string& dir) {
+  const std::string name = fs::path(dir).filename().string();
+  return name.empty() ? dir : name;
+}
+
+// What every training sequence takes from its labelled sequence.
+TrainingSequence labelledSequence(const Sequence& seq, const std::string& name) {
+  if (!seq.hasTask()) throw Error(seq.path() + ": has no task.yaml; training needs the task's actions");
+  if (!seq.hasLabels()) throw Error(seq.path() + ": has no labels.csv; training needs labelled actions");
+  TrainingSequence t;
+  t.name = name;
+  t.task = seq.task();
+  t.labels = seq.labels();
+  t.up = -seq.rig().cam(0).R.row(1).transpose();
+  return t;
+}
+
+}  // namespace
+
+TrainingSequence trainingSequence(const Sequence& seq, const std::string& results_dir, int window) {
+  TrainingSequence t = labelledSequence(seq, nameOf(seq.path()));
+  const RunResults results = readRunResults(results_dir);
+  std::map<std::pair<int, int>, Eigen::Vector3d> centres;  // frame, track id -> centre
+  for (const auto& r : results.tracks) centres[{r.frame, r.track_id}] = r.ellipsoid.center;
+  const std::string hand_path = (fs::path(results_dir) / "hand.csv").string();
+  std::map<int, std::pair<int, Eigen::Vector3d>> hand_at;  // frame -> the hand's track id and centre
+  for (const auto& h : results.hand) {
+    auto it = centres.find({h.frame, h.track_id});
+    if (it == centres.end())
+      throw fileError(hand_path, "frame " + std::to_string(h.frame) + ": track " + std::to_string(h.track_id) +
+                                     " is not in tracks.csv");
+    t.frames.push_back(h.frame);
+    t.times_s.push_back(seq.timeMs(h.frame) / 1000.0);
+    t.points.push_back(it->second);
+    hand_at[h.frame] = {h.track_id, it->second};
+  }
+  // The other tracks' windows, every 8th frame, where they are 250 mm or more from the hand.
+  std::map<int, std::tuple<std::vector<int>, std::vector<double>, Trajectory>> by_track;
+  for (const auto& [key, centre] : centres) {
+    auto hand = hand_at.find(key.first);
+    if (hand == hand_at.end() || key.second == hand->second.first) continue;  // the hand's own track
+    auto& [frames, times, points] = by_track[key.second];
+    frames.push_back(key.first);
+    times.push_back(seq.timeMs(key.first) / 1000.0);
+    points.push_back(centre);
+    Window w;
+    if (frames.size() % 8 == 0 && (centre - hand->second.second).norm() >= 250.0 &&
+        windowAt(frames, times, points, frames.size() - 1, window, 2, w))
+      t.others.push_back(std::move(w));
+  }
+  return t;
+}
+
+TrainingSequence truthSequence(const Sequence& seq) {
+  TrainingSequence t = labelledSequence(seq, nameOf(seq.path()) + " (ground truth)");
+  t.references = false;
+  for (const auto& [frame, g] : seq.groundTruth()) {
+    if (!g.hasWrist() || !g.fingertip.allFinite()) continue;
+    t.frames.push_back(frame);
+    t.times_s.push_back(seq.timeMs(frame) / 1000.0);
+    t.points.push_back(g.wrist + 0.42 * (g.fingertip - g.wrist));  // the palm's centre
+  }
+  return t;
+}
+
+RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const TrainingOptions& options,
+                                    bool with_truth, const Progress& progress,
+                                    const std::function<void(const std::string&)>& log,
+                                    const RecognitionModel* keep_from) {
+  std::vector<TrainingSequence> sequences;
+  std::vector<std::shared_ptr<const Sequence>> opened;
+  for (size_t k = 0; k < dirs.size(); ++k) {
+    const std::string& dir = dirs[k];
+    if (progress.stopRequested()) throw Error("train: stopped");
+    progress.report(k, dirs.size(), "reading " + dir);
+    const fs::path results = fs::path(dir) / "triact";
+    const auto seq = Sequence::open(dir);
+    opened.push_back(seq);
+    if (!fs::exists(results / "hand.csv") || !fs::exists(results / "tracks.csv")) {
+      // No tracking results yet: run stages 1-2 first, and keep what they give.
+      PipelineOptions pipeline;
+      RunController controller(seq, pipeline, HandSelection{});
+      const RunResult result = controller.run(progress);  // throws when stopped
+      writeRunResult(results.string(), result, pipeline, dir);
+      if (log) log("tracked " + dir + " (" + std::to_string(result.frames) + " frames) into " + results.string());
+    }
+    sequences.push_back(trainingSequence(*seq, results.string(), options.window));
+  }
+  if (with_truth)
+    for (const auto& seq : opened)
+      if (seq->hasGroundTruth()) sequences.push_back(truthSequence(*seq));
+  RecognitionModel model = trainModel(sequences, options);
+  if (keep_from) keepRecordedReferences(model, *keep_from);
+  progress.report(dirs.size(), dirs.size(), "trained");
+  return model;
+}
+
+void keepRecordedReferences(RecognitionModel& model, const RecognitionModel& from) {
+  for (const auto& r : from.references) {
+    if (!r.recorded || r.state < 0 || r.state >= static_cast<int>(from.states.size())) continue;
+    const std::string& state = from.states[r.state].name;
+    for (size_t s = 0; s < model.states.size(); ++s)
+      if (model.states[s].name == state) {
+        ReferenceTrajectory kept = r;
+        kept.state = static_cast<int>(s);
+        model.references.push_back(std::move(kept));
+      }
+  }
+}
+
+std::vector<RecognitionFrame> recogniseTracks(const Sequence& seq, const RunResults& results,
+                                              const RecognitionModel& model, const RecognitionOptions& options,
+                                              const Progress& progress) {
+  std::map<int, std::vector<TrackPosition>> by_frame;
+  for (const auto& r : results.tracks) by_frame[r.frame].push_back({r.track_id, r.ellipsoid.center});
+  Recogniser recogniser(model, seq.task(), -seq.rig().cam(0).R.row(1).transpose(), options);
+  std::vector<RecognitionFrame> frames;
+  const auto& all = seq.frames();
+  frames.reserve(all.size());
+  for (size_t i = 0; i < all.size(); ++i) {
+    if (progress.stopRequested()) throw Error("recognise: stopped; nothing written for " + seq.path());
+    const int f = all[i];
+    auto it = by_frame.find(f);
+    frames.push_back(recogniser.step(f, seq.timeMs(f) / 1000.0, it == by_frame.end() ? std::vector<TrackPosition>{} : it->second));
+    progress.report(i + 1, all.size(), "recognising " + seq.path());
+  }
+  return frames;
+}
+
+ReferenceTrajectory recordReference(const RecognitionModel& model, const std::string& sequence_name,
+                                    const RunResults& results, int track_id, const std::vector<Segment>& labels,
+                                    size_t segment) {
+  if (segment >= labels.size()) throw Error("record reference: no such segment");
+  const Segment& s = labels[segment];
+  const int state = segmentState(model.states, labels, segment);
+  if (state < 0)
+    throw Error("record reference: segment " + std::to_string(s.begin_frame) + "-" + std::to_string(s.end_frame) +
+                " (" + s.action + ") belongs to no state of the task" +
+                (s.action == kTransfer ? "; a transfer needs a labelled action before and after it" : ""));
+  ReferenceTrajectory ref;
+  ref.state = state;
+  ref.sequence = sequence_name;
+  ref.begin_frame = s.begin_frame;
+  ref.end_frame = s.end_frame;
+  ref.recorded = true;
+  for (const auto& r : results.tracks)
+    if (r.track_id == track_id && r.frame >= s.begin_frame && r.frame <= s.end_frame) ref.points.push_back(r.ellipsoid.center);
+  if (ref.points.size() < 3)
+    throw Error("record reference: track " + std::to_string(track_id) + " has " + std::to_string(ref.points.size()) +
+                " positions in frames " + std::to_string(s.begin_frame) + "-" + std::to_string(s.end_frame) +
+                "; a reference needs 3 at least");
+  return ref;
+}
+
+}  // namespace triact

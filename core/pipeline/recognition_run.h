@@ -1,0 +1,57 @@
+#pragma once
+// Stage 3 over a run's tracks, and training from tracked, labelled sequences: what
+// `triact recognise` and `triact train` do, and what the workbench does when a user records a
+// reference trajectory and retrains. No threads here; the callers own them.
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/io/run_results.h"
+#include "core/recognition/model.h"
+#include "core/recognition/recogniser.h"
+#include "core/recognition/training.h"
+#include "core/util/progress.h"
+
+namespace triact {
+
+class Sequence;
+
+// The relevant trajectory of a run for training: the centre of the hand's track in every
+// frame with a hand estimate (tracks.csv, hand.csv in `results_dir`), and the other tracks'
+// windows away from the hand as unknown examples.
+TrainingSequence trainingSequence(const Sequence& sequence, const std::string& results_dir, int window = 8);
+// The ground-truth hand's trajectory (the palm, where the hand's track centres are) of a
+// sequence with groundtruth.csv, as classifier training data; no references, no others.
+TrainingSequence truthSequence(const Sequence& sequence);
+
+// Trains a model from labelled sequences (folders). A sequence without a run's tracks is
+// tracked first (stages 1-2, default options) and its results kept in SEQ/triact; `log`
+// hears about it. With `with_truth`, the ground-truth hand of sequences that have one is
+// classifier data too. The references recorded by a user in `keep_from` (if given) are
+// kept. Throws triact::Error (a sequence without labels or task, a state without any
+// labelled segment) and when stopped.
+RecognitionModel trainFromSequences(const std::vector<std::string>& sequence_dirs, const TrainingOptions& options,
+                                    bool with_truth, const Progress& progress = {},
+                                    const std::function<void(const std::string&)>& log = {},
+                                    const RecognitionModel* keep_from = nullptr);
+
+// Appends the references that a user recorded in `from` to `model`, by state name (those
+// of states `model` lacks are dropped).
+void keepRecordedReferences(RecognitionModel& model, const RecognitionModel& from);
+
+// Stage 3 over every frame of `sequence` with the tracks of `results` (tracks.csv).
+// Throws triact::Error when stopped.
+std::vector<RecognitionFrame> recogniseTracks(const Sequence& sequence, const RunResults& results,
+                                              const RecognitionModel& model, const RecognitionOptions& options,
+                                              const Progress& progress = {});
+
+// The trajectory of track `track_id` over labelled segment `segment` of `labels`, as a
+// reference of that segment's state, recorded by a user. Throws triact::Error when the
+// segment belongs to no state (unknown, a transfer without actions on both sides) or the
+// track has fewer than 3 positions in it.
+ReferenceTrajectory recordReference(const RecognitionModel& model, const std::string& sequence_name,
+                                    const RunResults& results, int track_id, const std::vector<Segment>& labels,
+                                    size_t segment);
+
+}  // namespace triact
