@@ -26,7 +26,10 @@ add_library(triact_ui STATIC
   label_document.cpp
   label_lanes.cpp
   main_window.cpp
-  pipeline_thread.cpp)
+  model_document.cpp
+  pipeline_thread.cpp
+  references_panel.cpp
+  retrain_thread.cpp)
 set_target_properties(triact_ui PROPERTIES AUTOMOC ON)
 target_include_directories(triact_ui PUBLIC ${CMAKE_SOURCE_DIR})
 target_link_libraries(triact_ui PUBLIC triact_pipeline triact_eval triact_io Qt5::Widgets Qt5::OpenGL ${VTK_LIBRARIES})

@@ -24,7 +24,7 @@ AgreementView::AgreementView(QWidget* parent) : QWidget(parent) {
   layout->setSpacing(2);
   layout->addWidget(summary_);
   layout->addWidget(table_, 1);
-  setFixedWidth(260);
+  setFixedWidth(330);
   clear();
 }
 
@@ -51,16 +51,40 @@ void AgreementView::setSegments(const std::vector<Segment>& labels, const std::v
   input.time_ms = time_ms;
   score_ = scoreRecognition({input}, classes);
   has_score_ = true;
+  showScore();
+}
+
+void AgreementView::setPrevious(const RecognitionScore& score) {
+  previous_ = score;
+  has_previous_ = true;
+  if (has_score_) showScore();
+}
+
+void AgreementView::clearPrevious() {
+  has_previous_ = false;
+  if (has_score_) showScore();
+}
+
+void AgreementView::showScore() {
   table_->show();
+  const auto was = [&](double now, double before, bool known) {
+    QString text = QString::number(now, 'f', 1);
+    if (has_previous_ && known) text += tr(" (was %1)").arg(before, 0, 'f', 1);
+    return text;
+  };
   summary_->setText(tr("Run vs labels: frame accuracy %1 %, edit score %2")
-                        .arg(100.0 * score_.frameAccuracy(), 0, 'f', 1)
-                        .arg(score_.edit_score, 0, 'f', 1));
+                        .arg(was(100.0 * score_.frameAccuracy(), 100.0 * previous_.frameAccuracy(), true))
+                        .arg(was(score_.edit_score, previous_.edit_score, true)));
   table_->setRowCount(static_cast<int>(score_.classes.size()));
   for (int row = 0; row < static_cast<int>(score_.classes.size()); ++row) {
     const std::string& c = score_.classes[row];
     const ClassScore& s = score_.per_class.at(c);
-    const auto percent = [&](double v) { return s.total ? QString::number(100.0 * v, 'f', 1) : QString("-"); };
-    const QString cells[] = {QString::fromStdString(c), QString::number(s.total), percent(s.rr()), percent(s.wer())};
+    const auto old = previous_.per_class.find(c);
+    const bool known = old != previous_.per_class.end() && old->second.total > 0;
+    const ClassScore before = known ? old->second : ClassScore{};
+    const auto percent = [&](double now, double then) { return s.total ? was(100.0 * now, 100.0 * then, known) : QString("-"); };
+    const QString cells[] = {QString::fromStdString(c), QString::number(s.total), percent(s.rr(), before.rr()),
+                             percent(s.wer(), before.wer())};
     for (int col = 0; col < 4; ++col) {
       auto* item = new QTableWidgetItem(cells[col]);
       if (col > 0) item->setTextAlignment(Qt::AlignRight | Qt::AlignVCenter);

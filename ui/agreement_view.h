@@ -27,6 +27,11 @@ class AgreementView : public QWidget {
   void setSegments(const std::vector<Segment>& labels, const std::vector<Segment>& recognised,
                    const std::vector<std::string>& classes, const std::map<int, double>& time_ms);
   void clear();
+  // The score before a change (a retrained model), shown beside the current one until
+  // clearPrevious().
+  void setPrevious(const RecognitionScore& score);
+  void clearPrevious();
+  bool hasPrevious() const { return has_previous_; }
 
   bool hasScore() const { return has_score_; }
   const RecognitionScore& score() const { return score_; }
@@ -36,8 +41,10 @@ class AgreementView : public QWidget {
  private:
   QLabel* summary_;
   QTableWidget* table_;
-  RecognitionScore score_;
-  bool has_score_ = false;
+  void showScore();
+
+  RecognitionScore score_, previous_;
+  bool has_score_ = false, has_previous_ = false;
 };
 
 }  // namespace triact

@@ -1,5 +1,7 @@
 #include "ui/camera_view.h"
 
+#include <Eigen/LU>
+#include <QMouseEvent>
 #include <QPaintEvent>
 #include <QPainter>
 #include <QPainterPath>
@@ -86,6 +88,42 @@ QPointF CameraView::toWidget(const Eigen::Vector2d& pixel) const {
   return {r.x() + (pixel.x() + 0.5) * r.width() / image_.width(), r.y() + (pixel.y() + 0.5) * r.height() / image_.height()};
 }
 
+Eigen::Vector2d CameraView::toImage(const QPointF& point) const {
+  const QRect r = imageRect();
+  if (r.isEmpty()) return Eigen::Vector2d::Constant(-1e9);
+  return {(point.x() - r.x()) * image_.width() / r.width() - 0.5, (point.y() - r.y()) * image_.height() / r.height() - 0.5};
+}
+
+int CameraView::trackAt(const QPointF& point) const {
+  if (image_.isNull() || (!overlayVisible(OverlayKind::kTracks) && !overlayVisible(OverlayKind::kHand))) return -1;
+  const Eigen::Vector2d x = toImage(point);
+  int best = -1;
+  double best_area = 0.0;
+  for (const CameraOverlay::Track& t : overlay_.tracks) {
+    const bool drawn = overlayVisible(OverlayKind::kTracks) || (t.hand && overlayVisible(OverlayKind::kHand));
+    if (!drawn) continue;
+    const Eigen::Vector2d d = x - t.ellipse.center;
+    const Eigen::Matrix2d shape = t.ellipse.shape();
+    if (std::abs(shape.determinant()) < 1e-12 || d.dot(shape.inverse() * d) > 1.0) continue;
+    const double area = t.ellipse.major * t.ellipse.minor;
+    if (best < 0 || area < best_area) {
+      best = t.track_id;
+      best_area = area;
+    }
+  }
+  return best;
+}
+
+void CameraView::setSelectedTrack(int track_id) {
+  selected_track_ = track_id;
+  update();
+}
+
+void CameraView::mousePressEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return QWidget::mousePressEvent(event);
+  emit trackClicked(trackAt(event->localPos()));
+}
+
 QSize CameraView::sizeHint() const { return {320, 240 + captionHeight()}; }
 
 QSize CameraView::minimumSizeHint() const { return {80, 60 + captionHeight()}; }
@@ -129,6 +167,10 @@ void CameraView::paintOverlay(QPainter& painter, const QRect& target) const {
       painter.rotate(t.ellipse.angle * 180.0 / M_PI);
       painter.setPen(QPen(colour, highlighted ? kHandPen : kTrackPen));
       painter.drawEllipse(QPointF(0, 0), t.ellipse.major * scale, t.ellipse.minor * scale);
+      if (t.track_id == selected_track_) {
+        painter.setPen(QPen(Qt::white, 1.5, Qt::DashLine));
+        painter.drawEllipse(QPointF(0, 0), t.ellipse.major * scale + 4, t.ellipse.minor * scale + 4);
+      }
       painter.restore();
       // The id above the outline: the ellipse's half height is where its top lies.
       const double s = std::sin(t.ellipse.angle), c = std::cos(t.ellipse.angle);

@@ -45,14 +45,27 @@ class CameraView : public QWidget {
   // Where the image is drawn: the largest rectangle of the image's aspect ratio that fits
   // below the caption, centred. Empty when there is no image.
   QRect imageRect() const;
-  // Where image pixel `pixel` (origin at the centre of the top-left pixel) is drawn.
+  // Where image pixel `pixel` (origin at the centre of the top-left pixel) is drawn, and
+  // back: the image pixel under widget point `point` (it may lie outside the image).
   QPointF toWidget(const Eigen::Vector2d& pixel) const;
+  Eigen::Vector2d toImage(const QPointF& point) const;
+  // The id of the track whose outline holds widget point `point` (the smallest outline
+  // when several do), or -1. Only tracks that are drawn count.
+  int trackAt(const QPointF& point) const;
+  // The track a user picked, outlined in white dashes in every frame it is in (-1: none).
+  void setSelectedTrack(int track_id);
+  int selectedTrack() const { return selected_track_; }
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
 
+ signals:
+  // A left click on the outline of track `track_id` (-1: beside every track).
+  void trackClicked(int track_id);
+
  protected:
   void paintEvent(QPaintEvent* event) override;
+  void mousePressEvent(QMouseEvent* event) override;
 
  private:
   int captionHeight() const;
@@ -63,6 +76,7 @@ class CameraView : public QWidget {
   QImage image_;
   QString message_;
   CameraOverlay overlay_;
+  int selected_track_ = -1;
   std::array<bool, kNumOverlayKinds> overlay_visible_{true, true, true, true};
 };
 

@@ -17,6 +17,8 @@
 #include <vtkScalarBarActor.h>
 #include <vtkTextActor.h>
 #include <vtkTextProperty.h>
+#include <vtkUnsignedCharArray.h>
+#include <vtkCellData.h>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -92,8 +94,42 @@ DepthCloudView::DepthCloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent)
   message_actor_->GetPositionCoordinate()->SetValue(0.5, 0.5);
   renderer_->AddViewProp(message_actor_);
 
+  lines_mapper_->SetInputData(lines_);
+  lines_mapper_->SetScalarModeToUseCellData();
+  lines_mapper_->SetColorModeToDirectScalars();
+  lines_actor_->SetMapper(lines_mapper_);
+  lines_actor_->GetProperty()->SetLineWidth(2.5f);
+  lines_actor_->GetProperty()->LightingOff();
+  renderer_->AddActor(lines_actor_);
+
   setMessage(tr("no sequence"));
 }
+
+void DepthCloudView::setPolylines(const std::vector<Polyline>& lines) {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> cells;
+  vtkNew<vtkUnsignedCharArray> colours;
+  colours->SetNumberOfComponents(3);
+  colours->SetName("colour");
+  num_polylines_ = 0;
+  for (const Polyline& line : lines) {
+    if (line.points.size() < 2) continue;
+    cells->InsertNextCell(static_cast<vtkIdType>(line.points.size()));
+    for (const auto& p : line.points) cells->InsertCellPoint(points->InsertNextPoint(p.x(), p.y(), p.z()));
+    const unsigned char rgb[3] = {static_cast<unsigned char>(line.colour.red()),
+                                  static_cast<unsigned char>(line.colour.green()),
+                                  static_cast<unsigned char>(line.colour.blue())};
+    colours->InsertNextTypedTuple(rgb);
+    ++num_polylines_;
+  }
+  lines_->SetPoints(points);
+  lines_->SetLines(cells);
+  lines_->GetCellData()->SetScalars(colours);
+  lines_->Modified();
+  render();
+}
+
+vtkPolyData* DepthCloudView::polylineData() const { return lines_.Get(); }
 
 DepthCloudView::~DepthCloudView() = default;
 

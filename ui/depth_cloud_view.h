@@ -7,8 +7,10 @@
 #include <QVTKOpenGLNativeWidget.h>
 #include <vtkNew.h>
 
+#include <QColor>
 #include <QString>
 #include <memory>
+#include <vector>
 #include <opencv2/core.hpp>
 
 #include "core/geometry/camera.h"
@@ -44,6 +46,16 @@ class DepthCloudView : public QVTKOpenGLNativeWidget {
   // Shows no cloud but `message` (nothing open, or the depth map could not be read) for
   // frame `frame` (-1: none).
   void setMessage(const QString& message, int frame = -1);
+
+  // Lines drawn over the cloud in world coordinates (mm): the hand's trail, reference
+  // trajectories. Replaces the ones before; an empty list removes them.
+  struct Polyline {
+    std::vector<Eigen::Vector3d> points;
+    QColor colour;
+  };
+  void setPolylines(const std::vector<Polyline>& lines);
+  int numPolylines() const { return num_polylines_; }
+  vtkPolyData* polylineData() const;
 
   // Looks along the camera's viewing direction (image up is up) from far enough back
   // that the whole cloud is in view.
@@ -81,6 +93,10 @@ class DepthCloudView : public QVTKOpenGLNativeWidget {
   vtkNew<vtkScalarBarActor> scalar_bar_;
   vtkNew<vtkTextActor> caption_;
   vtkNew<vtkTextActor> message_actor_;
+  vtkNew<vtkPolyData> lines_;
+  vtkNew<vtkPolyDataMapper> lines_mapper_;
+  vtkNew<vtkActor> lines_actor_;
+  int num_polylines_ = 0;
 };
 
 }  // namespace triact

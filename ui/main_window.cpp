@@ -10,6 +10,7 @@
 #include <QFileInfo>
 #include <QHBoxLayout>
 #include <QDialog>
+#include <QDockWidget>
 #include <QHeaderView>
 #include <QKeySequence>
 #include <QTableWidget>
@@ -39,7 +40,10 @@
 #include "ui/hand_error_plot.h"
 #include "ui/label_document.h"
 #include "ui/label_lanes.h"
+#include "ui/model_document.h"
 #include "ui/pipeline_thread.h"
+#include "ui/references_panel.h"
+#include "ui/retrain_thread.h"
 
 namespace triact {
 namespace {
@@ -115,6 +119,29 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(lanes_, &LabelLanes::editRefused, this, [this](const QString& why) { statusBar()->showMessage(why, 5000); });
   connect(labels_, &LabelDocument::changed, this, &MainWindow::labelsChanged);
   connect(labels_, &LabelDocument::modifiedChanged, this, &QWidget::setWindowModified);
+  for (CameraView* v : camera_views_) connect(v, &CameraView::trackClicked, this, &MainWindow::selectTrack);
+
+  // The model's reference trajectories, in a dock at the right (View > References).
+  model_doc_ = new ModelDocument(this);
+  references_ = new ReferencesPanel(model_doc_);
+  references_->setObjectName("referencesPanel");
+  auto* dock = new QDockWidget(tr("References"), this);
+  dock->setObjectName("referencesDock");
+  dock->setWidget(references_);
+  addDockWidget(Qt::RightDockWidgetArea, dock);
+  dock->hide();
+  connect(references_, &ReferencesPanel::recordRequested, this, &MainWindow::recordReference);
+  connect(references_, &ReferencesPanel::retrainRequested, this, &MainWindow::retrain);
+  connect(references_, &ReferencesPanel::saveRequested, this, &MainWindow::saveModel);
+  connect(references_, &ReferencesPanel::previewRequested, this, &MainWindow::previewReference);
+  connect(references_, &ReferencesPanel::editRefused, this, [this](const QString& why) { statusBar()->showMessage(why, 5000); });
+  connect(model_doc_, &ModelDocument::changed, this, [this] {
+    if (previewed_reference_ >= static_cast<int>(model_doc_->model().references.size())) previewed_reference_ = -1;
+    if (sequence_) updatePolylines(sequence_->frames()[navigator_->index()]);
+  });
+  connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
+    if (visible && !model_doc_->isLoaded() && !model_dir_.isEmpty()) ensureModel();
+  });
   createMenus();
 
   // A run's progress and its Cancel button, at the right of the status bar while it goes.
@@ -132,7 +159,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
 // The worker must have stopped before the window it reports to is gone. The labels'
 // recovery file stays: a window that goes without closeEvent has not asked the user.
-MainWindow::~MainWindow() { delete run_thread_; }
+MainWindow::~MainWindow() {
+  delete run_thread_;
+  delete retrain_thread_;
+}
 
 QMessageBox::StandardButton MainWindow::ask(const QString& title, const QString& text,
                                             QMessageBox::StandardButtons buttons) {
@@ -165,6 +195,16 @@ void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open sequence..."), this, &MainWindow::openWithDialog);
   open->setShortcut(QKeySequence::Open);
+  QAction* open_project = file->addAction(tr("Open &project..."), this, [this] {
+    const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(), tr("Triact project (*.json)"));
+    if (!path.isEmpty()) openProject(path);
+  });
+  open_project->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_O);
+  QAction* save_project = file->addAction(tr("Save project &as..."), this, [this] {
+    const QString path = QFileDialog::getSaveFileName(this, tr("Save project"), QString(), tr("Triact project (*.json)"));
+    if (!path.isEmpty()) saveProject(path);
+  });
+  save_project->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_S);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -193,6 +233,10 @@ void MainWindow::createMenus() {
   view->addSeparator();
   QAction* reset = view->addAction(tr("&Reset 3D view"), depth_view_, &DepthCloudView::resetView);
   reset->setShortcut(Qt::Key_R);
+  QAction* references = findChild<QDockWidget*>("referencesDock")->toggleViewAction();
+  references->setText(tr("Re&ferences"));
+  references->setShortcut(Qt::Key_F3);
+  view->addAction(references);
 
   // The overlays, each on its own; how they were left is remembered.
   view->addSeparator();
@@ -229,6 +273,13 @@ void MainWindow::createMenus() {
   cancel_run_ = run->addAction(tr("&Cancel run"), this, &MainWindow::cancelRun);
   cancel_run_->setShortcut(Qt::Key_Escape);
   cancel_run_->setEnabled(false);
+  run->addSeparator();
+  QAction* hand = run->addAction(tr("Use selected track as the &hand"), this, &MainWindow::useSelectedTrackAsHand);
+  hand->setShortcut(Qt::CTRL | Qt::Key_H);
+  QAction* record = run->addAction(tr("Record &reference from selected track"), this, &MainWindow::recordReference);
+  record->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_R);
+  QAction* retrain = run->addAction(tr("Re&train and recognise"), this, &MainWindow::retrain);
+  retrain->setShortcut(Qt::CTRL | Qt::Key_T);
 
   QMenu* help = menuBar()->addMenu(tr("&Help"));
   QAction* shortcuts = help->addAction(tr("&Shortcuts"), this, [this] { showShortcuts(); });
@@ -478,6 +529,8 @@ bool MainWindow::openSequence(const QString& path) {
   }
   if (!confirmLabelsSaved()) return false;
   sequence_ = sequence;
+  hand_selection_ = {};  // the new sequence's hand is found as usual until a user marks it
+  selectTrack(-1);
   setWindowTitle(tr("Triact - %1[*]").arg(QFileInfo(QString::fromStdString(sequence_->path())).fileName()));
 
   std::vector<double> times;
@@ -597,6 +650,7 @@ void MainWindow::showFrame(int index) {
   plot_->setCurrentFrame(frame);
   labels_->advanceTo(frame);  // a key's segment follows playback
   lanes_->setCurrentFrame(frame);
+  updatePolylines(frame);
   // A stale message would blame this frame for another one's broken file.
   if (errors.isEmpty())
     statusBar()->clearMessage();
@@ -606,7 +660,7 @@ void MainWindow::showFrame(int index) {
 }
 
 bool MainWindow::runPipeline() {
-  if (run_thread_) return false;  // one run at a time
+  if (run_thread_ || retrain_thread_) return false;  // one run at a time
   if (!sequence_) {
     reportError(tr("Cannot run the pipeline"), tr("no sequence is open (File > Open)"));
     return false;
@@ -617,7 +671,10 @@ bool MainWindow::runPipeline() {
   QString note;
   if (!model_dir_.isEmpty()) {
     try {
-      auto loaded = std::make_shared<const RecognitionModel>(loadModel(QDir::cleanPath(model_dir_).toStdString()));
+      // The model being edited, with its unsaved references, else the folder's.
+      auto loaded = model_doc_->isLoaded() && model_doc_->dir() == model_dir_
+                        ? std::make_shared<const RecognitionModel>(model_doc_->model())
+                        : std::make_shared<const RecognitionModel>(loadModel(QDir::cleanPath(model_dir_).toStdString()));
       if (modelFitsSequence(*loaded, *sequence_))
         model = loaded;
       else
@@ -629,7 +686,7 @@ bool MainWindow::runPipeline() {
     }
   }
   const std::string out = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
-  run_thread_ = new PipelineThread(sequence_, pipeline_options_, model, out, this);
+  run_thread_ = new PipelineThread(sequence_, pipeline_options_, model, out, hand_selection_, this);
   connect(run_thread_, &PipelineThread::progressed, this, [this](int done, int total, const QString&) {
     run_progress_->setRange(0, total);
     run_progress_->setValue(done);
@@ -656,13 +713,7 @@ bool MainWindow::runPipeline() {
     reportError(tr("The run failed"), message);
     emit runFinished("failed");
   });
-  run_->setEnabled(false);
-  cancel_run_->setEnabled(true);
-  run_progress_->setRange(0, 0);  // busy until the first frame is done
-  statusBar()->addPermanentWidget(run_progress_);
-  statusBar()->addPermanentWidget(cancel_button_);
-  run_progress_->show();
-  cancel_button_->show();
+  showProgressWidgets();
   statusBar()->showMessage(tr("Running the pipeline on %1").arg(QString::fromStdString(sequence_->path())) + note);
   run_thread_->start();
   return true;
@@ -670,6 +721,237 @@ bool MainWindow::runPipeline() {
 
 void MainWindow::cancelRun() {
   if (run_thread_) run_thread_->stop();
+  if (retrain_thread_) retrain_thread_->stop();
+}
+
+void MainWindow::showProgressWidgets() {
+  run_->setEnabled(false);
+  cancel_run_->setEnabled(true);
+  run_progress_->setRange(0, 0);  // busy until the first report
+  statusBar()->addPermanentWidget(run_progress_);
+  statusBar()->addPermanentWidget(cancel_button_);
+  run_progress_->show();
+  cancel_button_->show();
+}
+
+void MainWindow::hideProgressWidgets() {
+  statusBar()->removeWidget(run_progress_);  // hides them
+  statusBar()->removeWidget(cancel_button_);
+  cancel_run_->setEnabled(false);
+  run_->setEnabled(true);
+}
+
+void MainWindow::selectTrack(int track_id) {
+  selected_track_ = track_id;
+  for (CameraView* v : camera_views_) v->setSelectedTrack(track_id);
+  if (track_id >= 0) statusBar()->showMessage(tr("Track %1 selected").arg(track_id), 5000);
+}
+
+bool MainWindow::useSelectedTrackAsHand() {
+  if (!sequence_ || !results_ || selected_track_ < 0 || isRunning() || isRetraining()) {
+    reportError(tr("Cannot mark the hand"), tr("click the hand's outline in a camera view first (with a run's results shown)"));
+    return false;
+  }
+  for (const TrackRecord& r : results_->tracks)
+    if (r.track_id == selected_track_) {
+      hand_selection_.mode = HandSelection::Mode::kPoint;
+      hand_selection_.point = r.ellipsoid.center;
+      statusBar()->showMessage(tr("The hand is track %1 from frame %2: running again").arg(selected_track_).arg(r.frame));
+      return runPipeline();
+    }
+  return false;
+}
+
+bool MainWindow::ensureModel() {
+  if (model_doc_->isLoaded()) return true;
+  if (model_dir_.isEmpty()) {
+    reportError(tr("No recognition model"), tr("open a project (File > Open project) or start with a model folder"));
+    return false;
+  }
+  try {
+    model_doc_->load(model_dir_);
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot read the recognition model %1").arg(QDir::toNativeSeparators(model_dir_)),
+                QString::fromStdString(e.what()));
+    return false;
+  }
+  return true;
+}
+
+bool MainWindow::recordReference() {
+  if (!sequence_ || !results_) {
+    reportError(tr("Cannot record a reference"), tr("the open sequence has no run's tracks (Run > Run pipeline)"));
+    return false;
+  }
+  if (!ensureModel()) return false;
+  const int frame = sequence_->frames()[navigator_->index()];
+  int segment = lanes_->selectedSegment();
+  if (segment < 0) segment = segmentAt(labels_->segments(), frame);
+  int track = selected_track_;
+  if (track < 0 && results_->handAt(frame)) track = results_->handAt(frame)->track_id;
+  if (segment < 0 || track < 0) {
+    reportError(tr("Cannot record a reference"),
+                segment < 0 ? tr("select a labelled segment (click it in the labels lane)")
+                            : tr("select a track (click its outline in a camera view)"));
+    return false;
+  }
+  try {
+    const std::string name = std::filesystem::path(sequence_->path()).filename().string();
+    model_doc_->addReference(triact::recordReference(model_doc_->model(), name, *results_, track, labels_->segments(),
+                                                     static_cast<size_t>(segment)));
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot record a reference"), QString::fromStdString(e.what()));
+    return false;
+  }
+  const int index = static_cast<int>(model_doc_->model().references.size()) - 1;
+  references_->selectReference(index);
+  statusBar()->showMessage(tr("Recorded track %1 over frames %2-%3 as a reference of %4 (unsaved)")
+                               .arg(track)
+                               .arg(labels_->segments()[segment].begin_frame)
+                               .arg(labels_->segments()[segment].end_frame)
+                               .arg(model_doc_->stateName(index)),
+                           8000);
+  return true;
+}
+
+bool MainWindow::saveModel() {
+  if (!model_doc_->isLoaded()) return false;
+  try {
+    model_doc_->save();
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot save the model"), QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("Saved the model in %1").arg(QDir::toNativeSeparators(model_doc_->dir())), 5000);
+  return true;
+}
+
+void MainWindow::previewReference(int index) {
+  previewed_reference_ = index;
+  if (index >= 0 && sequence_) {
+    const auto& r = model_doc_->model().references[index];
+    if (r.sequence == std::filesystem::path(sequence_->path()).filename().string()) showFrameNumber(r.begin_frame);
+  }
+  if (sequence_) updatePolylines(sequence_->frames()[navigator_->index()]);
+}
+
+void MainWindow::updatePolylines(int frame) {
+  std::vector<DepthCloudView::Polyline> lines;
+  // The hand's trail over the last 3 s.
+  if (results_) {
+    DepthCloudView::Polyline trail{{}, handColour()};
+    const double now = sequence_->timeMs(frame);
+    for (const HandRecord& h : results_->hand) {
+      if (h.frame > frame) break;
+      if (now - sequence_->timeMs(h.frame) <= 3000.0) trail.points.push_back(h.wrist);
+    }
+    lines.push_back(std::move(trail));
+  }
+  // The previewed reference in white, the others of its state in the state's colour.
+  if (previewed_reference_ >= 0 && model_doc_->isLoaded()) {
+    const auto& model = model_doc_->model();
+    const auto& chosen = model.references[previewed_reference_];
+    const auto palette = ActionPalette(model.classNames());
+    const QColor colour = palette.colour(model.classNames()[model.states[chosen.state].class_index]);
+    for (size_t i = 0; i < model.references.size(); ++i)
+      if (model.references[i].state == chosen.state && static_cast<int>(i) != previewed_reference_)
+        lines.push_back({model.references[i].points, colour});
+    lines.push_back({chosen.points, QColor(Qt::white)});
+  }
+  depth_view_->setPolylines(lines);
+}
+
+bool MainWindow::openProject(const QString& path) {
+  Project project;
+  try {
+    project = readProject(QDir::cleanPath(path).toStdString());
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot open project %1").arg(QDir::toNativeSeparators(path)), QString::fromStdString(e.what()));
+    return false;
+  }
+  setProject(project);
+  statusBar()->showMessage(tr("Project %1: %2 sequences, model %3")
+                               .arg(QDir::toNativeSeparators(path))
+                               .arg(project.sequences.size())
+                               .arg(QString::fromStdString(project.model)),
+                           8000);
+  return true;
+}
+
+void MainWindow::setProject(const Project& project) {
+  project_ = project;
+  has_project_ = true;
+  model_dir_ = QString::fromStdString(project.model);
+  model_doc_->close();
+  // A project's model folder may not exist yet: the first retrain writes it.
+  if (std::filesystem::exists(std::filesystem::path(project.model) / "model.json")) ensureModel();
+}
+
+bool MainWindow::saveProject(const QString& path) {
+  Project project = project_;
+  if (!has_project_) {
+    // A new project: the open sequence, and the model in use or one beside the project file.
+    if (sequence_) project.sequences = {sequence_->path()};
+    project.model = (std::filesystem::path(QDir::cleanPath(path).toStdString()).parent_path() / "model").string();
+  }
+  try {
+    writeProject(QDir::cleanPath(path).toStdString(), project);
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot save project %1").arg(QDir::toNativeSeparators(path)), QString::fromStdString(e.what()));
+    return false;
+  }
+  if (!has_project_) setProject(project);
+  return true;
+}
+
+bool MainWindow::retrain() {
+  if (isRunning() || isRetraining()) return false;
+  if (!has_project_ || project_.sequences.empty()) {
+    reportError(tr("Cannot retrain"), tr("open a project first (File > Open project), or save one (File > Save project as)"));
+    return false;
+  }
+  if (!sequence_ || !results_) {
+    reportError(tr("Cannot retrain"), tr("the open sequence has no run's tracks to recognise (Run > Run pipeline)"));
+    return false;
+  }
+  if (!confirmLabelsSaved()) return false;  // training reads labels.csv
+  RecognitionModel keep;
+  if (model_doc_->isLoaded()) keep = model_doc_->model();
+  const std::string out = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
+  retrain_thread_ = new RetrainThread(project_, keep, sequence_, out, this);
+  connect(retrain_thread_, &RetrainThread::progressed, this, [this](int done, int total, const QString& what) {
+    run_progress_->setRange(0, total);
+    run_progress_->setValue(done);
+    statusBar()->showMessage(what);
+  });
+  const auto end = [this](const QString& outcome, const QString& status) {
+    retrain_thread_->wait();
+    retrain_thread_->deleteLater();
+    retrain_thread_ = nullptr;
+    hideProgressWidgets();
+    if (!status.isEmpty()) statusBar()->showMessage(status);
+    emit retrainFinished(outcome);
+  };
+  connect(retrain_thread_, &RetrainThread::succeeded, this, [this, end] {
+    const bool had_score = agreement_->hasScore();
+    const RecognitionScore before = agreement_->score();
+    model_doc_->setModel(retrain_thread_->model(), QString::fromStdString(project_.model));
+    const QString results_error = loadResults();
+    labelsChanged();
+    if (had_score) agreement_->setPrevious(before);
+    showFrame(navigator_->index());
+    end("finished", results_error.isEmpty() ? tr("Retrained from %1 sequences and recognised again").arg(project_.sequences.size())
+                                            : results_error);
+  });
+  connect(retrain_thread_, &RetrainThread::cancelled, this, [end] { end("cancelled", tr("Retrain cancelled")); });
+  connect(retrain_thread_, &RetrainThread::failed, this, [this, end](const QString& message) {
+    end("failed", QString());
+    reportError(tr("Retraining failed"), message);
+  });
+  showProgressWidgets();
+  statusBar()->showMessage(tr("Retraining from %1 sequences").arg(project_.sequences.size()));
+  retrain_thread_->start();
+  return true;
 }
 
 void MainWindow::endRun(const QString& status) {
@@ -677,10 +959,7 @@ void MainWindow::endRun(const QString& status) {
   run_thread_->wait();
   run_thread_->deleteLater();
   run_thread_ = nullptr;
-  statusBar()->removeWidget(run_progress_);  // hides them
-  statusBar()->removeWidget(cancel_button_);
-  cancel_run_->setEnabled(false);
-  run_->setEnabled(true);
+  hideProgressWidgets();
   if (!status.isEmpty()) statusBar()->showMessage(status);
 }
 

@@ -22,6 +22,7 @@
 
 #include "core/geometry/rig.h"
 #include "core/io/labels.h"
+#include "core/pipeline/project.h"
 #include "core/pipeline/run_controller.h"
 #include "ui/camera_overlay.h"
 
@@ -37,6 +38,9 @@ class CameraView;
 class DepthCloudView;
 class LabelDocument;
 class LabelLanes;
+class ModelDocument;
+class ReferencesPanel;
+class RetrainThread;
 class EventList;
 class FrameNavigator;
 class HandErrorPlot;
@@ -105,6 +109,38 @@ class MainWindow : public QMainWindow {
   // The key of the class `action` in the Labels menu ("" when it has none).
   static QString labelKey(int class_index);
 
+  // The working hand and the reference trajectories.
+  // The track a user picked by clicking its outline in a camera view (-1: none).
+  int selectedTrack() const { return selected_track_; }
+  void selectTrack(int track_id);
+  // Runs the pipeline again with the hand at the selected track: its centre in the first
+  // frame it has (the tracker seeds the hand in the first frame). False without a
+  // selection or while a run is going.
+  bool useSelectedTrackAsHand();
+  // Records the selected track (else the hand's track) over the selected labelled segment
+  // (else the one under the current frame) as a reference of that segment's state into
+  // the open model, as one undoable edit.
+  bool recordReference();
+  // Saves the open model's folder.
+  bool saveModel();
+  // A project: the labelled sequences to retrain from and the model folder. Opening one
+  // opens its model (when the folder holds one).
+  bool openProject(const QString& path);
+  bool saveProject(const QString& path);
+  void setProject(const Project& project);
+  const Project& project() const { return project_; }
+  bool hasProject() const { return has_project_; }
+  // Retrains from the project's sequences (the open sequence's unsaved labels are saved or
+  // not, as the user chooses), keeping the recorded references, writes the model, runs
+  // stage 3 again on the open sequence and shows the new scores beside the old ones.
+  // Returns at once (retrainFinished); false when it cannot start.
+  bool retrain();
+  bool isRetraining() const { return retrain_thread_ != nullptr; }
+  ModelDocument* modelDocument() const { return model_doc_; }
+  ReferencesPanel* referencesPanel() const { return references_; }
+  // Loads the model of modelDir() when none is open; false (and why) when it cannot.
+  bool ensureModel();
+
   // Message boxes are modal and would block a test; tests turn them off and watch
   // errorReported instead. On by default.
   void setErrorDialogsEnabled(bool enabled) { error_dialogs_ = enabled; }
@@ -143,6 +179,8 @@ class MainWindow : public QMainWindow {
   void frameShown(int index);
   // A run started by runPipeline ended: `outcome` is "finished", "cancelled" or "failed".
   void runFinished(const QString& outcome);
+  // A retrain started by retrain() ended: "finished", "cancelled" or "failed".
+  void retrainFinished(const QString& outcome);
 
  protected:
   void closeEvent(QCloseEvent* event) override;
@@ -161,6 +199,12 @@ class MainWindow : public QMainWindow {
   bool confirmLabelsSaved();
   QMessageBox::StandardButton ask(const QString& title, const QString& text, QMessageBox::StandardButtons buttons);
   std::vector<Segment> readLabelsFile(const QString& path, QString* tier_note) const;
+  void previewReference(int index);
+  // The 3D view's lines: the hand's trail up to the frame shown and the references previewed.
+  void updatePolylines(int frame);
+  // The progress bar and Cancel in the status bar while a run or a retrain goes.
+  void showProgressWidgets();
+  void hideProgressWidgets();
   // Reads `sequence_`'s results, if any; returns what went wrong ("" when nothing did).
   QString loadResults();
   void setOverlayVisible(OverlayKind kind, bool visible);
@@ -205,6 +249,15 @@ class MainWindow : public QMainWindow {
   QAction* redo_ = nullptr;
   std::map<int, double> times_;  // frame -> time, ms
   QuestionHandler ask_;
+
+  HandSelection hand_selection_;
+  int selected_track_ = -1;
+  ModelDocument* model_doc_ = nullptr;
+  ReferencesPanel* references_ = nullptr;
+  RetrainThread* retrain_thread_ = nullptr;
+  Project project_;
+  bool has_project_ = false;
+  int previewed_reference_ = -1;
 };
 
 }  // namespace triact

@@ -6,8 +6,13 @@ namespace triact {
 
 PipelineThread::PipelineThread(std::shared_ptr<const Sequence> sequence, const PipelineOptions& options,
                                std::shared_ptr<const RecognitionModel> model, const std::string& out_dir,
-                               QObject* parent)
-    : QThread(parent), sequence_(std::move(sequence)), options_(options), model_(std::move(model)), out_dir_(out_dir) {}
+                               const HandSelection& hand, QObject* parent)
+    : QThread(parent),
+      sequence_(std::move(sequence)),
+      options_(options),
+      hand_(hand),
+      model_(std::move(model)),
+      out_dir_(out_dir) {}
 
 PipelineThread::~PipelineThread() {
   stop();
@@ -16,7 +21,7 @@ PipelineThread::~PipelineThread() {
 
 void PipelineThread::run() {
   try {
-    RunController controller(sequence_, options_, HandSelection{}, model_);
+    RunController controller(sequence_, options_, hand_, model_);
     const Progress progress{[this](std::size_t done, std::size_t total, const std::string& what) {
                               emit progressed(static_cast<int>(done), static_cast<int>(total),
                                               QString::fromStdString(what));

@@ -22,7 +22,7 @@ class PipelineThread : public QThread {
   // results into `out_dir`.
   PipelineThread(std::shared_ptr<const Sequence> sequence, const PipelineOptions& options,
                  std::shared_ptr<const RecognitionModel> model, const std::string& out_dir,
-                 QObject* parent = nullptr);
+                 const HandSelection& hand = {}, QObject* parent = nullptr);
   // Stops a run still going and waits for it: a thread must not outlive its QThread.
   ~PipelineThread() override;
 
@@ -47,6 +47,7 @@ class PipelineThread : public QThread {
  private:
   std::shared_ptr<const Sequence> sequence_;
   PipelineOptions options_;
+  HandSelection hand_;
   std::shared_ptr<const RecognitionModel> model_;
   std::string out_dir_;
   std::atomic<bool> stop_{false};

@@ -1,0 +1,54 @@
+#include "ui/retrain_thread.h"
+
+#include <exception>
+
+#include "core/io/sequence.h"
+#include "core/pipeline/run_controller.h"
+
+namespace triact {
+
+RetrainThread::RetrainThread(const Project& project, const RecognitionModel& keep_from,
+                             std::shared_ptr<const Sequence> sequence, const std::string& results_dir, QObject* parent)
+    : QThread(parent),
+      project_(project),
+      keep_from_(keep_from),
+      sequence_(std::move(sequence)),
+      results_dir_(results_dir) {}
+
+RetrainThread::~RetrainThread() {
+  stop();
+  wait();
+}
+
+void RetrainThread::run() {
+  try {
+    const Progress progress{[this](std::size_t done, std::size_t total, const std::string& what) {
+                              emit progressed(static_cast<int>(done), static_cast<int>(total),
+                                              QString::fromStdString(what));
+                            },
+                            &stop_};
+    TrainingOptions options;
+    options.window = keep_from_.window;
+    model_ = trainFromSequences(project_.sequences, options, /*with_truth=*/true, progress, {}, &keep_from_);
+    if (stop_) {
+      emit cancelled();
+      return;
+    }
+    const auto frames = recogniseTracks(*sequence_, readRunResults(results_dir_), model_, RecognitionOptions{}, progress);
+    if (stop_) {
+      emit cancelled();
+      return;
+    }
+    // Both written only when both are done: a stopped retrain changes nothing on disk.
+    saveModel(project_.model, model_);
+    writeRecognitionResult(results_dir_, model_.classNames(), frames, model_.window);
+    emit succeeded();
+  } catch (const std::exception& e) {
+    if (stop_)
+      emit cancelled();
+    else
+      emit failed(QString::fromStdString(e.what()));
+  }
+}
+
+}  // namespace triact
