@@ -24,6 +24,7 @@ constexpr const char* kUsage =
     "options:\n"
     "  -h, --help          show this help and exit\n"
     "  --frame N           show frame number N (the nearest frame that exists)\n"
+    "  --references        show the References panel (the model's reference trajectories)\n"
     "  --screenshot FILE   save a picture of the window as PNG and exit\n"
     "  Qt's own options (e.g. -platform, -style) are accepted too.\n";
 
@@ -49,9 +50,12 @@ int main(int argc, char** argv) {
   args.removeFirst();
   QString sequence, screenshot;
   int frame = -1;
+  bool references = false;
   for (int i = 0; i < args.size(); ++i) {
     const bool has_value = i + 1 < args.size();
-    if (args[i] == "--screenshot" && has_value) {
+    if (args[i] == "--references") {
+      references = true;
+    } else if (args[i] == "--screenshot" && has_value) {
       screenshot = args[++i];
     } else if (args[i] == "--frame" && has_value) {
       bool ok = false;
@@ -72,6 +76,9 @@ int main(int argc, char** argv) {
   // Run > Run pipeline uses the built-in model where it fits, as `triact run` does.
   window.setModelDir(QString::fromStdString(triact::cli::defaultModelDir()));
   window.resize(1280, 900);
+  // A screenshot shows the default layout, not the one a person left.
+  if (screenshot.isEmpty()) window.restoreLayout();
+  if (references) window.setReferencesVisible(true);
   window.show();
   if (!screenshot.isEmpty()) window.setErrorDialogsEnabled(false);
   if (!sequence.isEmpty() && window.openSequence(sequence) && frame >= 0) window.showFrameNumber(frame);

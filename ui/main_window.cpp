@@ -13,6 +13,7 @@
 #include <QDockWidget>
 #include <QHeaderView>
 #include <QKeySequence>
+#include <QTabWidget>
 #include <QTableWidget>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -80,28 +81,34 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   plot_->setObjectName("handErrorPlot");
   events_ = new EventList;
   events_->setObjectName("eventList");
-  // The events beside the plot, as tall as it: the views above keep their size.
-  results_row_ = new QWidget;
-  results_row_->setObjectName("resultsRow");
-  auto* results_layout = new QHBoxLayout(results_row_);
-  results_layout->setContentsMargins(0, 0, 0, 0);
-  results_layout->addWidget(plot_, 1);
-  results_layout->addWidget(events_);
-  results_row_->hide();  // until a sequence with results is open
-  // The label lanes under the timeline, the agreement of the run with them beside.
+  // Under the timeline: the label lanes over the hand's error plot, on one x axis; beside
+  // them the run's events and the agreement of the run with the labels, as tabs.
   labels_ = new LabelDocument(this);
   lanes_ = new LabelLanes;
   lanes_->setObjectName("labelLanes");
   lanes_->setDocument(labels_);
   agreement_ = new AgreementView;
   agreement_->setObjectName("agreementView");
+  auto* side = new QTabWidget;
+  side->setObjectName("resultsTabs");
+  side->addTab(events_, tr("Events"));
+  side->addTab(agreement_, tr("Agreement"));
+  side->setFixedWidth(340);
+  results_row_ = side;
+  results_row_->hide();  // until a sequence with results is open
+  plot_->hide();
   labels_row_ = new QWidget;
-  labels_row_->setObjectName("labelsRow");
+  labels_row_->setObjectName("timelinePanel");
+  auto* column = new QVBoxLayout;
+  column->setContentsMargins(0, 0, 0, 0);
+  column->setSpacing(2);
+  column->addWidget(lanes_);
+  column->addWidget(plot_);
+  column->addStretch(1);  // the lanes and the plot stay together when the tabs are taller
   auto* labels_layout = new QHBoxLayout(labels_row_);
   labels_layout->setContentsMargins(0, 0, 0, 0);
-  labels_layout->addWidget(lanes_, 1);
-  labels_layout->addWidget(agreement_);
-  agreement_->setFixedHeight(lanes_->sizeHint().height());
+  labels_layout->addLayout(column, 1);
+  labels_layout->addWidget(results_row_);
   labels_row_->hide();  // until a sequence is open
   auto* central = new QWidget;
   auto* layout = new QVBoxLayout(central);
@@ -109,7 +116,6 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   layout->addWidget(splitter, 1);
   layout->addWidget(navigator_);
   layout->addWidget(labels_row_);
-  layout->addWidget(results_row_);
   setCentralWidget(central);
 
   connect(navigator_, &FrameNavigator::indexChanged, this, &MainWindow::showFrame);
@@ -171,11 +177,26 @@ QMessageBox::StandardButton MainWindow::ask(const QString& title, const QString&
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {
-  if (confirmLabelsSaved())
-    event->accept();
-  else
+  if (!confirmLabelsSaved()) {
     event->ignore();
+    return;
+  }
+  if (keep_layout_) {
+    QSettings settings;
+    settings.setValue("window/geometry", saveGeometry());
+    settings.setValue("window/state", saveState());
+  }
+  event->accept();
 }
+
+void MainWindow::restoreLayout() {
+  keep_layout_ = true;
+  QSettings settings;
+  restoreGeometry(settings.value("window/geometry").toByteArray());
+  restoreState(settings.value("window/state").toByteArray());
+}
+
+void MainWindow::setReferencesVisible(bool visible) { findChild<QDockWidget*>("referencesDock")->setVisible(visible); }
 
 bool MainWindow::confirmLabelsSaved() {
   if (!labels_->isModified()) return true;
@@ -371,8 +392,6 @@ void MainWindow::labelsChanged() {
   const std::vector<Segment> recognised = results_ ? results_->segments : std::vector<Segment>{};
   const auto classes = results_ && results_->hasRecognition() ? results_->classes : sequence_->task().classNames();
   agreement_->setSegments(labels_->segments(), recognised, classes, times_);
-  if (results_)
-    plot_->setActions(recognised, results_->hasRecognition() ? labels_->segments() : std::vector<Segment>{}, classes);
 }
 
 std::vector<Segment> MainWindow::readLabelsFile(const QString& path, QString* tier_note) const {
@@ -448,7 +467,6 @@ bool MainWindow::loadComparison(const QString& path) {
     reportError(tr("Cannot read %1").arg(QDir::toNativeSeparators(path)), QString::fromStdString(e.what()));
     return false;
   }
-  agreement_->setFixedHeight(lanes_->sizeHint().height());
   return true;
 }
 
@@ -579,6 +597,7 @@ QString MainWindow::loadResults() {
   plot_->clear();
   events_->clearEvents();
   results_row_->hide();
+  plot_->hide();
   lanes_->setRecognised({});
   const std::string dir = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
   if (!hasRunResults(dir)) return {};
@@ -601,12 +620,11 @@ QString MainWindow::loadResults() {
   }
   plot_->setFrameRange(sequence_->frames().front(), sequence_->frames().back());
   plot_->setErrors(errors);
-  const auto classes = results_->hasRecognition() ? results_->classes : sequence_->task().classNames();
-  plot_->setActions(results_->segments, results_->hasRecognition() ? labels_->segments() : std::vector<Segment>{},
-                    classes);
+  // The actions are in the label lanes above the plot, on the same x axis.
   lanes_->setRecognised(results_->segments);
   events_->setEvents(trackingEvents(*results_, sequence_->groundTruth()));
   results_row_->show();
+  plot_->show();
   return {};
 }
 

@@ -1,13 +1,15 @@
 #pragma once
 // The main window of triact-gui: the three camera images of the current frame side by
-// side, cam0's depth as a point cloud below them, and a frame navigator. When the sequence
-// has a run's results (SEQ/triact/), the camera images show them as overlays and a plot of
-// the hand's error (and the recognised actions) lies below the navigator. Opening a broken
-// sequence, results file or image is reported, never fatal. Run > Run pipeline runs the
-// pipeline over the open sequence in a worker thread (PipelineThread), with its progress in
-// the status bar, and shows the results it writes into SEQ/triact/. Beside the plot, the
-// run's events (EventList): a click shows an event's frame, N / P step to the next or
-// previous event.
+// side, cam0's depth as a point cloud below them, and a frame navigator. Under the
+// navigator the label lanes (LabelLanes: the labels being edited, the run's segments) and,
+// when the sequence has a run's results (SEQ/triact/), the hand's error plot on the same x
+// axis, with the run's events and the agreement of the run with the labels as tabs beside
+// them; the camera images show the results as overlays. Opening a broken sequence, results
+// file or image is reported, never fatal. Run > Run pipeline runs the pipeline over the open
+// sequence in a worker thread (PipelineThread), with its progress in the status bar, and
+// shows the results it writes into SEQ/triact/. Events: a click shows an event's frame,
+// N / P step to the next or previous one. The Labels menu edits the labels (LabelDocument);
+// the References dock edits the model's reference trajectories (ModelDocument) and retrains.
 
 #include <QMainWindow>
 #include <QMessageBox>
@@ -141,6 +143,12 @@ class MainWindow : public QMainWindow {
   // Loads the model of modelDir() when none is open; false (and why) when it cannot.
   bool ensureModel();
 
+  // The window's size, position and docks as they were left (QSettings), and kept again
+  // when it closes; triact-gui turns this on, tests leave it off.
+  void restoreLayout();
+  // Shows or hides the References panel (View > References).
+  void setReferencesVisible(bool visible);
+
   // Message boxes are modal and would block a test; tests turn them off and watch
   // errorReported instead. On by default.
   void setErrorDialogsEnabled(bool enabled) { error_dialogs_ = enabled; }
@@ -224,7 +232,7 @@ class MainWindow : public QMainWindow {
   FrameNavigator* navigator_ = nullptr;
   HandErrorPlot* plot_ = nullptr;
   EventList* events_ = nullptr;
-  QWidget* results_row_ = nullptr;  // the plot and the events, shown with results
+  QWidget* results_row_ = nullptr;  // the events and agreement tabs, shown with results (and the plot)
   std::array<QAction*, kNumOverlayKinds> overlay_actions_{};
   QAction* next_frame_ = nullptr;
   QAction* previous_frame_ = nullptr;
@@ -241,7 +249,7 @@ class MainWindow : public QMainWindow {
   LabelDocument* labels_ = nullptr;
   LabelLanes* lanes_ = nullptr;
   AgreementView* agreement_ = nullptr;
-  QWidget* labels_row_ = nullptr;  // the lanes and the agreement, shown with a sequence
+  QWidget* labels_row_ = nullptr;  // under the navigator: lanes, plot and tabs, shown with a sequence
   QMenu* labels_menu_ = nullptr;
   QAction* label_keys_end_ = nullptr;  // the class actions are inserted before this one
   std::map<std::string, QAction*> label_actions_;
@@ -258,6 +266,7 @@ class MainWindow : public QMainWindow {
   Project project_;
   bool has_project_ = false;
   int previewed_reference_ = -1;
+  bool keep_layout_ = false;
 };
 
 }  // namespace triact

@@ -19,7 +19,7 @@ ReferencesPanel::ReferencesPanel(ModelDocument* document, QWidget* parent) : QWi
   caption_->setWordWrap(true);
   table_ = new QTableWidget(0, 5);
   table_->setObjectName("referencesTable");
-  table_->setHorizontalHeaderLabels({tr("name"), tr("state"), tr("sequence"), tr("frames"), tr("points")});
+  table_->setHorizontalHeaderLabels({tr("state"), tr("sequence"), tr("frames"), tr("points"), tr("name")});
   table_->verticalHeader()->hide();
   table_->setEditTriggers(QAbstractItemView::NoEditTriggers);
   table_->setSelectionBehavior(QAbstractItemView::SelectRows);
@@ -113,9 +113,9 @@ void ReferencesPanel::refresh() {
     table_->setRowCount(static_cast<int>(refs.size()));
     for (int i = 0; i < static_cast<int>(refs.size()); ++i) {
       const auto& r = refs[i];
-      const QString cells[] = {QString::fromStdString(r.name),
-                               document_->stateName(i), QString::fromStdString(r.sequence),
-                               QString("%1-%2").arg(r.begin_frame).arg(r.end_frame), QString::number(r.points.size())};
+      const QString cells[] = {document_->stateName(i), QString::fromStdString(r.sequence),
+                               QString("%1-%2").arg(r.begin_frame).arg(r.end_frame), QString::number(r.points.size()),
+                               QString::fromStdString(r.name)};
       for (int col = 0; col < 5; ++col) {
         auto* item = new QTableWidgetItem(cells[col]);
         if (col == 0) {

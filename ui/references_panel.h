@@ -1,6 +1,6 @@
 #pragma once
-// The reference trajectories of the open model (ModelDocument), one row each: name, state,
-// the sequence and frames it came from, its length. Buttons record a new one (from the
+// The reference trajectories of the open model (ModelDocument), one row each: state, the
+// sequence and frames it came from, its length, a user's name for it. Buttons record a new one (from the
 // selected labelled segment and track: the main window does it), rename, delete, undo and
 // redo, save the model and retrain. Selecting a row asks for a preview (the main window
 // shows its frames and draws it in the 3D view against the other references of its state).

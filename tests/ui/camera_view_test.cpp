@@ -2,6 +2,7 @@
 
 #include <gtest/gtest.h>
 
+#include <QSignalSpy>
 #include <opencv2/imgproc.hpp>
 
 #include "tests/ui/ui_test_util.h"
@@ -138,6 +139,60 @@ TEST(CameraViewTest, DrawsItsOverlayKindsUntilEachIsSwitchedOff) {
   // A message takes the overlay with the image.
   view.setMessage("gone", 1);
   EXPECT_TRUE(view.overlay().empty());
+}
+
+}  // namespace
+}  // namespace triact
+
+namespace triact {
+namespace {
+
+TEST(CameraViewTest, AClickOnAnOutlinePicksItsTrackTheSmallestWhenNested) {
+  CameraView view("cam0");
+  view.setImage(testImage(160, 120, 4), 0);
+  view.resize(340, 280);
+  CameraOverlay overlay;
+  CameraOverlay::Track big, small;
+  big.track_id = 3;
+  big.ellipse.center = {80, 60};
+  big.ellipse.major = 40;
+  big.ellipse.minor = 20;
+  small.track_id = 7;
+  small.ellipse.center = {90, 60};
+  small.ellipse.major = 8;
+  small.ellipse.minor = 8;
+  overlay.tracks = {big, small};
+  view.setOverlay(overlay);
+  EXPECT_EQ(view.trackAt(view.toWidget({60, 60})), 3);
+  EXPECT_EQ(view.trackAt(view.toWidget({90, 62})), 7);    // inside both: the smaller
+  EXPECT_EQ(view.trackAt(view.toWidget({80, 90})), -1);   // below the big one (minor axis 20)
+  EXPECT_EQ(view.trackAt(view.toWidget({125, 60})), -1);  // beyond its major axis
+  const Eigen::Vector2d back = view.toImage(view.toWidget({33.0, 71.0}));
+  EXPECT_NEAR(back.x(), 33.0, 1e-9);
+  EXPECT_NEAR(back.y(), 71.0, 1e-9);
+
+  QSignalSpy clicked(&view, &CameraView::trackClicked);
+  QTest::mouseClick(&view, Qt::LeftButton, Qt::NoModifier, view.toWidget({60, 60}).toPoint());
+  QTest::mouseClick(&view, Qt::LeftButton, Qt::NoModifier, view.toWidget({5, 5}).toPoint());
+  ASSERT_EQ(clicked.count(), 2);
+  EXPECT_EQ(clicked.at(0).at(0).toInt(), 3);
+  EXPECT_EQ(clicked.at(1).at(0).toInt(), -1);
+  // Hidden tracks are not picked.
+  view.setOverlayVisible(OverlayKind::kTracks, false);
+  EXPECT_EQ(view.trackAt(view.toWidget({60, 60})), -1);
+  view.setOverlayVisible(OverlayKind::kTracks, true);
+
+  // The selected track gets a white dashed outline just outside its own.
+  view.setSelectedTrack(3);
+  const QImage image = view.grab().toImage();
+  const QPointF edge = view.toWidget({80, 60 - 20}) + QPointF(0, -4 * 1.0);
+  int white = 0;
+  for (int dy = -2; dy <= 2; ++dy)
+    for (int dx = -12; dx <= 12; ++dx) {
+      const QColor c = image.pixelColor(int(edge.x()) + dx, int(edge.y()) + dy);
+      white += c.red() > 235 && c.green() > 235 && c.blue() > 235;
+    }
+  EXPECT_GT(white, 3);
 }
 
 }  // namespace

@@ -19,6 +19,8 @@
 #include "ui/camera_view.h"
 #include "ui/event_list.h"
 #include "ui/hand_error_plot.h"
+#include "ui/label_document.h"
+#include "ui/label_lanes.h"
 #include "ui/main_window.h"
 
 namespace fs = std::filesystem;
@@ -181,7 +183,7 @@ TEST_F(MainWindowResultsTest, ThePlotHasAPointPerHandRowAndAClickShowsThatFrame)
   }
 }
 
-TEST_F(MainWindowResultsTest, RecognisedActionsAndTheTrueLabelsAreBandsUnderThePlot) {
+TEST_F(MainWindowResultsTest, RecognisedActionsAndTheLabelsAreLanesOverThePlot) {
   // Stage 3's files as writeRecognitionResult writes them, for a copy of the run.
   test::TempDir copy;
   fs::copy(dir_->path(), copy.path(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
@@ -202,16 +204,16 @@ TEST_F(MainWindowResultsTest, RecognisedActionsAndTheTrueLabelsAreBandsUnderTheP
   ASSERT_TRUE(window_.openSequence(QString::fromStdString(copy.path())));
   ASSERT_TRUE(window_.results());
   ASSERT_TRUE(window_.results()->hasRecognition());
-  const HandErrorPlot* plot = window_.handErrorPlot();
-  ASSERT_TRUE(plot->hasActions());
-  // The bands are the run's segments (segments.csv), as triact eval scores them.
+  // The run's segments (segments.csv, as triact eval scores them) in the lanes, over the
+  // labels; the plot below them draws no bands of its own.
   const auto segments = readRunResults(copy.file("triact")).segments;
   ASSERT_EQ(segments.size(), 2u);
-  EXPECT_EQ(plot->recognisedSegments(), segments);
+  EXPECT_EQ(window_.labelLanes()->recognised(), segments);
   EXPECT_EQ(segments[0].action, "unknown");
   EXPECT_EQ(segments[1].action, classes[2]);
   EXPECT_EQ(segments[1].end_frame, seq->frames().back());
-  EXPECT_EQ(plot->trueSegments(), seq->labels());
+  EXPECT_FALSE(window_.handErrorPlot()->hasActions());
+  EXPECT_EQ(window_.labelDocument()->segments(), seq->labels());
 }
 
 TEST_F(MainWindowResultsTest, ABrokenResultsFileIsReportedAndTheSequenceStaysOpen) {
