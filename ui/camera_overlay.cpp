@@ -13,6 +13,24 @@ bool projectPoint(const Camera& cam, const Eigen::Vector3d& world, Eigen::Vector
   return pixel->allFinite();
 }
 
+struct GroundTruthPoint {
+  Eigen::Vector3d point;
+  const char* label;
+  QColor colour;
+};
+
+// The ground truth's hand points of `frame` (none when it has no row).
+std::vector<GroundTruthPoint> groundTruthPoints(const Sequence& sequence, int frame) {
+  if (!sequence.hasGroundTruth()) return {};
+  auto it = sequence.groundTruth().find(frame);
+  if (it == sequence.groundTruth().end()) return {};
+  return {{it->second.wrist, "wrist", QColor(80, 255, 120)},
+          {it->second.fingertip, "tip", QColor(80, 220, 255)},
+          {it->second.forearm, "arm", QColor(255, 110, 220)}};
+}
+
+const QColor kActionColour(255, 150, 60);
+
 }  // namespace
 
 QColor trackColour(int track_id) {
@@ -39,24 +57,12 @@ CameraOverlay makeCameraOverlay(const Sequence& sequence, const RunResults* resu
     }
     if (hand) overlay.has_wrist = projectPoint(cam, hand->wrist, &overlay.wrist);
   }
-  if (sequence.hasGroundTruth()) {
-    auto it = sequence.groundTruth().find(frame);
-    if (it != sequence.groundTruth().end()) {
-      const struct {
-        const Eigen::Vector3d& point;
-        const char* label;
-        QColor colour;
-      } points[] = {{it->second.wrist, "wrist", QColor(80, 255, 120)},
-                    {it->second.fingertip, "tip", QColor(80, 220, 255)},
-                    {it->second.forearm, "arm", QColor(255, 110, 220)}};
-      for (const auto& p : points) {
-        CameraOverlay::Marker m;
-        if (!projectPoint(cam, p.point, &m.pixel)) continue;
-        m.label = QString::fromLatin1(p.label);
-        m.colour = p.colour;
-        overlay.ground_truth.push_back(m);
-      }
-    }
+  for (const GroundTruthPoint& p : groundTruthPoints(sequence, frame)) {
+    CameraOverlay::Marker m;
+    if (!projectPoint(cam, p.point, &m.pixel)) continue;
+    m.label = QString::fromLatin1(p.label);
+    m.colour = p.colour;
+    overlay.ground_truth.push_back(m);
   }
   // Without task.yaml the default task is only a guess for another rig: nothing to show.
   if (sequence.hasTask()) {
@@ -64,11 +70,35 @@ CameraOverlay makeCameraOverlay(const Sequence& sequence, const RunResults* resu
       CameraOverlay::Marker m;
       if (!projectPoint(cam, a.location, &m.pixel)) continue;
       m.label = QString::fromStdString(a.name);
-      m.colour = QColor(255, 150, 60);
+      m.colour = kActionColour;
       overlay.actions.push_back(m);
     }
   }
   return overlay;
+}
+
+SceneOverlay makeSceneOverlay(const Sequence& sequence, const RunResults* results, int frame,
+                              const std::array<bool, kNumOverlayKinds>& visible) {
+  SceneOverlay scene;
+  const auto shown = [&](OverlayKind kind) { return visible[static_cast<int>(kind)]; };
+  if (results) {
+    const HandRecord* hand = results->handAt(frame);
+    const auto [first, last] = results->tracksAt(frame);
+    for (const TrackRecord* t = first; t != last; ++t) {
+      const bool is_hand = hand && hand->track_id == t->track_id;
+      if (!(shown(OverlayKind::kTracks) || (is_hand && shown(OverlayKind::kHand)))) continue;
+      SceneOverlay::Glyph g{t->ellipsoid, is_hand && shown(OverlayKind::kHand) ? handColour() : trackColour(t->track_id)};
+      g.ellipsoid.reference = sequence.rig().cam(0).R;
+      scene.ellipsoids.push_back(g);
+    }
+    if (hand && shown(OverlayKind::kHand)) scene.markers.push_back({hand->wrist, handColour()});
+  }
+  if (shown(OverlayKind::kGroundTruth))
+    for (const GroundTruthPoint& p : groundTruthPoints(sequence, frame))
+      if (p.point.allFinite()) scene.markers.push_back({p.point, p.colour});
+  if (shown(OverlayKind::kActions) && sequence.hasTask())
+    for (const TaskAction& a : sequence.task().actions) scene.markers.push_back({a.location, kActionColour});
+  return scene;
 }
 
 }  // namespace triact

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <QColor>
 #include <QString>
+#include <array>
 #include <vector>
 
 #include "core/geometry/camera.h"
@@ -45,6 +46,24 @@ struct CameraOverlay {
 QColor trackColour(int track_id);
 // The hand's track and wrist estimate.
 inline QColor handColour() { return QColor(255, 220, 0); }
+
+// The same things in 3D for the 3D view: the tracks' ellipsoids (reference set to cam0's
+// rotation) and markers at the ground-truth hand points and the action locations, each kind
+// left out where `visible` says so.
+struct SceneOverlay {
+  struct Glyph {
+    Ellipsoid ellipsoid;
+    QColor colour;
+  };
+  struct Marker {
+    Eigen::Vector3d position = Eigen::Vector3d::Zero();
+    QColor colour;
+  };
+  std::vector<Glyph> ellipsoids;
+  std::vector<Marker> markers;
+};
+SceneOverlay makeSceneOverlay(const Sequence& sequence, const RunResults* results, int frame,
+                              const std::array<bool, kNumOverlayKinds>& visible);
 
 // The overlay of frame `frame` in camera `camera` of `sequence`'s rig; `results` may be
 // null (no run yet). Things behind the camera are left out; things outside the image are

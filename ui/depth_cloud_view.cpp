@@ -19,6 +19,9 @@
 #include <vtkTextProperty.h>
 #include <vtkUnsignedCharArray.h>
 #include <vtkCellData.h>
+#include <vtkMatrix4x4.h>
+#include <vtkSphereSource.h>
+#include <QMouseEvent>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -102,7 +105,230 @@ DepthCloudView::DepthCloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent)
   lines_actor_->GetProperty()->LightingOff();
   renderer_->AddActor(lines_actor_);
 
+  // Ellipsoids translucent and lit; markers, frusta and picks flat.
+  const struct {
+    vtkPolyData* data;
+    vtkPolyDataMapper* mapper;
+    vtkActor* actor;
+  } layers[] = {{ellipsoids_, ellipsoids_mapper_, ellipsoids_actor_},
+                {markers_, markers_mapper_, markers_actor_},
+                {frusta_, frusta_mapper_, frusta_actor_},
+                {picked_, picked_mapper_, picked_actor_}};
+  for (const auto& layer : layers) {
+    layer.mapper->SetInputData(layer.data);
+    layer.mapper->SetScalarModeToUseCellData();
+    layer.mapper->SetColorModeToDirectScalars();
+    layer.actor->SetMapper(layer.mapper);
+    renderer_->AddActor(layer.actor);
+  }
+  ellipsoids_actor_->GetProperty()->SetOpacity(0.45);
+  for (vtkActor* flat : {markers_actor_.Get(), frusta_actor_.Get(), picked_actor_.Get()}) flat->GetProperty()->LightingOff();
+  frusta_actor_->GetProperty()->SetLineWidth(1.5f);
+  picked_actor_->GetProperty()->SetLineWidth(2.5f);
+
   setMessage(tr("no sequence"));
+}
+
+namespace {
+
+// A unit sphere, shared by every glyph.
+vtkPolyData* unitSphere() {
+  static vtkNew<vtkSphereSource> sphere;
+  static bool made = false;
+  if (!made) {
+    sphere->SetRadius(1.0);
+    sphere->SetThetaResolution(18);
+    sphere->SetPhiResolution(12);
+    sphere->Update();
+    made = true;
+  }
+  return sphere->GetOutput();
+}
+
+// Appends the unit sphere mapped by x -> centre + A x, its cells in `colour`.
+void appendSphere(const Eigen::Vector3d& centre, const Eigen::Matrix3d& a, const QColor& colour, vtkPoints* points,
+                  vtkCellArray* polys, vtkUnsignedCharArray* colours) {
+  vtkPolyData* sphere = unitSphere();
+  const vtkIdType base = points->GetNumberOfPoints();
+  for (vtkIdType i = 0; i < sphere->GetNumberOfPoints(); ++i) {
+    double p[3];
+    sphere->GetPoint(i, p);
+    const Eigen::Vector3d x = centre + a * Eigen::Vector3d(p[0], p[1], p[2]);
+    points->InsertNextPoint(x.x(), x.y(), x.z());
+  }
+  const unsigned char rgb[3] = {static_cast<unsigned char>(colour.red()), static_cast<unsigned char>(colour.green()),
+                                static_cast<unsigned char>(colour.blue())};
+  vtkCellArray* cells = sphere->GetPolys();
+  cells->InitTraversal();
+  vtkIdType n = 0;
+  const vtkIdType* ids = nullptr;
+  vtkNew<vtkIdList> shifted;
+  while (cells->GetNextCell(n, ids)) {
+    shifted->Reset();
+    for (vtkIdType k = 0; k < n; ++k) shifted->InsertNextId(base + ids[k]);
+    polys->InsertNextCell(shifted);
+    colours->InsertNextTypedTuple(rgb);
+  }
+}
+
+vtkSmartPointer<vtkUnsignedCharArray> colourArray() {
+  auto colours = vtkSmartPointer<vtkUnsignedCharArray>::New();
+  colours->SetNumberOfComponents(3);
+  colours->SetName("colour");
+  return colours;
+}
+
+}  // namespace
+
+void DepthCloudView::setScene(const SceneOverlay& scene) {
+  const auto& ellipsoids = scene.ellipsoids;
+  const auto& markers = scene.markers;
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> polys;
+    auto colours = colourArray();
+    for (const SceneOverlay::Glyph& g : ellipsoids)
+      appendSphere(g.ellipsoid.center, g.ellipsoid.orientation() * g.ellipsoid.axes.asDiagonal(), g.colour, points, polys,
+                   colours);
+    ellipsoids_->Initialize();
+    ellipsoids_->SetPoints(points);
+    ellipsoids_->SetPolys(polys);
+    ellipsoids_->GetCellData()->SetScalars(colours);
+    num_ellipsoids_ = static_cast<int>(ellipsoids.size());
+  }
+  {
+    vtkNew<vtkPoints> points;
+    vtkNew<vtkCellArray> polys;
+    auto colours = colourArray();
+    for (const SceneOverlay::Marker& m : markers)
+      appendSphere(m.position, Eigen::Matrix3d::Identity() * 12.0, m.colour, points, polys, colours);
+    markers_->Initialize();
+    markers_->SetPoints(points);
+    markers_->SetPolys(polys);
+    markers_->GetCellData()->SetScalars(colours);
+    num_markers_ = static_cast<int>(markers.size());
+  }
+  ellipsoids_->Modified();
+  markers_->Modified();
+  render();
+}
+
+void DepthCloudView::setRig(const Rig& rig) {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> lines;
+  auto colours = colourArray();
+  const QColor colours_of[] = {QColor(230, 230, 230), QColor(120, 200, 255), QColor(255, 160, 120)};
+  for (int c = 0; c < kNumCameras; ++c) {
+    const Camera& cam = rig.cam(c);
+    const Eigen::Vector3d centre = cam.center();
+    const double depth = 120.0;  // short: the default view looks from just behind cam0
+    const Eigen::Vector2d corners[] = {{0, 0}, {cam.width - 1.0, 0}, {cam.width - 1.0, cam.height - 1.0}, {0, cam.height - 1.0}};
+    vtkIdType ids[4];
+    const vtkIdType apex = points->InsertNextPoint(centre.x(), centre.y(), centre.z());
+    for (int k = 0; k < 4; ++k) {
+      const Eigen::Vector3d p = cam.backProject(corners[k], depth);
+      ids[k] = points->InsertNextPoint(p.x(), p.y(), p.z());
+    }
+    const QColor colour = colours_of[c];
+    const unsigned char rgb[3] = {static_cast<unsigned char>(colour.red()), static_cast<unsigned char>(colour.green()),
+                                  static_cast<unsigned char>(colour.blue())};
+    for (int k = 0; k < 4; ++k) {
+      const vtkIdType edge[2] = {apex, ids[k]};
+      lines->InsertNextCell(2, edge);
+      colours->InsertNextTypedTuple(rgb);
+      const vtkIdType side[2] = {ids[k], ids[(k + 1) % 4]};
+      lines->InsertNextCell(2, side);
+      colours->InsertNextTypedTuple(rgb);
+    }
+  }
+  frusta_->Initialize();
+  frusta_->SetPoints(points);
+  frusta_->SetLines(lines);
+  frusta_->GetCellData()->SetScalars(colours);
+  frusta_->Modified();
+  render();
+}
+
+vtkPolyData* DepthCloudView::frustaData() const { return frusta_.Get(); }
+
+std::optional<Eigen::Vector3d> DepthCloudView::pointAt(const QPoint& pos) const {
+  if (cloud_.empty()) return std::nullopt;
+  const int* size = renderer_->GetSize();
+  if (size[0] <= 0 || size[1] <= 0) return std::nullopt;
+  const double ratio = devicePixelRatioF();
+  const double px = pos.x() * ratio, py = size[1] - pos.y() * ratio;  // VTK's display origin is bottom-left
+  vtkMatrix4x4* m = renderer_->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
+      renderer_->GetTiledAspectRatio(), -1, 1);
+  Eigen::Matrix4d composite;
+  for (int r = 0; r < 4; ++r)
+    for (int c = 0; c < 4; ++c) composite(r, c) = m->GetElement(r, c);
+  const double tolerance2 = 36.0 * ratio * ratio;  // 6 px
+  double nearest_z = 2.0;  // normalised depth; the view volume ends at 1
+  std::optional<Eigen::Vector3d> out;
+  for (const auto& p : cloud_.points) {
+    const Eigen::Vector4d h = composite * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
+    if (h.w() <= 0) continue;  // behind the viewer
+    const double x = (h.x() / h.w() + 1.0) * 0.5 * size[0], y = (h.y() / h.w() + 1.0) * 0.5 * size[1];
+    const double z = h.z() / h.w();
+    // Of the points under the mouse, the one nearest the viewer: what the user sees there.
+    if ((x - px) * (x - px) + (y - py) * (y - py) <= tolerance2 && z < nearest_z) {
+      nearest_z = z;
+      out = p.cast<double>();
+    }
+  }
+  return out;
+}
+
+void DepthCloudView::pick(const Eigen::Vector3d& point) {
+  if (picks_.size() == 2) picks_.clear();
+  picks_.push_back(point);
+  updatePicks();
+  emit pointPicked(point.x(), point.y(), point.z());
+}
+
+void DepthCloudView::clearPicks() {
+  picks_.clear();
+  updatePicks();
+}
+
+double DepthCloudView::pickedDistance() const { return picks_.size() == 2 ? (picks_[1] - picks_[0]).norm() : 0.0; }
+
+void DepthCloudView::updatePicks() {
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> polys, lines;
+  auto colours = colourArray();
+  for (const auto& p : picks_) appendSphere(p, Eigen::Matrix3d::Identity() * 10.0, QColor(Qt::white), points, polys, colours);
+  picked_->Initialize();
+  picked_->SetPoints(points);
+  picked_->SetPolys(polys);
+  if (picks_.size() == 2) {
+    // Lines come before polys in a poly data's cells: the line's colour goes first.
+    const vtkIdType a = points->InsertNextPoint(picks_[0].data()), b = points->InsertNextPoint(picks_[1].data());
+    const vtkIdType line[2] = {a, b};
+    lines->InsertNextCell(2, line);
+    auto all = colourArray();
+    const unsigned char white[3] = {255, 255, 255};
+    all->InsertNextTypedTuple(white);
+    for (vtkIdType i = 0; i < colours->GetNumberOfTuples(); ++i) all->InsertNextTuple(colours->GetTuple(i));
+    colours = all;
+    picked_->SetLines(lines);
+  }
+  picked_->GetCellData()->SetScalars(colours);
+  picked_->Modified();
+  updateCaption();
+  render();
+}
+
+void DepthCloudView::mousePressEvent(QMouseEvent* event) {
+  press_pos_ = event->pos();
+  QVTKOpenGLNativeWidget::mousePressEvent(event);
+}
+
+void DepthCloudView::mouseReleaseEvent(QMouseEvent* event) {
+  QVTKOpenGLNativeWidget::mouseReleaseEvent(event);
+  // A click, not the end of a turn of the view.
+  if (event->button() == Qt::LeftButton && (event->pos() - press_pos_).manhattanLength() <= 3)
+    if (const auto p = pointAt(event->pos())) pick(*p);
 }
 
 void DepthCloudView::setPolylines(const std::vector<Polyline>& lines) {
@@ -264,6 +490,12 @@ void DepthCloudView::updateCaption() {
   QString text = tr("cam0 depth");
   if (frame_ >= 0) text += tr("   frame %1").arg(QString::fromStdString(frameFileStem(frame_)));
   if (!cloud_.empty()) text += tr("   %1 points").arg(cloud_.size());
+  const auto xyz = [](const Eigen::Vector3d& p) {
+    return QString("(%1, %2, %3)").arg(p.x(), 0, 'f', 0).arg(p.y(), 0, 'f', 0).arg(p.z(), 0, 'f', 0);
+  };
+  if (picks_.size() == 1) text += tr("\npicked %1 mm").arg(xyz(picks_[0]));
+  if (picks_.size() == 2)
+    text += tr("\npicked %1 and %2 mm: %3 mm apart").arg(xyz(picks_[0]), xyz(picks_[1])).arg(pickedDistance(), 0, 'f', 1);
   caption_->SetInput(text.toStdString().c_str());
 }
 

@@ -8,12 +8,17 @@
 #include <vtkNew.h>
 
 #include <QColor>
+#include <QPoint>
 #include <QString>
 #include <memory>
+#include <optional>
 #include <vector>
 #include <opencv2/core.hpp>
 
 #include "core/geometry/camera.h"
+#include "core/geometry/ellipsoid.h"
+#include "core/geometry/rig.h"
+#include "ui/camera_overlay.h"
 #include "ui/depth_cloud.h"
 
 class vtkActor;
@@ -57,6 +62,36 @@ class DepthCloudView : public QVTKOpenGLNativeWidget {
   int numPolylines() const { return num_polylines_; }
   vtkPolyData* polylineData() const;
 
+  // What the frame holds besides the cloud: the tracks' ellipsoids as translucent surfaces
+  // in their colours, and markers (ground-truth hand points, the task's action locations)
+  // as small spheres. Replaces the ones before.
+  void setScene(const SceneOverlay& scene);
+  int numEllipsoids() const { return num_ellipsoids_; }
+  int numMarkers() const { return num_markers_; }
+  // The rig's three cameras as frusta (lines to the image corners, 120 mm deep).
+  void setRig(const Rig& rig);
+  vtkPolyData* frustaData() const;
+
+  // Picking: the cloud point drawn nearest widget position `pos` (within a few pixels), if
+  // any. A click (press and release in one place) picks it; the last two picked points are
+  // drawn in white with the line between them, and the caption gives both and their
+  // distance, mm.
+  std::optional<Eigen::Vector3d> pointAt(const QPoint& pos) const;
+  void pick(const Eigen::Vector3d& point);
+  void clearPicks();
+  const std::vector<Eigen::Vector3d>& picks() const { return picks_; }
+  // The distance between the two picked points, mm (0 with fewer than two).
+  double pickedDistance() const;
+
+ signals:
+  void pointPicked(double x, double y, double z);
+
+ protected:
+  void mousePressEvent(QMouseEvent* event) override;
+  void mouseReleaseEvent(QMouseEvent* event) override;
+
+ public:
+
   // Looks along the camera's viewing direction (image up is up) from far enough back
   // that the whole cloud is in view.
   void resetView();
@@ -93,6 +128,14 @@ class DepthCloudView : public QVTKOpenGLNativeWidget {
   vtkNew<vtkScalarBarActor> scalar_bar_;
   vtkNew<vtkTextActor> caption_;
   vtkNew<vtkTextActor> message_actor_;
+  void updatePicks();
+  // Unit-sphere glyphs placed and scaled into `out`, one colour per glyph.
+  vtkNew<vtkPolyData> ellipsoids_, markers_, frusta_, picked_;
+  vtkNew<vtkPolyDataMapper> ellipsoids_mapper_, markers_mapper_, frusta_mapper_, picked_mapper_;
+  vtkNew<vtkActor> ellipsoids_actor_, markers_actor_, frusta_actor_, picked_actor_;
+  int num_ellipsoids_ = 0, num_markers_ = 0;
+  std::vector<Eigen::Vector3d> picks_;
+  QPoint press_pos_;
   vtkNew<vtkPolyData> lines_;
   vtkNew<vtkPolyDataMapper> lines_mapper_;
   vtkNew<vtkActor> lines_actor_;

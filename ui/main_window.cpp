@@ -1,36 +1,43 @@
 #include "ui/main_window.h"
 
-#include <algorithm>
-
 #include <QAction>
+#include <QApplication>
 #include <QCloseEvent>
+#include <QComboBox>
 #include <QDateTime>
+#include <QDialog>
+#include <QDialogButtonBox>
 #include <QDir>
+#include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
+#include <QFormLayout>
 #include <QHBoxLayout>
-#include <QDialog>
-#include <QDockWidget>
 #include <QHeaderView>
 #include <QKeySequence>
-#include <QTabWidget>
-#include <QTableWidget>
 #include <QMenuBar>
 #include <QMessageBox>
 #include <QProgressBar>
 #include <QSettings>
+#include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStringList>
+#include <QTabWidget>
+#include <QTableWidget>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
+#include <algorithm>
 #include <exception>
 #include <filesystem>
 #include <vector>
+#include <opencv2/imgproc.hpp>
+#include <opencv2/videoio.hpp>
 
 #include "core/eval/tracking_events.h"
 #include "core/io/eaf.h"
+#include "core/io/ply.h"
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
 #include "ui/agreement_view.h"
@@ -226,6 +233,27 @@ void MainWindow::createMenus() {
     if (!path.isEmpty()) saveProject(path);
   });
   save_project->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_S);
+  file->addSeparator();
+  QMenu* exports = file->addMenu(tr("&Export"));
+  exports->addAction(tr("&Window as PNG..."), this, [this] {
+    const QString path = askSavePath(tr("Export the window"), tr("PNG (*.png)"));
+    if (!path.isEmpty()) exportScreenshot(this, path);
+  })->setShortcut(Qt::CTRL | Qt::Key_E);
+  for (int c = 0; c < kNumCameras; ++c)
+    exports->addAction(tr("cam%1 view as PNG...").arg(c), this, [this, c] {
+      const QString path = askSavePath(tr("Export cam%1's view").arg(c), tr("PNG (*.png)"));
+      if (!path.isEmpty()) exportScreenshot(camera_views_[c], path);
+    });
+  exports->addAction(tr("&3D view as PNG..."), this, [this] {
+    const QString path = askSavePath(tr("Export the 3D view"), tr("PNG (*.png)"));
+    if (!path.isEmpty()) exportScreenshot(depth_view_, path);
+  })->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_E);
+  exports->addAction(tr("&Point cloud as PLY..."), this, [this] {
+    const QString path = askSavePath(tr("Export the point cloud"), tr("PLY (*.ply)"));
+    if (!path.isEmpty()) exportPointCloud(path);
+  })->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_P);
+  exports->addAction(tr("&Video of a camera view..."), this, &MainWindow::exportVideoWithDialog)
+      ->setShortcut(Qt::CTRL | Qt::SHIFT | Qt::Key_V);
   file->addSeparator();
   QAction* quit = file->addAction(tr("&Quit"), this, &QWidget::close);
   quit->setShortcut(QKeySequence::Quit);
@@ -517,6 +545,9 @@ void MainWindow::showShortcuts() {
 
 void MainWindow::setOverlayVisible(OverlayKind kind, bool visible) {
   for (CameraView* v : camera_views_) v->setOverlayVisible(kind, visible);
+  // The 3D view draws the same kinds; the actions exist once all of them are made.
+  const bool all_made = std::all_of(overlay_actions_.begin(), overlay_actions_.end(), [](QAction* a) { return a; });
+  if (sequence_ && all_made) showFrame(navigator_->index());
 }
 
 void MainWindow::stepEvent(int direction) {
@@ -560,6 +591,8 @@ bool MainWindow::openSequence(const QString& path) {
   }
   navigator_->setFrames(sequence_->frames(), times);
   depth_view_->setCamera(sequence_->rig().cam(0));
+  depth_view_->setRig(sequence_->rig());
+  depth_view_->clearPicks();
   const QString results_error = loadResults();
   const QString sequence_dir = QString::fromStdString(sequence_->path());
   lanes_->setFrameRange(sequence_->frames().front(), sequence_->frames().back());
@@ -659,6 +692,9 @@ void MainWindow::showFrame(int index) {
       errors << QString::fromStdString(e.what());
     }
   }
+  std::array<bool, kNumOverlayKinds> visible{};
+  for (int k = 0; k < kNumOverlayKinds; ++k) visible[k] = overlay_actions_[k]->isChecked();
+  depth_view_->setScene(makeSceneOverlay(*sequence_, results_.get(), frame, visible));
   try {
     depth_view_->setDepth(sequence_->depth(frame), frame);
   } catch (const std::exception& e) {
@@ -979,6 +1015,117 @@ void MainWindow::endRun(const QString& status) {
   run_thread_ = nullptr;
   hideProgressWidgets();
   if (!status.isEmpty()) statusBar()->showMessage(status);
+}
+
+QString MainWindow::askSavePath(const QString& title, const QString& filter) {
+  return QFileDialog::getSaveFileName(this, title, QString(), filter);
+}
+
+bool MainWindow::exportScreenshot(QWidget* widget, const QString& path) {
+  if (!widget->grab().save(path, "PNG")) {
+    reportError(tr("Cannot export"), tr("%1 cannot be written").arg(QDir::toNativeSeparators(path)));
+    return false;
+  }
+  statusBar()->showMessage(tr("Wrote %1").arg(QDir::toNativeSeparators(path)), 5000);
+  return true;
+}
+
+bool MainWindow::exportPointCloud(const QString& path) {
+  const DepthCloud& cloud = depth_view_->cloud();
+  if (!sequence_ || cloud.empty()) {
+    reportError(tr("Cannot export the point cloud"), tr("the frame shown has no depth map"));
+    return false;
+  }
+  PlyCloud ply;
+  ply.positions = cloud.points;
+  const double lo = depth_view_->colorMinDepth(), hi = std::max(depth_view_->colorMaxDepth(), lo + 1.0);
+  for (float d : cloud.depths) {
+    // The 3D view's colours: near red, far blue.
+    const QColor c = QColor::fromHsvF(std::clamp((d - lo) / (hi - lo), 0.0, 1.0) * 0.667, 1.0, 1.0);
+    ply.colours.push_back({static_cast<uint8_t>(c.red()), static_cast<uint8_t>(c.green()), static_cast<uint8_t>(c.blue())});
+  }
+  try {
+    writePly(QDir::cleanPath(path).toStdString(), ply);
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot export the point cloud"), QString::fromStdString(e.what()));
+    return false;
+  }
+  statusBar()->showMessage(tr("Wrote %1 points to %2").arg(ply.positions.size()).arg(QDir::toNativeSeparators(path)), 5000);
+  return true;
+}
+
+bool MainWindow::exportVideo(const QString& path, int camera, int first_frame, int last_frame) {
+  if (!sequence_ || camera < 0 || camera >= kNumCameras) return false;
+  const auto& frames = sequence_->frames();
+  const int from = navigator_->nearestIndex(std::min(first_frame, last_frame));
+  const int to = navigator_->nearestIndex(std::max(first_frame, last_frame));
+  const int shown = navigator_->index();
+  const double span_ms = sequence_->timeMs(frames[to]) - sequence_->timeMs(frames[from]);
+  const double fps = to > from && span_ms > 0 ? 1000.0 * (to - from) / span_ms : 14.0;
+  // Each frame as the view shows it; the first one fixes the video's size (MJPG wants it
+  // even), and a view resized meanwhile is scaled to it.
+  const auto grabFrame = [&](int index) {
+    setFrameIndex(index);
+    const QImage image = camera_views_[camera]->grab().toImage().convertToFormat(QImage::Format_RGB888);
+    const cv::Mat rgb(image.height(), image.width(), CV_8UC3, const_cast<uchar*>(image.constBits()),
+                      static_cast<size_t>(image.bytesPerLine()));
+    cv::Mat bgr;
+    cv::cvtColor(rgb, bgr, cv::COLOR_RGB2BGR);
+    return bgr;
+  };
+  cv::Mat first = grabFrame(from);
+  const cv::Size frame_size(std::max(2, first.cols & ~1), std::max(2, first.rows & ~1));
+  cv::VideoWriter writer;
+  if (!writer.open(QDir::cleanPath(path).toStdString(), cv::VideoWriter::fourcc('M', 'J', 'P', 'G'), fps, frame_size)) {
+    setFrameIndex(shown);
+    reportError(tr("Cannot export the video"), tr("%1 cannot be written").arg(QDir::toNativeSeparators(path)));
+    return false;
+  }
+  showProgressWidgets();
+  cancel_run_->setEnabled(false);  // the export runs in the GUI thread, to its end
+  run_progress_->setRange(0, to - from + 1);
+  for (int i = from; i <= to; ++i) {
+    cv::Mat bgr = i == from ? first : grabFrame(i);
+    if (bgr.size() != frame_size) cv::resize(bgr, bgr, frame_size, 0, 0, cv::INTER_AREA);
+    writer.write(bgr);
+    run_progress_->setValue(i - from + 1);
+    QApplication::processEvents(QEventLoop::ExcludeUserInputEvents);
+  }
+  writer.release();
+  hideProgressWidgets();
+  setFrameIndex(shown);
+  statusBar()->showMessage(tr("Wrote %1 frames of cam%2 to %3").arg(to - from + 1).arg(camera).arg(QDir::toNativeSeparators(path)),
+                           8000);
+  return true;
+}
+
+void MainWindow::exportVideoWithDialog() {
+  if (!sequence_) return;
+  QDialog dialog(this);
+  dialog.setWindowTitle(tr("Export video"));
+  auto* form = new QFormLayout(&dialog);
+  auto* camera = new QComboBox;
+  for (int c = 0; c < kNumCameras; ++c) camera->addItem(QString("cam%1").arg(c));
+  auto* first = new QSpinBox;
+  auto* last = new QSpinBox;
+  for (QSpinBox* box : {first, last}) box->setRange(sequence_->frames().front(), sequence_->frames().back());
+  first->setValue(sequence_->frames().front());
+  last->setValue(sequence_->frames().back());
+  // A selected labelled segment is the likely range.
+  if (const int s = lanes_->selectedSegment(); s >= 0) {
+    first->setValue(labels_->segments()[s].begin_frame);
+    last->setValue(labels_->segments()[s].end_frame);
+  }
+  form->addRow(tr("Camera"), camera);
+  form->addRow(tr("First frame"), first);
+  form->addRow(tr("Last frame"), last);
+  auto* buttons = new QDialogButtonBox(QDialogButtonBox::Ok | QDialogButtonBox::Cancel);
+  connect(buttons, &QDialogButtonBox::accepted, &dialog, &QDialog::accept);
+  connect(buttons, &QDialogButtonBox::rejected, &dialog, &QDialog::reject);
+  form->addRow(buttons);
+  if (dialog.exec() != QDialog::Accepted) return;
+  const QString path = askSavePath(tr("Export video"), tr("AVI (*.avi)"));
+  if (!path.isEmpty()) exportVideo(path, camera->currentIndex(), first->value(), last->value());
 }
 
 void MainWindow::reportError(const QString& title, const QString& message) {

@@ -143,6 +143,15 @@ class MainWindow : public QMainWindow {
   // Loads the model of modelDir() when none is open; false (and why) when it cannot.
   bool ensureModel();
 
+  // Export (File > Export); each returns false and reports why when it cannot write.
+  // A picture of `widget` (a view, or the whole window) as PNG.
+  bool exportScreenshot(QWidget* widget, const QString& path);
+  // The current frame's point cloud (cam0's depth, world mm, coloured as shown) as PLY.
+  bool exportPointCloud(const QString& path);
+  // A video (MJPG AVI at the sequence's frame rate) of camera `camera`'s view with its
+  // overlays over the frames numbered first..last; the frame shown before comes back.
+  bool exportVideo(const QString& path, int camera, int first_frame, int last_frame);
+
   // The window's size, position and docks as they were left (QSettings), and kept again
   // when it closes; triact-gui turns this on, tests leave it off.
   void restoreLayout();
@@ -219,6 +228,9 @@ class MainWindow : public QMainWindow {
   // Shows the frame of the event after (+1) or before (-1) the frame shown.
   void stepEvent(int direction);
   void showShortcuts();
+  void exportVideoWithDialog();
+  // A file name from a save dialog with `filter`; "" when cancelled.
+  QString askSavePath(const QString& title, const QString& filter);
   void reportError(const QString& title, const QString& message);
   // Ends the run in the GUI thread: the worker is released and the controls are reset.
   // `status`: what the status bar says then ("": left as it is).

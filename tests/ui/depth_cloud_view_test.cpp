@@ -7,6 +7,7 @@
 #include <vtkRenderer.h>
 
 #include <Eigen/Geometry>
+#include <QSignalSpy>
 
 #include "core/util/error.h"
 #include "tests/support/pattern_sequence.h"
@@ -147,6 +148,71 @@ TEST(DepthCloudViewTest, RendersTheCloudInDepthColours) {
   EXPECT_GT(coloured, shown.rows * shown.cols / 5) << "the cloud should cover much of the view";
   EXPECT_GT(reddish, 500);
   EXPECT_GT(bluish, 500);
+}
+
+}  // namespace
+}  // namespace triact
+
+namespace triact {
+namespace {
+
+TEST(DepthCloudViewTest, EllipsoidsMarkersAndFrustaAreDrawnWhereTheyAre) {
+  DepthCloudView view;
+  view.setCamera(test::patternRig().cam(0));
+  SceneOverlay scene;
+  SceneOverlay::Glyph g;
+  g.ellipsoid.center = Eigen::Vector3d(100, -50, 2500);
+  g.ellipsoid.axes = Eigen::Vector3d(80, 40, 20);
+  g.ellipsoid.theta = 0.0;
+  g.colour = QColor(255, 0, 0);
+  scene.ellipsoids = {g};
+  scene.markers = {{Eigen::Vector3d(0, 0, 2000), QColor(0, 255, 0)}, {Eigen::Vector3d(10, 0, 2000), QColor(0, 0, 255)}};
+  view.setScene(scene);
+  EXPECT_EQ(view.numEllipsoids(), 1);
+  EXPECT_EQ(view.numMarkers(), 2);
+  view.setRig(test::patternRig());
+  vtkPolyData* frusta = view.frustaData();
+  EXPECT_EQ(frusta->GetNumberOfLines(), 3 * 8);  // per camera: 4 edges from the centre, 4 sides
+  // The first frustum's apex is cam0's centre.
+  EXPECT_LT((toEigen(frusta->GetPoint(0)) - test::patternRig().cam(0).center()).norm(), 1e-6);
+}
+
+TEST(DepthCloudViewTest, AClickPicksTheCloudPointUnderItAndTwoPicksAreMeasured) {
+  const Camera cam = test::patternRig().cam(0);
+  const cv::Mat depth = test::patternDepth(cam, 2);
+  DepthCloudView view;
+  view.resize(400, 300);
+  view.setOptions({2});
+  view.setCamera(cam);
+  view.setDepth(depth, 2);
+  ASSERT_TRUE(test::showAndWait(&view));
+  view.resetView();
+  // The default view looks along cam0: the widget's centre shows about the image's centre.
+  const auto centre = view.pointAt(QPoint(200, 150));
+  ASSERT_TRUE(centre.has_value());
+  EXPECT_LT((cam.project(*centre) - Eigen::Vector2d(cam.width / 2.0, cam.height / 2.0)).norm(), 0.2 * cam.width);
+  // VTK's own world-to-display puts the picked point within a few pixels of the click.
+  vtkRenderer* renderer = view.renderer();
+  renderer->SetWorldPoint(centre->x(), centre->y(), centre->z(), 1.0);
+  renderer->WorldToDisplay();
+  const double* d = renderer->GetDisplayPoint();
+  const double ratio = view.devicePixelRatioF();
+  EXPECT_NEAR(d[0] / ratio, 200.0, 6.0);
+  EXPECT_NEAR((renderer->GetSize()[1] - d[1]) / ratio, 150.0, 6.0);
+
+  QSignalSpy picked(&view, &DepthCloudView::pointPicked);
+  QTest::mouseClick(&view, Qt::LeftButton, Qt::NoModifier, QPoint(200, 150));
+  ASSERT_EQ(picked.count(), 1);
+  ASSERT_EQ(view.picks().size(), 1u);
+  EXPECT_LT((view.picks()[0] - *centre).norm(), 1e-6);
+  const auto other = view.pointAt(QPoint(260, 150));
+  ASSERT_TRUE(other.has_value());
+  view.pick(*other);
+  EXPECT_NEAR(view.pickedDistance(), (*other - *centre).norm(), 1e-9);
+  EXPECT_GT(view.pickedDistance(), 1.0);
+  view.pick(*centre);  // a third pick starts a new pair
+  EXPECT_EQ(view.picks().size(), 1u);
+  EXPECT_DOUBLE_EQ(view.pickedDistance(), 0.0);
 }
 
 }  // namespace

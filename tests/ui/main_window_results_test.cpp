@@ -9,7 +9,9 @@
 #include <filesystem>
 #include <set>
 #include <sstream>
+#include <opencv2/videoio.hpp>
 
+#include "core/io/ply.h"
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
 #include "core/pipeline/run_controller.h"
@@ -17,6 +19,7 @@
 #include "tests/ui/results_sequence.h"
 #include "tests/ui/ui_test_util.h"
 #include "ui/camera_view.h"
+#include "ui/depth_cloud_view.h"
 #include "ui/event_list.h"
 #include "ui/hand_error_plot.h"
 #include "ui/label_document.h"
@@ -293,6 +296,42 @@ TEST_F(MainWindowResultsTest, AClickOnAnEventShowsItsFrameAndNAndPStepThroughThe
     EXPECT_EQ(window_.cameraView(0)->frame(), frames[k]);
   }
   EXPECT_EQ(list->currentRow() >= 0 ? list->events()[list->currentRow()].frame : -1, frames.front());
+}
+
+TEST_F(MainWindowResultsTest, ExportsAViewAsPngTheCloudAsPlyAndAVideoWithOverlays) {
+  ASSERT_TRUE(window_.openSequence(path()));
+  ASSERT_TRUE(test::showAndWait(&window_));
+  window_.setFrameIndex(4);
+  test::TempDir out;
+  ASSERT_TRUE(window_.exportScreenshot(window_.cameraView(1), QString::fromStdString(out.file("cam1.png"))));
+  const QImage png(QString::fromStdString(out.file("cam1.png")));
+  EXPECT_EQ(png.size(), window_.cameraView(1)->size());
+
+  // The 3D view's tracks: the frame's ellipsoids, and markers for the rest.
+  EXPECT_EQ(window_.depthCloudView()->numEllipsoids(),
+            static_cast<int>(window_.results()->tracksAt(window_.sequence()->frames()[4]).second -
+                             window_.results()->tracksAt(window_.sequence()->frames()[4]).first));
+  EXPECT_GT(window_.depthCloudView()->numMarkers(), 0);
+
+  ASSERT_TRUE(window_.exportPointCloud(QString::fromStdString(out.file("cloud.ply"))));
+  const PlyCloud ply = readPly(out.file("cloud.ply"));
+  EXPECT_EQ(ply.positions.size(), window_.depthCloudView()->cloud().size());
+  EXPECT_EQ(ply.colours.size(), ply.positions.size());
+  EXPECT_LT((ply.positions[0] - window_.depthCloudView()->cloud().points[0]).norm(), 1e-3);
+
+  const auto& frames = window_.sequence()->frames();
+  ASSERT_TRUE(window_.exportVideo(QString::fromStdString(out.file("cam0.avi")), 0, frames[2], frames[6]));
+  EXPECT_EQ(window_.frameIndex(), 4);  // the frame shown before comes back
+  cv::VideoCapture video(out.file("cam0.avi"));
+  ASSERT_TRUE(video.isOpened());
+  int n = 0, cols = 0;
+  cv::Mat image;
+  while (video.read(image)) {
+    ++n;
+    cols = image.cols;
+  }
+  EXPECT_EQ(n, 5);
+  EXPECT_EQ(cols, window_.cameraView(0)->width() & ~1);
 }
 
 }  // namespace
