@@ -27,6 +27,7 @@ add_library(triact_ui STATIC
   hand_error_plot.cpp
   label_document.cpp
   label_lanes.cpp
+  likelihood_plot.cpp
   main_window.cpp
   model_document.cpp
   pipeline_thread.cpp

@@ -48,6 +48,7 @@
 #include "ui/hand_error_plot.h"
 #include "ui/label_document.h"
 #include "ui/label_lanes.h"
+#include "ui/likelihood_plot.h"
 #include "ui/model_document.h"
 #include "ui/pipeline_thread.h"
 #include "ui/references_panel.h"
@@ -86,6 +87,9 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   navigator_ = new FrameNavigator;
   plot_ = new HandErrorPlot;
   plot_->setObjectName("handErrorPlot");
+  likelihood_plot_ = new LikelihoodPlot;
+  likelihood_plot_->setObjectName("likelihoodPlot");
+  likelihood_plot_->hide();
   events_ = new EventList;
   events_->setObjectName("eventList");
   // Under the timeline: the label lanes over the hand's error plot, on one x axis; beside
@@ -111,6 +115,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   column->setSpacing(2);
   column->addWidget(lanes_);
   column->addWidget(plot_);
+  column->addWidget(likelihood_plot_);
   column->addStretch(1);  // the lanes and the plot stay together when the tabs are taller
   auto* labels_layout = new QHBoxLayout(labels_row_);
   labels_layout->setContentsMargins(0, 0, 0, 0);
@@ -127,6 +132,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   connect(navigator_, &FrameNavigator::indexChanged, this, &MainWindow::showFrame);
   connect(plot_, &HandErrorPlot::frameClicked, this, &MainWindow::showFrameNumber);
+  connect(likelihood_plot_, &LikelihoodPlot::frameClicked, this, &MainWindow::showFrameNumber);
   connect(events_, &EventList::frameClicked, this, &MainWindow::showFrameNumber);
   connect(lanes_, &LabelLanes::frameClicked, this, &MainWindow::showFrameNumber);
   connect(lanes_, &LabelLanes::editRefused, this, [this](const QString& why) { statusBar()->showMessage(why, 5000); });
@@ -631,6 +637,8 @@ QString MainWindow::loadResults() {
   events_->clearEvents();
   results_row_->hide();
   plot_->hide();
+  likelihood_plot_->clear();
+  likelihood_plot_->hide();
   lanes_->setRecognised({});
   const std::string dir = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
   if (!hasRunResults(dir)) return {};
@@ -655,9 +663,21 @@ QString MainWindow::loadResults() {
   plot_->setErrors(errors);
   // The actions are in the label lanes above the plot, on the same x axis.
   lanes_->setRecognised(results_->segments);
+  // Fig. 7: the likelihoods and the mode, with the number of tracks; shown with stage 3.
+  likelihood_plot_->setFrameRange(sequence_->frames().front(), sequence_->frames().back());
+  std::vector<std::pair<int, int>> counts;
+  for (int f : sequence_->frames()) {
+    const auto [first, last] = results_->tracksAt(f);
+    counts.emplace_back(f, static_cast<int>(last - first));
+  }
+  likelihood_plot_->setTrackCounts(counts);
+  std::vector<LikelihoodPlot::Row> rows;
+  for (const RecognitionRecord& r : results_->recognition) rows.push_back({r.frame, r.safety, r.likelihood});
+  likelihood_plot_->setRecognition(rows, results_->classes);
   events_->setEvents(trackingEvents(*results_, sequence_->groundTruth()));
   results_row_->show();
   plot_->show();
+  likelihood_plot_->setVisible(results_->hasRecognition());
   return {};
 }
 
@@ -702,6 +722,7 @@ void MainWindow::showFrame(int index) {
     errors << QString::fromStdString(e.what());
   }
   plot_->setCurrentFrame(frame);
+  likelihood_plot_->setCurrentFrame(frame);
   labels_->advanceTo(frame);  // a key's segment follows playback
   lanes_->setCurrentFrame(frame);
   updatePolylines(frame);

@@ -40,6 +40,7 @@ class CameraView;
 class DepthCloudView;
 class LabelDocument;
 class LabelLanes;
+class LikelihoodPlot;
 class ModelDocument;
 class ReferencesPanel;
 class RetrainThread;
@@ -166,6 +167,7 @@ class MainWindow : public QMainWindow {
   DepthCloudView* depthCloudView() const { return depth_view_; }
   FrameNavigator* frameNavigator() const { return navigator_; }
   HandErrorPlot* handErrorPlot() const { return plot_; }
+  LikelihoodPlot* likelihoodPlot() const { return likelihood_plot_; }
   EventList* eventList() const { return events_; }
   LabelDocument* labelDocument() const { return labels_; }
   LabelLanes* labelLanes() const { return lanes_; }
@@ -243,6 +245,7 @@ class MainWindow : public QMainWindow {
   DepthCloudView* depth_view_ = nullptr;
   FrameNavigator* navigator_ = nullptr;
   HandErrorPlot* plot_ = nullptr;
+  LikelihoodPlot* likelihood_plot_ = nullptr;
   EventList* events_ = nullptr;
   QWidget* results_row_ = nullptr;  // the events and agreement tabs, shown with results (and the plot)
   std::array<QAction*, kNumOverlayKinds> overlay_actions_{};

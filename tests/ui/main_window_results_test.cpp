@@ -24,6 +24,7 @@
 #include "ui/hand_error_plot.h"
 #include "ui/label_document.h"
 #include "ui/label_lanes.h"
+#include "ui/likelihood_plot.h"
 #include "ui/main_window.h"
 
 namespace fs = std::filesystem;
@@ -175,6 +176,7 @@ TEST_F(MainWindowResultsTest, ThePlotHasAPointPerHandRowAndAClickShowsThatFrame)
   EXPECT_NEAR(plot->meanError(), sum / rows, 1e-9);
   EXPECT_DOUBLE_EQ(plot->threshold(), 100.0);
   EXPECT_FALSE(plot->hasActions());  // no recognition.csv
+  EXPECT_TRUE(window_.likelihoodPlot()->isHidden());  // nor its plot
 
   const auto& frames = window_.sequence()->frames();
   for (int index : {7, 2, static_cast<int>(frames.size()) - 1}) {
@@ -216,6 +218,12 @@ TEST_F(MainWindowResultsTest, RecognisedActionsAndTheLabelsAreLanesOverThePlot) 
   EXPECT_EQ(segments[1].action, classes[2]);
   EXPECT_EQ(segments[1].end_frame, seq->frames().back());
   EXPECT_FALSE(window_.handErrorPlot()->hasActions());
+  // Fig. 7 under the error plot: a row per frame of recognition.csv, and the track counts.
+  const LikelihoodPlot* likelihoods = window_.likelihoodPlot();
+  EXPECT_FALSE(likelihoods->isHidden());
+  EXPECT_EQ(likelihoods->rows().size(), seq->frames().size());
+  EXPECT_NEAR(likelihoods->safetyFraction(), 4.0 / seq->frames().size(), 1e-9);
+  EXPECT_GT(likelihoods->maxTrackCount(), 0);
   EXPECT_EQ(window_.labelDocument()->segments(), seq->labels());
 }
 
