@@ -90,10 +90,7 @@ int main(int argc, char** argv) {
     });
     // Give the views a moment to paint (the 3D view renders on the first paint).
     QTimer::singleShot(700, [&] {
-      if (!window.grab().save(screenshot, "PNG")) {
-        std::fprintf(stderr, "triact-gui: cannot write %s\n", qPrintable(screenshot));
-        status = 1;
-      }
+      if (!window.exportScreenshot(&window, screenshot)) status = 1;
       QApplication::exit(status);
     });
   }

@@ -22,6 +22,7 @@
 #include <vtkMatrix4x4.h>
 #include <vtkSphereSource.h>
 #include <QMouseEvent>
+#include <QTimer>
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -125,6 +126,13 @@ DepthCloudView::DepthCloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent)
   for (vtkActor* flat : {markers_actor_.Get(), frusta_actor_.Get(), picked_actor_.Get()}) flat->GetProperty()->LightingOff();
   frusta_actor_->GetProperty()->SetLineWidth(1.5f);
   picked_actor_->GetProperty()->SetLineWidth(2.5f);
+
+  throttle_ = new QTimer(this);
+  throttle_->setSingleShot(true);
+  connect(throttle_, &QTimer::timeout, this, [this] {
+    last_render_.start();
+    update();
+  });
 
   setMessage(tr("no sequence"));
 }
@@ -500,8 +508,36 @@ void DepthCloudView::updateCaption() {
 }
 
 void DepthCloudView::render() {
+  if (deferring_ > 0) {
+    render_pending_ = true;
+    return;
+  }
+  render_pending_ = false;
+  renderer_->ResetCameraClippingRange();
+  // Qt paints the widget when the event loop gets there (paintGL renders the scene): one
+  // render however many changes a frame brings, and none for a hidden view. While frames
+  // come faster than min_render_interval_ms_ (playing, scrubbing), the latest is rendered
+  // once the interval is over: a render of a large cloud with software OpenGL costs tens of
+  // ms, which would hold up the camera views and the timeline.
+  const qint64 since = last_render_.isValid() ? last_render_.elapsed() : min_render_interval_ms_;
+  if (since >= min_render_interval_ms_) {
+    last_render_.start();
+    update();
+  } else if (!throttle_->isActive()) {
+    throttle_->start(static_cast<int>(min_render_interval_ms_ - since));
+  }
+}
+
+void DepthCloudView::renderNow() {
+  render_pending_ = false;
+  throttle_->stop();
+  last_render_.start();
   renderer_->ResetCameraClippingRange();
   renderWindow()->Render();
+}
+
+void DepthCloudView::endChanges() {
+  if (deferring_ > 0 && --deferring_ == 0 && render_pending_) render();
 }
 
 }  // namespace triact

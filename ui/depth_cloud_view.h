@@ -8,6 +8,7 @@
 #include <vtkNew.h>
 
 #include <QColor>
+#include <QElapsedTimer>
 #include <QPoint>
 #include <QString>
 #include <memory>
@@ -21,6 +22,7 @@
 #include "ui/camera_overlay.h"
 #include "ui/depth_cloud.h"
 
+class QTimer;
 class vtkActor;
 class vtkLookupTable;
 class vtkPolyData;
@@ -92,6 +94,17 @@ class DepthCloudView : public QVTKOpenGLNativeWidget {
 
  public:
 
+  // Renders now rather than when Qt next paints the view (before a picture of it is taken).
+  void renderNow();
+  // The view renders at most this often while changes come faster (default 66 ms: 15 Hz).
+  void setMinRenderInterval(int ms) { min_render_interval_ms_ = ms; }
+
+  // Several changes drawn as one: between beginChanges() and endChanges() the view does
+  // not render; endChanges() renders once if anything changed. (Each render of a large
+  // cloud costs tens of ms with software OpenGL; a frame changes cloud, scene and lines.)
+  void beginChanges() { ++deferring_; }
+  void endChanges();
+
   // Looks along the camera's viewing direction (image up is up) from far enough back
   // that the whole cloud is in view.
   void resetView();
@@ -134,6 +147,11 @@ class DepthCloudView : public QVTKOpenGLNativeWidget {
   vtkNew<vtkPolyDataMapper> ellipsoids_mapper_, markers_mapper_, frusta_mapper_, picked_mapper_;
   vtkNew<vtkActor> ellipsoids_actor_, markers_actor_, frusta_actor_, picked_actor_;
   int num_ellipsoids_ = 0, num_markers_ = 0;
+  int deferring_ = 0;
+  qint64 min_render_interval_ms_ = 66;
+  QElapsedTimer last_render_;
+  QTimer* throttle_ = nullptr;
+  bool render_pending_ = false;
   std::vector<Eigen::Vector3d> picks_;
   QPoint press_pos_;
   vtkNew<vtkPolyData> lines_;

@@ -45,6 +45,7 @@
 #include "ui/depth_cloud_view.h"
 #include "ui/event_list.h"
 #include "ui/frame_navigator.h"
+#include "ui/frame_prefetcher.h"
 #include "ui/hand_error_plot.h"
 #include "ui/label_document.h"
 #include "ui/label_lanes.h"
@@ -85,6 +86,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   splitter->setChildrenCollapsible(false);
 
   navigator_ = new FrameNavigator;
+  prefetcher_ = new FramePrefetcher(this);
   plot_ = new HandErrorPlot;
   plot_->setObjectName("handErrorPlot");
   likelihood_plot_ = new LikelihoodPlot;
@@ -584,6 +586,7 @@ bool MainWindow::openSequence(const QString& path) {
   }
   if (!confirmLabelsSaved()) return false;
   sequence_ = sequence;
+  last_index_ = -1;
   hand_selection_ = {};  // the new sequence's hand is found as usual until a user marks it
   selectTrack(-1);
   setWindowTitle(tr("Triact - %1[*]").arg(QFileInfo(QString::fromStdString(sequence_->path())).fileName()));
@@ -702,6 +705,10 @@ int MainWindow::frameIndex() const { return sequence_ ? navigator_->index() : -1
 void MainWindow::showFrame(int index) {
   if (!sequence_ || index < 0 || index >= static_cast<int>(sequence_->numFrames())) return;
   const int frame = sequence_->frames()[index];
+  // The next frames the way the user goes are decoded meanwhile.
+  const int direction = last_index_ < 0 ? 0 : (index > last_index_ ? 1 : index < last_index_ ? -1 : 0);
+  last_index_ = index;
+  prefetcher_->shown(sequence_, index, direction);
   QStringList errors;
   for (int c = 0; c < kNumCameras; ++c) {
     try {
@@ -712,6 +719,8 @@ void MainWindow::showFrame(int index) {
       errors << QString::fromStdString(e.what());
     }
   }
+  // The cloud, the scene and the lines of this frame, rendered once.
+  depth_view_->beginChanges();
   std::array<bool, kNumOverlayKinds> visible{};
   for (int k = 0; k < kNumOverlayKinds; ++k) visible[k] = overlay_actions_[k]->isChecked();
   depth_view_->setScene(makeSceneOverlay(*sequence_, results_.get(), frame, visible));
@@ -726,6 +735,7 @@ void MainWindow::showFrame(int index) {
   labels_->advanceTo(frame);  // a key's segment follows playback
   lanes_->setCurrentFrame(frame);
   updatePolylines(frame);
+  depth_view_->endChanges();
   // A stale message would blame this frame for another one's broken file.
   if (errors.isEmpty())
     statusBar()->clearMessage();
@@ -1043,6 +1053,8 @@ QString MainWindow::askSavePath(const QString& title, const QString& filter) {
 }
 
 bool MainWindow::exportScreenshot(QWidget* widget, const QString& path) {
+  // The 3D view renders when Qt paints it: the picture must show the frame as it is now.
+  if (widget == depth_view_ || widget->isAncestorOf(depth_view_)) depth_view_->renderNow();
   if (!widget->grab().save(path, "PNG")) {
     reportError(tr("Cannot export"), tr("%1 cannot be written").arg(QDir::toNativeSeparators(path)));
     return false;

@@ -45,6 +45,7 @@ class ModelDocument;
 class ReferencesPanel;
 class RetrainThread;
 class EventList;
+class FramePrefetcher;
 class FrameNavigator;
 class HandErrorPlot;
 class PipelineThread;
@@ -169,6 +170,7 @@ class MainWindow : public QMainWindow {
   HandErrorPlot* handErrorPlot() const { return plot_; }
   LikelihoodPlot* likelihoodPlot() const { return likelihood_plot_; }
   EventList* eventList() const { return events_; }
+  FramePrefetcher* prefetcher() const { return prefetcher_; }
   LabelDocument* labelDocument() const { return labels_; }
   LabelLanes* labelLanes() const { return lanes_; }
   AgreementView* agreementView() const { return agreement_; }
@@ -281,6 +283,8 @@ class MainWindow : public QMainWindow {
   Project project_;
   bool has_project_ = false;
   int previewed_reference_ = -1;
+  FramePrefetcher* prefetcher_ = nullptr;
+  int last_index_ = -1;  // the frame index shown before, for the prefetch direction
   bool keep_layout_ = false;
 };
 

@@ -130,6 +130,7 @@ TEST(DepthCloudViewTest, RendersTheCloudInDepthColours) {
   ASSERT_TRUE(test::showAndWait(&view));
   view.setCamera(cam);
   view.setDepth(test::patternDepth(cam, 2), 2);
+  view.renderNow();  // the view renders when Qt paints it; a picture taken now needs it done
   const cv::Mat shown = test::grabBgr(&view);
   ASSERT_EQ(shown.cols, 400);
   ASSERT_EQ(shown.rows, 300);

@@ -212,10 +212,11 @@ TEST_F(MainWindowTest, TheErrorDialogNamesTheFileAndTheProblem) {
 }
 
 TEST_F(MainWindowTest, AnUnreadableImageIsShownInTheStatusBar) {
-  ASSERT_TRUE(window_.openSequence(path()));
-  // Broken after opening: images are read when shown.
+  // Opening reads no image: a broken one is found when its frame is shown (or prefetched,
+  // which fails quietly and leaves the report to the showing).
   test::writeText(dir_.file("cam1/000002.png"), "this is not a PNG");
   test::writeText(dir_.file("depth/cam0/000002.png"), "nor this");
+  ASSERT_TRUE(window_.openSequence(path()));
   QSignalSpy shown(&window_, &MainWindow::frameShown);
   window_.setFrameIndex(2);
   EXPECT_EQ(shown.count(), 1);
