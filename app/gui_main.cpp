@@ -1,6 +1,6 @@
 // triact-gui [SEQ]: the workbench window, opening sequence folder SEQ when given.
 
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 
 #include <QApplication>
 #include <QStringList>
@@ -40,7 +40,7 @@ int main(int argc, char** argv) {
   }
   // VTK renders into Qt's OpenGL context, which takes its format from the default at the
   // time QApplication is created.
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   QApplication app(argc, argv);
   QApplication::setApplicationName("triact-gui");
   QApplication::setOrganizationName("triact");  // QSettings: ~/.config/triact/triact-gui.conf

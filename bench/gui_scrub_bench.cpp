@@ -4,7 +4,7 @@
 // shows the frame in every view and runs the event loop once, which paints them. Needs a
 // display with GLX: run it under xvfb-run (bench/README.md).
 
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
@@ -112,7 +112,7 @@ BENCHMARK(BM_ScrubCachedWithout3D)->Unit(benchmark::kMillisecond)->MinTime(4.0)-
 }  // namespace
 
 int main(int argc, char** argv) {
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   QApplication app(argc, argv);
   benchmark::Initialize(&argc, argv);
   scrubSequence();  // made before any timing

@@ -1,6 +1,9 @@
 #include "ui/depth_cloud_view.h"
 
+#include <QVTKOpenGLWindow.h>
 #include <vtkActor.h>
+#include <vtkImageData.h>
+#include <vtkWindowToImageFilter.h>
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkFloatArray.h>
@@ -27,6 +30,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "core/util/strings.h"
 
@@ -44,7 +48,7 @@ void styleText(vtkTextProperty* text, int size) {
 
 }  // namespace
 
-DepthCloudView::DepthCloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent) {
+DepthCloudView::DepthCloudView(QWidget* parent) : QVTKOpenGLStereoWidget(parent) {
   setMinimumSize(160, 120);
   vtkNew<vtkGenericOpenGLRenderWindow> window;
   setRenderWindow(window);
@@ -131,8 +135,9 @@ DepthCloudView::DepthCloudView(QWidget* parent) : QVTKOpenGLNativeWidget(parent)
   throttle_->setSingleShot(true);
   connect(throttle_, &QTimer::timeout, this, [this] {
     last_render_.start();
-    update();
+    embeddedOpenGLWindow()->update();
   });
+  embeddedOpenGLWindow()->installEventFilter(this);
 
   setMessage(tr("no sequence"));
 }
@@ -327,16 +332,37 @@ void DepthCloudView::updatePicks() {
   render();
 }
 
-void DepthCloudView::mousePressEvent(QMouseEvent* event) {
-  press_pos_ = event->pos();
-  QVTKOpenGLNativeWidget::mousePressEvent(event);
+bool DepthCloudView::eventFilter(QObject* watched, QEvent* event) {
+  if (watched == embeddedOpenGLWindow()) {
+    if (event->type() == QEvent::MouseButtonPress) {
+      press_pos_ = static_cast<QMouseEvent*>(event)->pos();
+    } else if (event->type() == QEvent::MouseButtonRelease) {
+      const auto* e = static_cast<QMouseEvent*>(event);
+      // A click, not the end of a turn of the view.
+      if (e->button() == Qt::LeftButton && (e->pos() - press_pos_).manhattanLength() <= 3)
+        if (const auto p = pointAt(e->pos())) pick(*p);
+    }
+  }
+  return QVTKOpenGLStereoWidget::eventFilter(watched, event);
 }
 
-void DepthCloudView::mouseReleaseEvent(QMouseEvent* event) {
-  QVTKOpenGLNativeWidget::mouseReleaseEvent(event);
-  // A click, not the end of a turn of the view.
-  if (event->button() == Qt::LeftButton && (event->pos() - press_pos_).manhattanLength() <= 3)
-    if (const auto p = pointAt(event->pos())) pick(*p);
+QImage DepthCloudView::picture() {
+  // Read back from VTK's own framebuffer after a render: the window's is only updated when
+  // Qt next paints it.
+  renderNow();
+  vtkNew<vtkWindowToImageFilter> reader;
+  reader->SetInput(renderWindow());
+  reader->SetInputBufferTypeToRGB();
+  reader->ReadFrontBufferOff();
+  reader->Update();
+  vtkImageData* data = reader->GetOutput();
+  int dims[3];
+  data->GetDimensions(dims);
+  QImage image(dims[0], dims[1], QImage::Format_RGB888);
+  const auto* pixels = static_cast<const unsigned char*>(data->GetScalarPointer());
+  for (int y = 0; y < dims[1]; ++y)  // VTK's rows run bottom to top
+    std::memcpy(image.scanLine(dims[1] - 1 - y), pixels + static_cast<size_t>(y) * dims[0] * 3, static_cast<size_t>(dims[0]) * 3);
+  return image;
 }
 
 void DepthCloudView::setPolylines(const std::vector<Polyline>& lines) {
@@ -522,7 +548,7 @@ void DepthCloudView::render() {
   const qint64 since = last_render_.isValid() ? last_render_.elapsed() : min_render_interval_ms_;
   if (since >= min_render_interval_ms_) {
     last_render_.start();
-    update();
+    embeddedOpenGLWindow()->update();
   } else if (!throttle_->isActive()) {
     throttle_->start(static_cast<int>(min_render_interval_ms_ - since));
   }

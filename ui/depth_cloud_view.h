@@ -4,7 +4,7 @@
 // coloured by depth. The default view looks along cam0's viewing direction and fits the
 // cloud; the mouse turns it (VTK's trackball camera), resetView() brings it back.
 
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <vtkNew.h>
 
 #include <QColor>
@@ -33,7 +33,7 @@ class vtkTextActor;
 
 namespace triact {
 
-class DepthCloudView : public QVTKOpenGLNativeWidget {
+class DepthCloudView : public QVTKOpenGLStereoWidget {
   Q_OBJECT
 
  public:
@@ -89,13 +89,21 @@ class DepthCloudView : public QVTKOpenGLNativeWidget {
   void pointPicked(double x, double y, double z);
 
  protected:
-  void mousePressEvent(QMouseEvent* event) override;
-  void mouseReleaseEvent(QMouseEvent* event) override;
+  // The embedded window's mouse events, for picking (the window gets them, not the widget).
+  bool eventFilter(QObject* watched, QEvent* event) override;
 
  public:
 
-  // Renders now rather than when Qt next paints the view (before a picture of it is taken).
+  // Half the main window's height is a good start (the native window has no hint of its own).
+  QSize sizeHint() const override { return {640, 480}; }
+  QSize minimumSizeHint() const override { return {160, 120}; }
+
+  // Renders now rather than when Qt next paints the view.
   void renderNow();
+  // What the view shows, rendered now. (The view is a native OpenGL window in the widget,
+  // so that the rest of the main window is not composed through OpenGL, which is slow with
+  // software rendering; QWidget::grab() cannot see into it.)
+  QImage picture();
   // The view renders at most this often while changes come faster (default 66 ms: 15 Hz).
   void setMinRenderInterval(int ms) { min_render_interval_ms_ = ms; }
 

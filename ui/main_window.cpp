@@ -17,6 +17,7 @@
 #include <QKeySequence>
 #include <QMenuBar>
 #include <QMessageBox>
+#include <QPainter>
 #include <QProgressBar>
 #include <QSettings>
 #include <QSpinBox>
@@ -1052,10 +1053,25 @@ QString MainWindow::askSavePath(const QString& title, const QString& filter) {
   return QFileDialog::getSaveFileName(this, title, QString(), filter);
 }
 
+QImage MainWindow::picture() {
+  QImage image = grab().toImage();
+  if (depth_view_->isVisible()) {
+    QPainter painter(&image);
+    const QImage view = depth_view_->picture();
+    painter.drawImage(QRect(depth_view_->mapTo(this, QPoint(0, 0)), depth_view_->size()), view);
+  }
+  return image;
+}
+
 bool MainWindow::exportScreenshot(QWidget* widget, const QString& path) {
-  // The 3D view renders when Qt paints it: the picture must show the frame as it is now.
-  if (widget == depth_view_ || widget->isAncestorOf(depth_view_)) depth_view_->renderNow();
-  if (!widget->grab().save(path, "PNG")) {
+  QImage image;
+  if (widget == depth_view_)
+    image = depth_view_->picture();
+  else if (widget == this)
+    image = picture();
+  else
+    image = widget->grab().toImage();
+  if (!image.save(path, "PNG")) {
     reportError(tr("Cannot export"), tr("%1 cannot be written").arg(QDir::toNativeSeparators(path)));
     return false;
   }

@@ -146,6 +146,9 @@ class MainWindow : public QMainWindow {
   bool ensureModel();
 
   // Export (File > Export); each returns false and reports why when it cannot write.
+  // What the window shows, the 3D view's native OpenGL window included (QWidget::grab
+  // alone leaves it out).
+  QImage picture();
   // A picture of `widget` (a view, or the whole window) as PNG.
   bool exportScreenshot(QWidget* widget, const QString& path);
   // The current frame's point cloud (cam0's depth, world mm, coloured as shown) as PLY.

@@ -28,7 +28,7 @@ TEST(MainWindowRenderTest, FrameTwoOfThePatternSequenceMatchesTheBaseline) {
   window.setFrameIndex(2);
   ASSERT_TRUE(test::showAndWait(&window));
 
-  const cv::Mat picture = test::grabBgr(&window);
+  const cv::Mat picture = test::toBgr(window.picture());
   const test::ImageComparison result = test::compareWithBaseline(
       picture, TRIACT_SOURCE_DIR "/tests/baselines/main_window.png", TRIACT_RENDER_OUTPUT_DIR);
   ASSERT_TRUE(result.passed) << result.message;

@@ -1,6 +1,6 @@
 // main() of ui_test: Google Test inside a QApplication, which the widgets need.
 
-#include <QVTKOpenGLNativeWidget.h>
+#include <QVTKOpenGLStereoWidget.h>
 #include <gtest/gtest.h>
 
 #include <QApplication>
@@ -14,7 +14,7 @@ int main(int argc, char** argv) {
   // Listing the tests needs no display (and gets none when ctest or a person asks).
   if (GTEST_FLAG_GET(list_tests)) return RUN_ALL_TESTS();
   // As in triact-gui: VTK needs this format, set before QApplication exists.
-  QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat());
+  QSurfaceFormat::setDefaultFormat(QVTKOpenGLStereoWidget::defaultFormat());
   QApplication app(argc, argv);
   // The main window remembers which overlays are on (QSettings): tests must neither read a
   // person's settings nor leave theirs behind, so each run gets an empty store of its own.
