@@ -31,6 +31,7 @@ add_library(triact_ui STATIC
   likelihood_plot.cpp
   main_window.cpp
   model_document.cpp
+  options_panel.cpp
   pipeline_thread.cpp
   references_panel.cpp
   retrain_thread.cpp)

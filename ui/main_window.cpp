@@ -52,6 +52,7 @@
 #include "ui/label_lanes.h"
 #include "ui/likelihood_plot.h"
 #include "ui/model_document.h"
+#include "ui/options_panel.h"
 #include "ui/pipeline_thread.h"
 #include "ui/references_panel.h"
 #include "ui/retrain_thread.h"
@@ -161,6 +162,16 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     if (previewed_reference_ >= static_cast<int>(model_doc_->model().references.size())) previewed_reference_ = -1;
     if (sequence_) updatePolylines(sequence_->frames()[navigator_->index()]);
   });
+  // The run's options (View > Options), the same fields as `triact run`'s flags.
+  options_panel_ = new OptionsPanel;
+  options_panel_->setObjectName("optionsPanel");
+  auto* options_dock = new QDockWidget(tr("Options"), this);
+  options_dock->setObjectName("optionsDock");
+  options_dock->setWidget(options_panel_);
+  addDockWidget(Qt::RightDockWidgetArea, options_dock);
+  options_dock->hide();
+  connect(options_panel_, &OptionsPanel::optionsChanged, this,
+          [this](const PipelineOptions& options) { pipeline_options_ = options; });
   connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
     if (visible && !model_doc_->isLoaded() && !model_dir_.isEmpty()) ensureModel();
   });
@@ -295,6 +306,10 @@ void MainWindow::createMenus() {
   references->setText(tr("Re&ferences"));
   references->setShortcut(Qt::Key_F3);
   view->addAction(references);
+  QAction* options = findChild<QDockWidget*>("optionsDock")->toggleViewAction();
+  options->setText(tr("Run &options"));
+  options->setShortcut(Qt::Key_F4);
+  view->addAction(options);
 
   // The overlays, each on its own; how they were left is remembered.
   view->addSeparator();
@@ -751,6 +766,12 @@ bool MainWindow::runPipeline() {
     reportError(tr("Cannot run the pipeline"), tr("no sequence is open (File > Open)"));
     return false;
   }
+  try {
+    pipeline_options_.check();
+  } catch (const std::exception& e) {
+    reportError(tr("Cannot run the pipeline with these options"), QString::fromStdString(e.what()));
+    return false;
+  }
   // Stage 3 with the model when it was trained for this task (as `triact run` does with
   // the built-in one); without one, stages 1-2.
   std::shared_ptr<const RecognitionModel> model;
@@ -803,6 +824,11 @@ bool MainWindow::runPipeline() {
   statusBar()->showMessage(tr("Running the pipeline on %1").arg(QString::fromStdString(sequence_->path())) + note);
   run_thread_->start();
   return true;
+}
+
+void MainWindow::setPipelineOptions(const PipelineOptions& options) {
+  pipeline_options_ = options;
+  options_panel_->setOptions(options);
 }
 
 void MainWindow::cancelRun() {

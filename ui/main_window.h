@@ -42,6 +42,7 @@ class LabelDocument;
 class LabelLanes;
 class LikelihoodPlot;
 class ModelDocument;
+class OptionsPanel;
 class ReferencesPanel;
 class RetrainThread;
 class EventList;
@@ -91,7 +92,8 @@ class MainWindow : public QMainWindow {
   void cancelRun();
   bool isRunning() const { return run_thread_ != nullptr; }
   // The options of runs started from the window (default: the pipeline's defaults).
-  void setPipelineOptions(const PipelineOptions& options) { pipeline_options_ = options; }
+  void setPipelineOptions(const PipelineOptions& options);
+  const PipelineOptions& pipelineOptions() const { return pipeline_options_; }
   // The recognition model stage 3 may use ("" : none, stages 1-2 only).
   void setModelDir(const QString& dir) { model_dir_ = dir; }
   QString modelDir() const { return model_dir_; }
@@ -142,6 +144,7 @@ class MainWindow : public QMainWindow {
   bool isRetraining() const { return retrain_thread_ != nullptr; }
   ModelDocument* modelDocument() const { return model_doc_; }
   ReferencesPanel* referencesPanel() const { return references_; }
+  OptionsPanel* optionsPanel() const { return options_panel_; }
   // Loads the model of modelDir() when none is open; false (and why) when it cannot.
   bool ensureModel();
 
@@ -282,6 +285,7 @@ class MainWindow : public QMainWindow {
   int selected_track_ = -1;
   ModelDocument* model_doc_ = nullptr;
   ReferencesPanel* references_ = nullptr;
+  OptionsPanel* options_panel_ = nullptr;
   RetrainThread* retrain_thread_ = nullptr;
   Project project_;
   bool has_project_ = false;

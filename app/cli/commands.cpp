@@ -16,7 +16,9 @@
 #include "app/cli/recognition_commands.h"
 #include "app/cli/tracking_commands.h"
 #include "app/cli/stop.h"
+#include "core/io/csv.h"
 #include "core/io/sequence.h"
+#include "core/pipeline/option_table.h"
 #include "core/synth/generator.h"
 #include "core/util/error.h"
 
@@ -165,40 +167,26 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--model", run_cmd.model,
                   "Recognition model folder (stage 3; default: resources/model, trained on the benchmark set's "
                   "training sequences, when the sequence's task fits it; 'none': stages 1-2 only)");
-  run->add_option("--particles", run_cmd.options.recognition.particles, "Particles N of the recogniser")
-      ->capture_default_str();
-  run->add_option("--fresh-particles", run_cmd.options.recognition.fresh, "New particles M spread each step")
-      ->capture_default_str();
-  run->add_option("--ldt-epsilon", run_cmd.options.recognition.epsilon_mm, "LDT: points closer than this match, mm")
-      ->capture_default_str();
-  run->add_option("--max-frames", run_cmd.options.max_frames, "Process at most this many frames (0: all)");
-  run->add_option("--ratio-weights", run_cmd.options.tracker.mean_shift.ratio_weights,
-                  "Image mean shift weights q(bin) by the bin's rarity in the search region (1/0)")
-      ->capture_default_str();
-  run->add_option("--update-rate", run_cmd.options.tracker.model.update_rate, "Target model update rate per step")
-      ->capture_default_str();
-  run->add_option("--cluster-pull", run_cmd.options.tracker.cluster_pull,
-                  "Fraction of the way a track moves to the nearest detected object each step")
-      ->capture_default_str();
-  run->add_option("--pull-distance", run_cmd.options.tracker.pull_distance_mm,
-                  "A track is pulled only to detected objects within this distance, mm")
-      ->capture_default_str();
-  run->add_option("--birth-distance", run_cmd.options.tracker.birth_distance_mm,
-                  "A detected object farther than this from every track starts one, mm")
-      ->capture_default_str();
-  run->add_option("--merge-distance", run_cmd.options.tracker.merge_distance_mm, "Tracks closer than this merge, mm")
-      ->capture_default_str();
-  run->add_option("--hand-sigma", run_cmd.options.tracker.hand_sigma_mm, "The hand's mean-shift kernel sigma, mm")
-      ->capture_default_str();
-  run->add_option("--hand-distal-bias", run_cmd.options.tracker.hand_distal_bias,
-                  "Preference of the hand's mean shift for the arm's distal end, per sigma")
-      ->capture_default_str();
-  run->add_option("--hand-appearance", run_cmd.options.tracker.hand_appearance,
-                  "The hand's mean shift weights points by its grey-value model (1/0)")
-      ->capture_default_str();
-  run->add_option("--hand-hidden-steps", run_cmd.options.tracker.max_hand_hidden_steps,
-                  "Steps without moving points at the hand before it is re-initialised from a moving track near it")
-      ->capture_default_str();
+  // The tunable options, from the table the workbench's Options panel uses too.
+  for (const PipelineOptionField& f : pipelineOptionFields()) {
+    const std::string flag = std::string("--") + f.flag;
+    const double value = f.get(PipelineOptions{});
+    CLI::Option* option = nullptr;
+    switch (f.kind) {
+      case PipelineOptionField::Kind::kInt:
+        option = run->add_option_function<int>(flag, [&run_cmd, &f](const int& v) { f.set(run_cmd.options, v); }, f.help);
+        option->default_str(std::to_string(static_cast<int>(value)));
+        break;
+      case PipelineOptionField::Kind::kBool:
+        option = run->add_option_function<bool>(flag, [&run_cmd, &f](const bool& v) { f.set(run_cmd.options, v); }, f.help);
+        option->default_str(value != 0.0 ? "1" : "0");
+        break;
+      case PipelineOptionField::Kind::kDouble:
+        option = run->add_option_function<double>(flag, [&run_cmd, &f](const double& v) { f.set(run_cmd.options, v); }, f.help);
+        option->default_str(formatNumber(value));
+        break;
+    }
+  }
   run->add_flag("--progress", progress, "Show progress on stderr");
 
   EvalCommand eval_cmd;

@@ -16,6 +16,7 @@ add_executable(ui_test
   label_lanes_test.cpp
   likelihood_plot_test.cpp
   model_document_test.cpp
+  options_panel_test.cpp
   main_window_test.cpp
   main_window_references_test.cpp
   main_window_labels_test.cpp
@@ -31,7 +32,7 @@ target_compile_definitions(ui_test PRIVATE
 
 find_program(XVFB_RUN xvfb-run REQUIRED)
 foreach(suite CameraOverlayTest CameraOverlayColourTest CameraViewTest DepthCloudTest DepthCloudViewTest
-        EventListTest FrameNavigatorTest HandErrorPlotTest LabelDocumentTest LabelLanesTest LikelihoodPlotTest ModelDocumentTest
+        EventListTest FrameNavigatorTest HandErrorPlotTest LabelDocumentTest LabelLanesTest LikelihoodPlotTest ModelDocumentTest OptionsPanelTest
         MainWindowReferencesTest MainWindowTest MainWindowLabelsTest MainWindowResultsTest MainWindowRunTest MainWindowRenderTest)
   add_test(NAME ui.${suite}
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:ui_test> --gtest_filter=${suite}.*)

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include <QAction>
+#include <QDoubleSpinBox>
 #include <QProgressBar>
 #include <QSignalSpy>
 #include <QStatusBar>
@@ -21,6 +22,7 @@
 #include "ui/camera_view.h"
 #include "ui/hand_error_plot.h"
 #include "ui/main_window.h"
+#include "ui/options_panel.h"
 
 namespace fs = std::filesystem;
 
@@ -51,6 +53,10 @@ TEST_F(MainWindowRunTest, RunPipelineWritesTheResultsAndShowsThem) {
   EXPECT_FALSE(window_.cancelRunAction()->isEnabled());
   window_.setFrameIndex(5);
 
+  // An option edited in the Options panel is what the run uses (and writes to options.yaml).
+  qobject_cast<QDoubleSpinBox*>(window_.optionsPanel()->field("hand-sigma"))->setValue(41.5);
+  EXPECT_DOUBLE_EQ(window_.pipelineOptions().tracker.hand_sigma_mm, 41.5);
+
   QSignalSpy finished(&window_, &MainWindow::runFinished);
   QSignalSpy errors(&window_, &MainWindow::errorReported);
   QTest::keyClick(&window_, Qt::Key_R, Qt::ControlModifier);
@@ -74,6 +80,7 @@ TEST_F(MainWindowRunTest, RunPipelineWritesTheResultsAndShowsThem) {
       << window_.statusBar()->currentMessage().toStdString();
   EXPECT_TRUE(fs::exists(dir_.file("triact/tracks.csv")));
   EXPECT_TRUE(fs::exists(dir_.file("triact/hand.csv")));
+  EXPECT_NE(test::readText(dir_.file("triact/options.yaml")).find("hand_sigma_mm: 41.5"), std::string::npos);
 
   // The results are loaded and shown on the frame that was shown.
   ASSERT_TRUE(window_.results());

@@ -1,0 +1,70 @@
+#include "core/pipeline/option_table.h"
+
+#include <cmath>
+
+namespace triact {
+
+namespace {
+
+using Kind = PipelineOptionField::Kind;
+
+// A field over member `m` of the options (an expression in `o`).
+#define TRIACT_FIELD(flag, group, help, kind, lo, hi, m)                                                   \
+  PipelineOptionField {                                                                                     \
+    flag, group, help, kind, lo, hi, [](const PipelineOptions& o) { return static_cast<double>(o.m); },     \
+        [](PipelineOptions& o, double v) {                                                                  \
+          o.m = static_cast<decltype(o.m)>(kind == Kind::kDouble ? v : std::round(v));                      \
+        }                                                                                                   \
+  }
+
+}  // namespace
+
+const std::vector<PipelineOptionField>& pipelineOptionFields() {
+  static const std::vector<PipelineOptionField> fields = {
+      TRIACT_FIELD("max-frames", "Run", "Process at most this many frames (0: all)", Kind::kInt, 0, 1e6, max_frames),
+      TRIACT_FIELD("ratio-weights", "Tracking",
+                   "Image mean shift weights q(bin) by the bin's rarity in the search region (1/0)", Kind::kBool, 0, 1,
+                   tracker.mean_shift.ratio_weights),
+      TRIACT_FIELD("update-rate", "Tracking", "Target model update rate per step", Kind::kDouble, 0, 1,
+                   tracker.model.update_rate),
+      TRIACT_FIELD("cluster-pull", "Tracking",
+                   "Fraction of the way a track moves to the nearest detected object each step", Kind::kDouble, 0, 1,
+                   tracker.cluster_pull),
+      TRIACT_FIELD("pull-distance", "Tracking", "A track is pulled only to detected objects within this distance, mm",
+                   Kind::kDouble, 0, 1000, tracker.pull_distance_mm),
+      TRIACT_FIELD("birth-distance", "Tracking", "A detected object farther than this from every track starts one, mm",
+                   Kind::kDouble, 0, 2000, tracker.birth_distance_mm),
+      TRIACT_FIELD("merge-distance", "Tracking", "Tracks closer than this merge, mm", Kind::kDouble, 0, 1000,
+                   tracker.merge_distance_mm),
+      TRIACT_FIELD("hand-sigma", "Hand", "The hand's mean-shift kernel sigma, mm", Kind::kDouble, 1, 500,
+                   tracker.hand_sigma_mm),
+      TRIACT_FIELD("hand-distal-bias", "Hand", "Preference of the hand's mean shift for the arm's distal end, per sigma",
+                   Kind::kDouble, 0, 5, tracker.hand_distal_bias),
+      TRIACT_FIELD("hand-appearance", "Hand", "The hand's mean shift weights points by its grey-value model (1/0)",
+                   Kind::kBool, 0, 1, tracker.hand_appearance),
+      TRIACT_FIELD("hand-hidden-steps", "Hand",
+                   "Steps without moving points at the hand before it is re-initialised from a moving track near it",
+                   Kind::kInt, 1, 10000, tracker.max_hand_hidden_steps),
+      TRIACT_FIELD("particles", "Recognition", "Particles N of the recogniser", Kind::kInt, 1, 100000,
+                   recognition.particles),
+      TRIACT_FIELD("fresh-particles", "Recognition", "New particles M spread each step", Kind::kInt, 0, 100000,
+                   recognition.fresh),
+      TRIACT_FIELD("ldt-epsilon", "Recognition", "LDT: points closer than this match, mm", Kind::kDouble, 1, 1000,
+                   recognition.epsilon_mm),
+      TRIACT_FIELD("unknown-threshold", "Recognition", "Safety mode when the relevant track's p(unknown) is above this",
+                   Kind::kDouble, 0, 1, recognition.unknown_threshold),
+      TRIACT_FIELD("fresh-weight", "Recognition", "How much the M new particles' likelihood counts", Kind::kDouble, 0, 1,
+                   recognition.fresh_weight),
+  };
+  return fields;
+}
+
+#undef TRIACT_FIELD
+
+const PipelineOptionField* findPipelineOption(const std::string& flag) {
+  for (const auto& f : pipelineOptionFields())
+    if (flag == f.flag) return &f;
+  return nullptr;
+}
+
+}  // namespace triact
