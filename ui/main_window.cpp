@@ -243,6 +243,9 @@ void MainWindow::createMenus() {
   QMenu* file = menuBar()->addMenu(tr("&File"));
   QAction* open = file->addAction(tr("&Open sequence..."), this, &MainWindow::openWithDialog);
   open->setShortcut(QKeySequence::Open);
+  recent_menu_ = file->addMenu(tr("Open &recent"));
+  recent_menu_->setObjectName("recentMenu");
+  updateRecentMenu();
   QAction* open_project = file->addAction(tr("Open &project..."), this, [this] {
     const QString path = QFileDialog::getOpenFileName(this, tr("Open project"), QString(), tr("Triact project (*.json)"));
     if (!path.isEmpty()) openProject(path);
@@ -531,6 +534,28 @@ bool MainWindow::takeRecognisedSegments() {
   return true;
 }
 
+QStringList MainWindow::recentSequences() const { return QSettings().value("recent/sequences").toStringList(); }
+
+void MainWindow::rememberRecent(const QString& path) {
+  QStringList recent = recentSequences();
+  recent.removeAll(path);
+  recent.prepend(path);
+  while (recent.size() > 8) recent.removeLast();
+  QSettings().setValue("recent/sequences", recent);
+  updateRecentMenu();
+}
+
+void MainWindow::updateRecentMenu() {
+  recent_menu_->clear();
+  const QStringList recent = recentSequences();
+  for (int i = 0; i < recent.size(); ++i) {
+    const QString path = recent[i];
+    recent_menu_->addAction(QString("&%1 %2").arg(i + 1).arg(QDir::toNativeSeparators(path)), this,
+                            [this, path] { openSequence(path); });
+  }
+  recent_menu_->setEnabled(!recent.isEmpty());
+}
+
 std::vector<std::pair<QString, QString>> MainWindow::shortcutList() const {
   std::vector<std::pair<QString, QString>> out;
   for (QAction* menu_action : menuBar()->actions()) {
@@ -602,6 +627,7 @@ bool MainWindow::openSequence(const QString& path) {
   }
   if (!confirmLabelsSaved()) return false;
   sequence_ = sequence;
+  rememberRecent(QFileInfo(QString::fromStdString(sequence_->path())).absoluteFilePath());
   last_index_ = -1;
   hand_selection_ = {};  // the new sequence's hand is found as usual until a user marks it
   selectTrack(-1);

@@ -91,6 +91,11 @@ class MainWindow : public QMainWindow {
   // Asks a run that is going to stop; it writes nothing ("Run cancelled").
   void cancelRun();
   bool isRunning() const { return run_thread_ != nullptr; }
+  // The sequence folders opened last, most recent first (QSettings; at most 8); File > Open
+  // recent lists them.
+  QStringList recentSequences() const;
+  QMenu* recentMenu() const { return recent_menu_; }
+
   // The options of runs started from the window (default: the pipeline's defaults).
   void setPipelineOptions(const PipelineOptions& options);
   const PipelineOptions& pipelineOptions() const { return pipeline_options_; }
@@ -219,6 +224,8 @@ class MainWindow : public QMainWindow {
  private:
   void createMenus();
   void createLabelsMenu(QMenu* labels);
+  void rememberRecent(const QString& path);
+  void updateRecentMenu();
   // The Labels menu's key per class, for the open sequence's task.
   void setLabelClasses(const std::vector<std::string>& classes);
   void labelsChanged();
@@ -274,6 +281,7 @@ class MainWindow : public QMainWindow {
   AgreementView* agreement_ = nullptr;
   QWidget* labels_row_ = nullptr;  // under the navigator: lanes, plot and tabs, shown with a sequence
   QMenu* labels_menu_ = nullptr;
+  QMenu* recent_menu_ = nullptr;
   QAction* label_keys_end_ = nullptr;  // the class actions are inserted before this one
   std::map<std::string, QAction*> label_actions_;
   QAction* undo_ = nullptr;

@@ -11,6 +11,7 @@
 #include <QLabel>
 #include <QMessageBox>
 #include <QSignalSpy>
+#include <QSettings>
 #include <QSlider>
 #include <QSpinBox>
 #include <QStatusBar>
@@ -234,6 +235,36 @@ TEST_F(MainWindowTest, AnUnreadableImageIsShownInTheStatusBar) {
   window_.setFrameIndex(1);
   expectAllViewsShow(1);
   EXPECT_TRUE(window_.statusBar()->currentMessage().isEmpty());
+}
+
+}  // namespace
+}  // namespace triact
+
+namespace triact {
+namespace {
+
+TEST(MainWindowRecentTest, OpenedSequencesAreOfferedAgainMostRecentFirst) {
+  QSettings().remove("recent/sequences");
+  test::TempDir a, b;
+  test::writePatternSequence(a.path());
+  test::writePatternSequence(b.path());
+  MainWindow window;
+  window.setErrorDialogsEnabled(false);
+  EXPECT_FALSE(window.recentMenu()->isEnabled());
+  ASSERT_TRUE(window.openSequence(QString::fromStdString(a.path())));
+  ASSERT_TRUE(window.openSequence(QString::fromStdString(b.path())));
+  const QStringList recent = window.recentSequences();
+  ASSERT_EQ(recent.size(), 2);
+  EXPECT_TRUE(recent[0].endsWith(QString::fromStdString(fs::path(b.path()).filename().string())));
+  ASSERT_EQ(window.recentMenu()->actions().size(), 2);
+  // A new window offers them too; choosing one opens it.
+  MainWindow again;
+  again.setErrorDialogsEnabled(false);
+  ASSERT_EQ(again.recentMenu()->actions().size(), 2);
+  again.recentMenu()->actions()[1]->trigger();
+  ASSERT_TRUE(again.sequence());
+  EXPECT_EQ(fs::path(again.sequence()->path()).filename(), fs::path(a.path()).filename());
+  EXPECT_EQ(again.recentSequences()[0], recent[1]);  // now the most recent
 }
 
 }  // namespace
