@@ -82,16 +82,20 @@ void BM_ScrubRandom(benchmark::State& state) {
 }
 BENCHMARK(BM_ScrubRandom)->Unit(benchmark::kMillisecond)->MinTime(4.0)->UseRealTime();
 
-// Back and forth over 12 frames: what the cache holds, nothing decoded.
-void BM_ScrubCached(benchmark::State& state) {
-  auto window = openWindow();
+// Back and forth over the first 12 frames: what the cache holds, nothing decoded.
+void scrubBackAndForth(benchmark::State& state, triact::MainWindow& window) {
   int i = 0, step = 1;
   for (auto _ : state) {
-    showAndPaint(*window, i);
+    showAndPaint(window, i);
     if (i + step < 0 || i + step >= 12) step = -step;
     i += step;
   }
   state.SetItemsProcessed(state.iterations());
+}
+
+void BM_ScrubCached(benchmark::State& state) {
+  auto window = openWindow();
+  scrubBackAndForth(state, *window);
 }
 BENCHMARK(BM_ScrubCached)->Unit(benchmark::kMillisecond)->MinTime(4.0)->UseRealTime();
 
@@ -99,13 +103,7 @@ BENCHMARK(BM_ScrubCached)->Unit(benchmark::kMillisecond)->MinTime(4.0)->UseRealT
 void BM_ScrubCachedWithout3D(benchmark::State& state) {
   auto window = openWindow();
   window->depthCloudView()->hide();
-  int i = 0, step = 1;
-  for (auto _ : state) {
-    showAndPaint(*window, i);
-    if (i + step < 0 || i + step >= 12) step = -step;
-    i += step;
-  }
-  state.SetItemsProcessed(state.iterations());
+  scrubBackAndForth(state, *window);
 }
 BENCHMARK(BM_ScrubCachedWithout3D)->Unit(benchmark::kMillisecond)->MinTime(4.0)->UseRealTime();
 

@@ -23,6 +23,7 @@ add_library(triact_ui STATIC
   depth_cloud_view.cpp
   event_list.cpp
   frame_navigator.cpp
+  frame_plot.cpp
   frame_prefetcher.cpp
   camera_overlay.cpp
   hand_error_plot.cpp

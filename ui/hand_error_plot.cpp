@@ -19,8 +19,8 @@ constexpr QRgb kCurve = qRgb(90, 170, 255);
 constexpr QRgb kMean = qRgb(80, 230, 120);
 constexpr QRgb kThreshold = qRgb(240, 90, 80);
 constexpr QRgb kCursor = qRgb(255, 255, 255);
-constexpr int kLeft = 48;    // room for the error labels
-constexpr int kRight = 8;
+constexpr int kLeft = FrameAxis::kLeft;  // room for the error labels
+constexpr int kRight = FrameAxis::kRight;
 constexpr int kTop = 6;
 constexpr int kBottom = 18;  // room for the frame labels
 constexpr int kPlotHeight = 90;
@@ -29,15 +29,9 @@ constexpr int kBandGap = 3;
 
 }  // namespace
 
-HandErrorPlot::HandErrorPlot(QWidget* parent) : QWidget(parent) {
+HandErrorPlot::HandErrorPlot(QWidget* parent) : FramePlot(parent) {
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
   setCursor(Qt::PointingHandCursor);
-}
-
-void HandErrorPlot::setFrameRange(int first, int last) {
-  first_frame_ = first;
-  last_frame_ = std::max(first, last);
-  update();
 }
 
 void HandErrorPlot::setErrors(const std::vector<Point>& points) {
@@ -67,11 +61,6 @@ void HandErrorPlot::setThreshold(double threshold_mm) {
   update();
 }
 
-void HandErrorPlot::setCurrentFrame(int frame) {
-  current_frame_ = frame;
-  update();
-}
-
 QColor HandErrorPlot::actionColour(const std::string& action) const {
   return ActionPalette(classes_).colour(action);
 }
@@ -82,19 +71,6 @@ int HandErrorPlot::bandsHeight() const {
 }
 
 QRect HandErrorPlot::plotRect() const { return QRect(kLeft, kTop, std::max(1, width() - kLeft - kRight), kPlotHeight); }
-
-double HandErrorPlot::xOfFrame(int frame) const {
-  const QRect r = plotRect();
-  if (last_frame_ == first_frame_) return r.left() + r.width() / 2.0;
-  const int f = std::clamp(frame, first_frame_, last_frame_);
-  return r.left() + double(f - first_frame_) / (last_frame_ - first_frame_) * r.width();
-}
-
-int HandErrorPlot::frameAtX(double x) const {
-  const QRect r = plotRect();
-  const double t = std::clamp((x - r.left()) / r.width(), 0.0, 1.0);
-  return first_frame_ + static_cast<int>(std::lround(t * (last_frame_ - first_frame_)));
-}
 
 double HandErrorPlot::maxError() const {
   double m = threshold_;
@@ -129,9 +105,9 @@ void HandErrorPlot::paintEvent(QPaintEvent* /*event*/) {
                    tr("0 mm"));
   const int labels_y = r.bottom() + 2;
   painter.drawText(QRect(r.left(), labels_y, r.width() / 2, fm.height()), Qt::AlignLeft | Qt::AlignTop,
-                   QString::number(first_frame_));
+                   QString::number(axis_.first));
   painter.drawText(QRect(r.left() + r.width() / 2, labels_y, r.width() / 2, fm.height()),
-                   Qt::AlignRight | Qt::AlignTop, QString::number(last_frame_));
+                   Qt::AlignRight | Qt::AlignTop, QString::number(axis_.last));
 
   // Threshold and mean as lines across the plot: the threshold labelled on the error scale,
   // the mean inside the plot on the right, so that the two labels never overlap.
@@ -184,16 +160,6 @@ void HandErrorPlot::paintEvent(QPaintEvent* /*event*/) {
     painter.setPen(QPen(QColor(kCursor), 1.0));
     painter.drawLine(QPointF(x, r.top()), QPointF(x, height() - 1));
   }
-}
-
-void HandErrorPlot::mousePressEvent(QMouseEvent* event) {
-  if (event->button() != Qt::LeftButton) return QWidget::mousePressEvent(event);
-  emit frameClicked(frameAtX(event->localPos().x()));
-}
-
-void HandErrorPlot::mouseMoveEvent(QMouseEvent* event) {
-  if (!(event->buttons() & Qt::LeftButton)) return QWidget::mouseMoveEvent(event);
-  emit frameClicked(frameAtX(event->localPos().x()));
 }
 
 }  // namespace triact

@@ -10,10 +10,11 @@
 #include <vector>
 
 #include "core/io/labels.h"
+#include "ui/frame_plot.h"
 
 namespace triact {
 
-class HandErrorPlot : public QWidget {
+class HandErrorPlot : public FramePlot {
   Q_OBJECT
 
  public:
@@ -24,8 +25,6 @@ class HandErrorPlot : public QWidget {
 
   explicit HandErrorPlot(QWidget* parent = nullptr);
 
-  // The x axis runs from frame `first` to frame `last` (the sequence's frames).
-  void setFrameRange(int first, int last);
   // One point per frame with both a hand estimate and a ground-truth wrist, by frame.
   void setErrors(const std::vector<Point>& points);
   // The recognised segments and the true ones (either may be empty); `classes` fixes the
@@ -39,43 +38,29 @@ class HandErrorPlot : public QWidget {
   const std::vector<Point>& points() const { return points_; }
   double meanError() const { return mean_; }  // 0 when there are no points
   double threshold() const { return threshold_; }
-  int currentFrame() const { return current_frame_; }
   bool hasActions() const { return !recognised_.empty() || !truth_.empty(); }
   const std::vector<Segment>& recognisedSegments() const { return recognised_; }
   const std::vector<Segment>& trueSegments() const { return truth_; }
   // The colour of `action`'s bands (grey for an action of none of the classes).
   QColor actionColour(const std::string& action) const;
 
-  // The area of the error curve, and the x of a frame there and back (clamped to the range).
-  QRect plotRect() const;
-  double xOfFrame(int frame) const;
-  int frameAtX(double x) const;
+  // The area of the error curve.
+  QRect plotRect() const override;
 
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
 
- public slots:
-  void setCurrentFrame(int frame);
-
- signals:
-  // The user clicked or dragged at frame number `frame` (perhaps one that does not exist).
-  void frameClicked(int frame);
-
  protected:
   void paintEvent(QPaintEvent* event) override;
-  void mousePressEvent(QMouseEvent* event) override;
-  void mouseMoveEvent(QMouseEvent* event) override;
 
  private:
   int bandsHeight() const;
   double yOfError(double error_mm) const;
   double maxError() const;
 
-  int first_frame_ = 0, last_frame_ = 0;
   std::vector<Point> points_;
   double mean_ = 0.0;
   double threshold_ = 100.0;  // mm
-  int current_frame_ = -1;
   std::vector<Segment> recognised_, truth_;
   std::vector<std::string> classes_;
 };

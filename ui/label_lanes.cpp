@@ -12,8 +12,8 @@
 namespace triact {
 namespace {
 
-constexpr int kLeft = 48;  // as HandErrorPlot: the two x axes line up
-constexpr int kRight = 8;
+constexpr int kLeft = FrameAxis::kLeft;  // as the plots: the x axes line up
+constexpr int kRight = FrameAxis::kRight;
 constexpr int kLegendHeight = 18;
 constexpr int kLaneHeight = 18;
 constexpr int kLaneGap = 3;
@@ -43,8 +43,7 @@ void LabelLanes::setDocument(LabelDocument* document) {
 }
 
 void LabelLanes::setFrameRange(int first, int last) {
-  first_frame_ = first;
-  last_frame_ = std::max(first, last);
+  axis_.set(first, last);
   clearSelection();
   update();
 }
@@ -218,18 +217,9 @@ QRect LabelLanes::laneRect(int lane) const {
                kLaneHeight);
 }
 
-double LabelLanes::xOfFrame(double frame) const {
-  const QRect r = laneRect(0);
-  if (last_frame_ == first_frame_) return r.left() + r.width() / 2.0;
-  const double f = std::clamp(frame, double(first_frame_), double(last_frame_));
-  return r.left() + (f - first_frame_) / (last_frame_ - first_frame_) * r.width();
-}
+double LabelLanes::xOfFrame(double frame) const { return axis_.x(laneRect(0), frame); }
 
-int LabelLanes::frameAtX(double x) const {
-  const QRect r = laneRect(0);
-  const double t = std::clamp((x - r.left()) / r.width(), 0.0, 1.0);
-  return first_frame_ + static_cast<int>(std::lround(t * (last_frame_ - first_frame_)));
-}
+int LabelLanes::frameAtX(double x) const { return axis_.frameAt(laneRect(0), x); }
 
 QSize LabelLanes::sizeHint() const {
   return {600, kLegendHeight + numLanes() * (kLaneHeight + kLaneGap) + 2};

@@ -15,6 +15,7 @@
 
 #include "core/io/label_edits.h"
 #include "ui/action_palette.h"
+#include "ui/frame_plot.h"
 
 namespace triact {
 
@@ -95,7 +96,7 @@ class LabelLanes : public QWidget {
   LabelDocument* document_ = nullptr;
   ActionPalette palette_;
   std::vector<QString> keys_;
-  int first_frame_ = 0, last_frame_ = 0;
+  FrameAxis axis_;
   int current_frame_ = -1;
   std::vector<Segment> recognised_, comparison_;
   QString comparison_name_;

@@ -9,8 +9,8 @@
 namespace triact {
 namespace {
 
-constexpr int kLeft = 48;  // as HandErrorPlot and LabelLanes
-constexpr int kRight = 8;
+constexpr int kLeft = FrameAxis::kLeft;
+constexpr int kRight = FrameAxis::kRight;
 constexpr int kTop = 6;
 constexpr int kPlotHeight = 90;
 constexpr int kModeGap = 3;
@@ -25,14 +25,8 @@ constexpr QRgb kRegular = qRgb(60, 170, 80);
 
 }  // namespace
 
-LikelihoodPlot::LikelihoodPlot(QWidget* parent) : QWidget(parent) {
+LikelihoodPlot::LikelihoodPlot(QWidget* parent) : FramePlot(parent) {
   setSizePolicy(QSizePolicy::Expanding, QSizePolicy::Fixed);
-}
-
-void LikelihoodPlot::setFrameRange(int first, int last) {
-  first_frame_ = first;
-  last_frame_ = std::max(first, last);
-  update();
 }
 
 void LikelihoodPlot::setRecognition(const std::vector<Row>& rows, const std::vector<std::string>& classes) {
@@ -65,25 +59,7 @@ double LikelihoodPlot::safetyFraction() const {
   return double(std::count_if(rows_.begin(), rows_.end(), [](const Row& r) { return r.safety; })) / rows_.size();
 }
 
-void LikelihoodPlot::setCurrentFrame(int frame) {
-  current_frame_ = frame;
-  update();
-}
-
 QRect LikelihoodPlot::plotRect() const { return QRect(kLeft, kTop, std::max(1, width() - kLeft - kRight), kPlotHeight); }
-
-double LikelihoodPlot::xOfFrame(int frame) const {
-  const QRect r = plotRect();
-  if (last_frame_ == first_frame_) return r.left() + r.width() / 2.0;
-  const int f = std::clamp(frame, first_frame_, last_frame_);
-  return r.left() + double(f - first_frame_) / (last_frame_ - first_frame_) * r.width();
-}
-
-int LikelihoodPlot::frameAtX(double x) const {
-  const QRect r = plotRect();
-  const double t = std::clamp((x - r.left()) / r.width(), 0.0, 1.0);
-  return first_frame_ + static_cast<int>(std::lround(t * (last_frame_ - first_frame_)));
-}
 
 QSize LikelihoodPlot::sizeHint() const { return {600, kTop + kPlotHeight + kModeGap + kModeHeight + 4}; }
 QSize LikelihoodPlot::minimumSizeHint() const { return {160, sizeHint().height()}; }
@@ -159,16 +135,6 @@ void LikelihoodPlot::paintEvent(QPaintEvent*) {
     painter.setPen(QPen(QColor(kCursor), 1.0));
     painter.drawLine(QPointF(x, r.top()), QPointF(x, height() - 1));
   }
-}
-
-void LikelihoodPlot::mousePressEvent(QMouseEvent* event) {
-  if (event->button() != Qt::LeftButton) return QWidget::mousePressEvent(event);
-  emit frameClicked(frameAtX(event->localPos().x()));
-}
-
-void LikelihoodPlot::mouseMoveEvent(QMouseEvent* event) {
-  if (!(event->buttons() & Qt::LeftButton)) return QWidget::mouseMoveEvent(event);
-  emit frameClicked(frameAtX(event->localPos().x()));
 }
 
 }  // namespace triact

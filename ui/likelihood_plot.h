@@ -11,10 +11,11 @@
 #include <vector>
 
 #include "ui/action_palette.h"
+#include "ui/frame_plot.h"
 
 namespace triact {
 
-class LikelihoodPlot : public QWidget {
+class LikelihoodPlot : public FramePlot {
   Q_OBJECT
 
  public:
@@ -26,7 +27,6 @@ class LikelihoodPlot : public QWidget {
 
   explicit LikelihoodPlot(QWidget* parent = nullptr);
 
-  void setFrameRange(int first, int last);
   // `rows` by frame; `classes` names the likelihoods (and colours them).
   void setRecognition(const std::vector<Row>& rows, const std::vector<std::string>& classes);
   // (frame, number of tracks), by frame.
@@ -39,26 +39,14 @@ class LikelihoodPlot : public QWidget {
   // The fraction of rows in safety mode (0 without rows).
   double safetyFraction() const;
 
-  QRect plotRect() const;
-  double xOfFrame(int frame) const;
-  int frameAtX(double x) const;
+  QRect plotRect() const override;
   QSize sizeHint() const override;
   QSize minimumSizeHint() const override;
 
- public slots:
-  void setCurrentFrame(int frame);
-
- signals:
-  void frameClicked(int frame);
-
  protected:
   void paintEvent(QPaintEvent* event) override;
-  void mousePressEvent(QMouseEvent* event) override;
-  void mouseMoveEvent(QMouseEvent* event) override;
 
  private:
-  int first_frame_ = 0, last_frame_ = 0;
-  int current_frame_ = -1;
   std::vector<Row> rows_;
   std::vector<std::string> classes_;
   ActionPalette palette_;
