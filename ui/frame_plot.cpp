@@ -1,6 +1,7 @@
 #include "ui/frame_plot.h"
 
 #include <QMouseEvent>
+#include <QPainter>
 #include <algorithm>
 #include <cmath>
 
@@ -42,6 +43,26 @@ void FramePlot::mousePressEvent(QMouseEvent* event) {
 void FramePlot::mouseMoveEvent(QMouseEvent* event) {
   if (!(event->buttons() & Qt::LeftButton)) return QWidget::mouseMoveEvent(event);
   emit frameClicked(frameAtX(event->localPos().x()));
+}
+
+void FramePlot::paintFrame(QPainter& painter, const QString& top_label, const QString& bottom_label) const {
+  painter.fillRect(rect(), QColor(32, 32, 32));
+  const QRect r = plotRect();
+  const QFontMetrics fm = painter.fontMetrics();
+  painter.setPen(QColor(120, 120, 120));
+  painter.drawLine(r.bottomLeft(), r.bottomRight());
+  painter.drawLine(r.bottomLeft(), r.topLeft());
+  painter.setPen(QColor(220, 220, 220));
+  painter.drawText(QRect(0, r.top() - 2, FrameAxis::kLeft - 4, fm.height()), Qt::AlignRight | Qt::AlignTop, top_label);
+  painter.drawText(QRect(0, r.bottom() - fm.height() + 2, FrameAxis::kLeft - 4, fm.height()),
+                   Qt::AlignRight | Qt::AlignBottom, bottom_label);
+}
+
+void FramePlot::paintCursor(QPainter& painter) const {
+  if (current_frame_ < 0) return;
+  const double x = xOfFrame(current_frame_);
+  painter.setPen(QPen(QColor(255, 220, 60), 1.0));
+  painter.drawLine(QPointF(x, plotRect().top()), QPointF(x, height() - 1));
 }
 
 }  // namespace triact

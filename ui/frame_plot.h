@@ -5,7 +5,10 @@
 // under the mouse.
 
 #include <QRect>
+#include <QString>
 #include <QWidget>
+
+class QPainter;
 
 namespace triact {
 
@@ -47,6 +50,10 @@ class FramePlot : public QWidget {
  protected:
   void mousePressEvent(QMouseEvent* event) override;
   void mouseMoveEvent(QMouseEvent* event) override;
+  // The background, the two axes of plotRect() and the labels of its top and bottom.
+  void paintFrame(QPainter& painter, const QString& top_label, const QString& bottom_label) const;
+  // The current frame's cursor, from the plot's top to the widget's bottom.
+  void paintCursor(QPainter& painter) const;
 
   FrameAxis axis_;
   int current_frame_ = -1;

@@ -12,13 +12,10 @@
 namespace triact {
 namespace {
 
-constexpr QRgb kBackground = qRgb(32, 32, 32);
-constexpr QRgb kAxis = qRgb(150, 150, 150);
 constexpr QRgb kText = qRgb(220, 220, 220);
 constexpr QRgb kCurve = qRgb(90, 170, 255);
 constexpr QRgb kMean = qRgb(80, 230, 120);
 constexpr QRgb kThreshold = qRgb(240, 90, 80);
-constexpr QRgb kCursor = qRgb(255, 255, 255);
 constexpr int kLeft = FrameAxis::kLeft;  // room for the error labels
 constexpr int kRight = FrameAxis::kRight;
 constexpr int kTop = 6;
@@ -89,20 +86,11 @@ QSize HandErrorPlot::minimumSizeHint() const { return {160, sizeHint().height()}
 
 void HandErrorPlot::paintEvent(QPaintEvent* /*event*/) {
   QPainter painter(this);
-  painter.fillRect(rect(), QColor(kBackground));
+  // Axes, with the error scale on the left and the frame range below.
+  paintFrame(painter, QString::number(maxError(), 'f', 0), tr("0 mm"));
   const QRect r = plotRect();
   const QFontMetrics fm = painter.fontMetrics();
-
-  // Axes, with the error scale on the left and the frame range below.
-  painter.setPen(QColor(kAxis));
-  painter.drawLine(r.bottomLeft(), r.bottomRight());
-  painter.drawLine(r.bottomLeft(), r.topLeft());
   painter.setPen(QColor(kText));
-  const double top_mm = maxError();
-  painter.drawText(QRect(0, r.top() - 2, kLeft - 4, fm.height()), Qt::AlignRight | Qt::AlignTop,
-                   QString::number(top_mm, 'f', 0));
-  painter.drawText(QRect(0, r.bottom() - fm.height() + 2, kLeft - 4, fm.height()), Qt::AlignRight | Qt::AlignBottom,
-                   tr("0 mm"));
   const int labels_y = r.bottom() + 2;
   painter.drawText(QRect(r.left(), labels_y, r.width() / 2, fm.height()), Qt::AlignLeft | Qt::AlignTop,
                    QString::number(axis_.first));
@@ -154,12 +142,7 @@ void HandErrorPlot::paintEvent(QPaintEvent* /*event*/) {
     }
   }
 
-  // The cursor over everything.
-  if (current_frame_ >= 0) {
-    const double x = xOfFrame(current_frame_);
-    painter.setPen(QPen(QColor(kCursor), 1.0));
-    painter.drawLine(QPointF(x, r.top()), QPointF(x, height() - 1));
-  }
+  paintCursor(painter);  // over everything
 }
 
 }  // namespace triact

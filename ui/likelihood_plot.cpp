@@ -15,10 +15,7 @@ constexpr int kTop = 6;
 constexpr int kPlotHeight = 90;
 constexpr int kModeGap = 3;
 constexpr int kModeHeight = 8;
-constexpr QRgb kBackground = qRgb(32, 32, 32);
-constexpr QRgb kAxis = qRgb(120, 120, 120);
 constexpr QRgb kText = qRgb(220, 220, 220);
-constexpr QRgb kCursor = qRgb(255, 220, 60);
 constexpr QRgb kCount = qRgb(150, 150, 150);
 constexpr QRgb kSafety = qRgb(220, 50, 50);
 constexpr QRgb kRegular = qRgb(60, 170, 80);
@@ -66,15 +63,9 @@ QSize LikelihoodPlot::minimumSizeHint() const { return {160, sizeHint().height()
 
 void LikelihoodPlot::paintEvent(QPaintEvent*) {
   QPainter painter(this);
-  painter.fillRect(rect(), QColor(kBackground));
+  paintFrame(painter, "p 1", "0");
   const QRect r = plotRect();
   const QFontMetrics fm = painter.fontMetrics();
-  painter.setPen(QColor(kAxis));
-  painter.drawLine(r.bottomLeft(), r.bottomRight());
-  painter.drawLine(r.bottomLeft(), r.topLeft());
-  painter.setPen(QColor(kText));
-  painter.drawText(QRect(0, r.top() - 2, kLeft - 4, fm.height()), Qt::AlignRight | Qt::AlignTop, "p 1");
-  painter.drawText(QRect(0, r.bottom() - fm.height() + 2, kLeft - 4, fm.height()), Qt::AlignRight | Qt::AlignBottom, "0");
 
   painter.setRenderHint(QPainter::Antialiasing, true);
   // The number of tracks, behind the likelihoods, scaled to its own maximum.
@@ -130,11 +121,7 @@ void LikelihoodPlot::paintEvent(QPaintEvent*) {
   painter.setPen(QColor(kText));
   painter.drawText(QRect(0, y - 3, kLeft - 4, kModeHeight + 6), Qt::AlignRight | Qt::AlignVCenter, tr("mode"));
 
-  if (current_frame_ >= 0) {
-    const double x = xOfFrame(current_frame_);
-    painter.setPen(QPen(QColor(kCursor), 1.0));
-    painter.drawLine(QPointF(x, r.top()), QPointF(x, height() - 1));
-  }
+  paintCursor(painter);
 }
 
 }  // namespace triact
