@@ -1,5 +1,7 @@
 #include "ui/camera_overlay.h"
 
+#include <algorithm>
+
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
 
@@ -32,6 +34,11 @@ std::vector<GroundTruthPoint> groundTruthPoints(const Sequence& sequence, int fr
 const QColor kActionColour(255, 150, 60);
 
 }  // namespace
+
+QColor speedColour(double speed_mm_s, double max_mm_s) {
+  const double t = std::clamp(speed_mm_s / max_mm_s, 0.0, 1.0);
+  return QColor::fromHsvF(0.667 * (1.0 - t), 1.0, 1.0);
+}
 
 QColor trackColour(int track_id) {
   // Golden-angle steps of hue keep neighbouring ids apart; the saturation below 255 keeps

@@ -38,9 +38,18 @@ struct CameraOverlay {
   Eigen::Vector2d wrist = Eigen::Vector2d::Zero();
   std::vector<Marker> ground_truth;  // wrist, fingertip, forearm when known
   std::vector<Marker> actions;       // the task's action locations
+  // Stage 1's moving scene-flow points (when the user asks for them), a dot each.
+  struct Dot {
+    Eigen::Vector2d pixel = Eigen::Vector2d::Zero();
+    QColor colour;
+  };
+  std::vector<Dot> flow;
 
-  bool empty() const { return tracks.empty() && !has_wrist && ground_truth.empty() && actions.empty(); }
+  bool empty() const { return tracks.empty() && !has_wrist && ground_truth.empty() && actions.empty() && flow.empty(); }
 };
+
+// A speed's colour: blue at rest to red at `max_mm_s` and above.
+QColor speedColour(double speed_mm_s, double max_mm_s = 1000.0);
 
 // A colour of its own for each track id, never the hand's highlight.
 QColor trackColour(int track_id);

@@ -124,6 +124,11 @@ void CameraView::mousePressEvent(QMouseEvent* event) {
   emit trackClicked(trackAt(event->localPos()));
 }
 
+void CameraView::mouseDoubleClickEvent(QMouseEvent* event) {
+  if (event->button() != Qt::LeftButton) return QWidget::mouseDoubleClickEvent(event);
+  emit doubleClicked();
+}
+
 QSize CameraView::sizeHint() const { return {320, 240 + captionHeight()}; }
 
 QSize CameraView::minimumSizeHint() const { return {80, 60 + captionHeight()}; }
@@ -154,6 +159,13 @@ void CameraView::paintOverlay(QPainter& painter, const QRect& target) const {
   painter.setRenderHint(QPainter::Antialiasing, true);
   painter.setBrush(Qt::NoBrush);
   const double scale = double(target.width()) / image_.width();
+  // The scene-flow dots first, under everything else.
+  for (const CameraOverlay::Dot& d : overlay_.flow) {
+    painter.setPen(Qt::NoPen);
+    painter.setBrush(d.colour);
+    painter.drawEllipse(toWidget(d.pixel), 1.5, 1.5);
+  }
+  painter.setBrush(Qt::NoBrush);
   const bool tracks = overlayVisible(OverlayKind::kTracks), hand = overlayVisible(OverlayKind::kHand);
   // The hand's track last, so that its highlight lies on top.
   for (int pass = 0; pass < 2; ++pass) {

@@ -62,10 +62,13 @@ class CameraView : public QWidget {
  signals:
   // A left click on the outline of track `track_id` (-1: beside every track).
   void trackClicked(int track_id);
+  // A double click anywhere in the view (the main window enlarges it).
+  void doubleClicked();
 
  protected:
   void paintEvent(QPaintEvent* event) override;
   void mousePressEvent(QMouseEvent* event) override;
+  void mouseDoubleClickEvent(QMouseEvent* event) override;
 
  private:
   int captionHeight() const;

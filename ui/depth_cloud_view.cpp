@@ -420,6 +420,8 @@ void DepthCloudView::setDepth(const cv::Mat& depth, int frame) {
   }
   cloud_ = builder_->build(depth);
   message_.clear();
+  points_note_.clear();
+  mapper_->SetColorModeToMapScalars();
 
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
@@ -456,10 +458,45 @@ void DepthCloudView::setDepth(const cv::Mat& depth, int frame) {
   render();
 }
 
+void DepthCloudView::setColouredPoints(const std::vector<Eigen::Vector3f>& world, const std::vector<QColor>& colours,
+                                       const QString& what, int frame) {
+  frame_ = frame;
+  message_.clear();
+  points_note_ = what;
+  cloud_ = DepthCloud();
+  cloud_.points = world;
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  vtkNew<vtkUnsignedCharArray> rgb;
+  rgb->SetNumberOfComponents(3);
+  rgb->SetName("colour");
+  vtkNew<vtkCellArray> vertices;
+  for (size_t i = 0; i < world.size(); ++i) {
+    const vtkIdType id = points->InsertNextPoint(world[i].x(), world[i].y(), world[i].z());
+    const QColor c = i < colours.size() ? colours[i] : QColor(Qt::gray);
+    const unsigned char v[3] = {static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
+                                static_cast<unsigned char>(c.blue())};
+    rgb->InsertNextTypedTuple(v);
+    vertices->InsertNextCell(1, &id);
+  }
+  poly_data_->Initialize();
+  poly_data_->SetPoints(points);
+  poly_data_->SetVerts(vertices);
+  poly_data_->GetPointData()->SetScalars(rgb);
+  poly_data_->Modified();
+  mapper_->SetColorModeToDirectScalars();
+  actor_->SetVisibility(!world.empty());
+  scalar_bar_->VisibilityOff();  // the colours are not depths
+  message_actor_->SetInput(world.empty() ? "no scene-flow points in this frame" : "");
+  updateCaption();
+  render();
+}
+
 void DepthCloudView::setMessage(const QString& message, int frame) {
   frame_ = frame;
   message_ = message;
   cloud_ = DepthCloud();
+  points_note_.clear();
   poly_data_->Initialize();
   poly_data_->Modified();
   actor_->VisibilityOff();
@@ -524,6 +561,7 @@ void DepthCloudView::updateCaption() {
   QString text = tr("cam0 depth");
   if (frame_ >= 0) text += tr("   frame %1").arg(QString::fromStdString(frameFileStem(frame_)));
   if (!cloud_.empty()) text += tr("   %1 points").arg(cloud_.size());
+  if (!points_note_.isEmpty()) text += "\n" + points_note_;
   const auto xyz = [](const Eigen::Vector3d& p) {
     return QString("(%1, %2, %3)").arg(p.x(), 0, 'f', 0).arg(p.y(), 0, 'f', 0).arg(p.z(), 0, 'f', 0);
   };

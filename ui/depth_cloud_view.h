@@ -50,6 +50,10 @@ class DepthCloudView : public QVTKOpenGLStereoWidget {
   // Shows `depth` (CV_16UC1 mm, 0 = none) of frame `frame`; an empty Mat shows that the
   // frame has no depth. Throws triact::Error for a map of the wrong type or size.
   void setDepth(const cv::Mat& depth, int frame);
+  // Shows other points instead of the depth map's (stage 1's scene-flow points), each in
+  // its own colour; `what` says in the caption what they are and what the colour means.
+  void setColouredPoints(const std::vector<Eigen::Vector3f>& points, const std::vector<QColor>& colours,
+                         const QString& what, int frame);
   // Shows no cloud but `message` (nothing open, or the depth map could not be read) for
   // frame `frame` (-1: none).
   void setMessage(const QString& message, int frame = -1);
@@ -155,6 +159,7 @@ class DepthCloudView : public QVTKOpenGLStereoWidget {
   vtkNew<vtkPolyDataMapper> ellipsoids_mapper_, markers_mapper_, frusta_mapper_, picked_mapper_;
   vtkNew<vtkActor> ellipsoids_actor_, markers_actor_, frusta_actor_, picked_actor_;
   int num_ellipsoids_ = 0, num_markers_ = 0;
+  QString points_note_;  // what setColouredPoints shows ("": the depth map)
   int deferring_ = 0;
   qint64 min_render_interval_ms_ = 66;
   QElapsedTimer last_render_;

@@ -1,6 +1,7 @@
 #include "ui/main_window.h"
 
 #include <QAction>
+#include <QActionGroup>
 #include <QApplication>
 #include <QCloseEvent>
 #include <QComboBox>
@@ -142,7 +143,11 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(lanes_, &LabelLanes::editRefused, this, [this](const QString& why) { statusBar()->showMessage(why, 5000); });
   connect(labels_, &LabelDocument::changed, this, &MainWindow::labelsChanged);
   connect(labels_, &LabelDocument::modifiedChanged, this, &QWidget::setWindowModified);
-  for (CameraView* v : camera_views_) connect(v, &CameraView::trackClicked, this, &MainWindow::selectTrack);
+  for (int c = 0; c < kNumCameras; ++c) {
+    connect(camera_views_[c], &CameraView::trackClicked, this, &MainWindow::selectTrack);
+    connect(camera_views_[c], &CameraView::doubleClicked, this,
+            [this, c] { setEnlargedCamera(enlarged_camera_ == c ? -1 : c); });
+  }
 
   // The model's reference trajectories, in a dock at the right (View > References).
   model_doc_ = new ModelDocument(this);
@@ -171,7 +176,10 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   addDockWidget(Qt::RightDockWidgetArea, options_dock);
   options_dock->hide();
   connect(options_panel_, &OptionsPanel::optionsChanged, this,
-          [this](const PipelineOptions& options) { pipeline_options_ = options; });
+          [this](const PipelineOptions& options) {
+            pipeline_options_ = options;
+            flow_frame_ = -1;  // stage 1 of the frame shown is computed again with them
+          });
   connect(dock, &QDockWidget::visibilityChanged, this, [this](bool visible) {
     if (visible && !model_doc_->isLoaded() && !model_dir_.isEmpty()) ensureModel();
   });
@@ -303,6 +311,10 @@ void MainWindow::createMenus() {
   next_event_ = view->addAction(tr("Ne&xt event"), this, [this] { stepEvent(1); });
   next_event_->setShortcut(Qt::Key_N);
   view->addSeparator();
+  for (int c = 0; c < kNumCameras; ++c)
+    view->addAction(tr("Enlarge cam%1").arg(c), this, [this, c] { setEnlargedCamera(c); })
+        ->setShortcut(QKeySequence(Qt::CTRL | static_cast<Qt::Key>(Qt::Key_1 + c)));
+  view->addAction(tr("All cameras"), this, [this] { setEnlargedCamera(-1); })->setShortcut(Qt::CTRL | Qt::Key_0);
   QAction* reset = view->addAction(tr("&Reset 3D view"), depth_view_, &DepthCloudView::resetView);
   reset->setShortcut(Qt::Key_R);
   QAction* references = findChild<QDockWidget*>("referencesDock")->toggleViewAction();
@@ -313,6 +325,29 @@ void MainWindow::createMenus() {
   options->setText(tr("Run &options"));
   options->setShortcut(Qt::Key_F4);
   view->addAction(options);
+
+  // Stage 1 of the frame shown, on demand.
+  flow_points_action_ = view->addAction(tr("&Moving points (stage 1)"));
+  flow_points_action_->setCheckable(true);
+  flow_points_action_->setShortcut(Qt::Key_F);
+  connect(flow_points_action_, &QAction::toggled, this, &MainWindow::setFlowPointsShown);
+  QMenu* colours = view->addMenu(tr("3D &colours"));
+  auto* colour_group = new QActionGroup(this);
+  const struct {
+    const char* text;
+    CloudColours colours;
+  } modes[] = {{"By &depth (depth map)", CloudColours::kDepth},
+               {"By &speed (stage 1's points)", CloudColours::kSpeed},
+               {"By &cluster (stage 1's objects)", CloudColours::kCluster}};
+  for (int k = 0; k < 3; ++k) {
+    QAction* a = colours->addAction(tr(modes[k].text));
+    a->setCheckable(true);
+    a->setChecked(k == 0);
+    a->setShortcut(QKeySequence(Qt::ALT | static_cast<Qt::Key>(Qt::Key_1 + k)));
+    colour_group->addAction(a);
+    const CloudColours mode = modes[k].colours;
+    connect(a, &QAction::triggered, this, [this, mode] { setCloudColours(mode); });
+  }
 
   // The overlays, each on its own; how they were left is remembered.
   view->addSeparator();
@@ -627,6 +662,8 @@ bool MainWindow::openSequence(const QString& path) {
   }
   if (!confirmLabelsSaved()) return false;
   sequence_ = sequence;
+  flow_.reset();
+  flow_frame_ = -1;
   rememberRecent(QFileInfo(QString::fromStdString(sequence_->path())).absoluteFilePath());
   last_index_ = -1;
   hand_selection_ = {};  // the new sequence's hand is found as usual until a user marks it
@@ -755,7 +792,18 @@ void MainWindow::showFrame(int index) {
   for (int c = 0; c < kNumCameras; ++c) {
     try {
       camera_views_[c]->setImage(sequence_->image(c, frame), frame);
-      camera_views_[c]->setOverlay(makeCameraOverlay(*sequence_, results_.get(), c, frame));
+      CameraOverlay overlay = makeCameraOverlay(*sequence_, results_.get(), c, frame);
+      if (flow_points_)
+        if (const SceneFlowFrame* flow = sceneFlowAt(index))
+          for (const ScenePoint& p : flow->points) {
+            if (!p.moving) continue;
+            const Camera& cam = sequence_->rig().cam(c);
+            const Eigen::Vector3d w = p.world.cast<double>();
+            if (cam.depth(w) <= 1.0) continue;
+            overlay.flow.push_back({c == 0 ? Eigen::Vector2d(p.pixel.x, p.pixel.y) : cam.project(w),
+                                    speedColour(p.velocity.norm())});
+          }
+      camera_views_[c]->setOverlay(overlay);
     } catch (const std::exception& e) {
       camera_views_[c]->setMessage(QString::fromStdString(e.what()), frame);
       errors << QString::fromStdString(e.what());
@@ -766,11 +814,28 @@ void MainWindow::showFrame(int index) {
   std::array<bool, kNumOverlayKinds> visible{};
   for (int k = 0; k < kNumOverlayKinds; ++k) visible[k] = overlay_actions_[k]->isChecked();
   depth_view_->setScene(makeSceneOverlay(*sequence_, results_.get(), frame, visible));
-  try {
-    depth_view_->setDepth(sequence_->depth(frame), frame);
-  } catch (const std::exception& e) {
-    depth_view_->setMessage(QString::fromStdString(e.what()), frame);
-    errors << QString::fromStdString(e.what());
+  const SceneFlowFrame* flow = cloud_colours_ == CloudColours::kDepth ? nullptr : sceneFlowAt(index);
+  if (flow) {
+    std::vector<Eigen::Vector3f> points;
+    std::vector<QColor> colours;
+    for (const ScenePoint& p : flow->points) {
+      points.push_back(p.world);
+      colours.push_back(cloud_colours_ == CloudColours::kSpeed ? speedColour(p.velocity.norm())
+                        : p.cluster >= 0                        ? trackColour(p.cluster)
+                                                                : QColor(90, 90, 90));
+    }
+    depth_view_->setColouredPoints(points, colours,
+                                   cloud_colours_ == CloudColours::kSpeed
+                                       ? tr("stage 1's points by speed: blue at rest, red 1000 mm/s and more")
+                                       : tr("stage 1's points by object (%1 objects), grey: in none").arg(flow->objects.size()),
+                                   frame);
+  } else {
+    try {
+      depth_view_->setDepth(sequence_->depth(frame), frame);
+    } catch (const std::exception& e) {
+      depth_view_->setMessage(QString::fromStdString(e.what()), frame);
+      errors << QString::fromStdString(e.what());
+    }
   }
   plot_->setCurrentFrame(frame);
   likelihood_plot_->setCurrentFrame(frame);
@@ -877,6 +942,42 @@ void MainWindow::hideProgressWidgets() {
   statusBar()->removeWidget(cancel_button_);
   cancel_run_->setEnabled(false);
   run_->setEnabled(true);
+}
+
+void MainWindow::setCloudColours(CloudColours colours) {
+  cloud_colours_ = colours;
+  if (sequence_) showFrame(navigator_->index());
+}
+
+void MainWindow::setFlowPointsShown(bool shown) {
+  flow_points_ = shown;
+  if (flow_points_action_->isChecked() != shown) flow_points_action_->setChecked(shown);
+  if (sequence_) showFrame(navigator_->index());
+}
+
+const SceneFlowFrame* MainWindow::sceneFlowAt(int index) {
+  if (!sequence_ || index < 0 || index >= static_cast<int>(sequence_->numFrames())) return nullptr;
+  const int frame = sequence_->frames()[index];
+  if (flow_ && flow_frame_ == frame) return flow_.get();
+  try {
+    // The frame before gives the velocities; stage 1 as a run does it, with the run's options.
+    SceneFlow flow(sequence_->rig(), pipeline_options_.sceneflow);
+    if (index > 0) flow.process(sequence_->frames()[index - 1], sequence_->timeMs(sequence_->frames()[index - 1]),
+                                sequence_->images(sequence_->frames()[index - 1]));
+    flow_ = std::make_unique<SceneFlowFrame>(flow.process(frame, sequence_->timeMs(frame), sequence_->images(frame)));
+    flow_frame_ = frame;
+  } catch (const std::exception& e) {
+    flow_.reset();
+    flow_frame_ = -1;
+    statusBar()->showMessage(tr("Stage 1 of frame %1: %2").arg(frame).arg(QString::fromStdString(e.what())));
+    return nullptr;
+  }
+  return flow_.get();
+}
+
+void MainWindow::setEnlargedCamera(int camera) {
+  enlarged_camera_ = camera >= 0 && camera < kNumCameras ? camera : -1;
+  for (int c = 0; c < kNumCameras; ++c) camera_views_[c]->setVisible(enlarged_camera_ < 0 || c == enlarged_camera_);
 }
 
 void MainWindow::selectTrack(int track_id) {

@@ -26,6 +26,7 @@
 #include "core/io/labels.h"
 #include "core/pipeline/project.h"
 #include "core/pipeline/run_controller.h"
+#include "core/sceneflow/scene_flow.h"
 #include "ui/camera_overlay.h"
 
 class QAction;
@@ -91,6 +92,22 @@ class MainWindow : public QMainWindow {
   // Asks a run that is going to stop; it writes nothing ("Run cancelled").
   void cancelRun();
   bool isRunning() const { return run_thread_ != nullptr; }
+  // Stage 1 of the frame shown, computed on demand: View > Moving points (F) draws its
+  // moving points over the cameras, and View > 3D colours (Alt+1..3) shows the 3D view's
+  // cloud by depth (the depth map) or stage 1's points by speed or by cluster.
+  enum class CloudColours { kDepth, kSpeed, kCluster };
+  void setCloudColours(CloudColours colours);
+  CloudColours cloudColours() const { return cloud_colours_; }
+  void setFlowPointsShown(bool shown);
+  // Stage 1's result for frame index `index` (with the frame before it for velocities);
+  // nullptr when it cannot be computed (the error is reported).
+  const SceneFlowFrame* sceneFlowAt(int index);
+
+  // Shows camera `camera` alone, enlarged (-1: all three side by side). View > Enlarge,
+  // Ctrl+1..3 and Ctrl+0, or a double click on a camera view.
+  void setEnlargedCamera(int camera);
+  int enlargedCamera() const { return enlarged_camera_; }
+
   // The sequence folders opened last, most recent first (QSettings; at most 8); File > Open
   // recent lists them.
   QStringList recentSequences() const;
@@ -299,7 +316,13 @@ class MainWindow : public QMainWindow {
   bool has_project_ = false;
   int previewed_reference_ = -1;
   FramePrefetcher* prefetcher_ = nullptr;
-  int last_index_ = -1;  // the frame index shown before, for the prefetch direction
+  int last_index_ = -1;
+  int enlarged_camera_ = -1;
+  CloudColours cloud_colours_ = CloudColours::kDepth;
+  bool flow_points_ = false;
+  QAction* flow_points_action_ = nullptr;
+  std::unique_ptr<SceneFlowFrame> flow_;  // the last computed, of frame flow_frame_
+  int flow_frame_ = -1;  // the frame index shown before, for the prefetch direction
   bool keep_layout_ = false;
 };
 

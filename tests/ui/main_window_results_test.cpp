@@ -342,5 +342,32 @@ TEST_F(MainWindowResultsTest, ExportsAViewAsPngTheCloudAsPlyAndAVideoWithOverlay
   EXPECT_EQ(cols, window_.cameraView(0)->width() & ~1);
 }
 
+TEST_F(MainWindowResultsTest, StageOneOfTheFrameShownOnDemandOverTheCamerasAndIn3D) {
+  ASSERT_TRUE(window_.openSequence(path()));
+  ASSERT_TRUE(test::showAndWait(&window_));
+  window_.setFrameIndex(6);
+  EXPECT_TRUE(window_.cameraView(0)->overlay().flow.empty());  // off by default: it costs a stage 1 per frame
+  QTest::keyClick(&window_, Qt::Key_F);
+  const SceneFlowFrame* flow = window_.sceneFlowAt(6);
+  ASSERT_NE(flow, nullptr);
+  int moving = 0;
+  for (const ScenePoint& p : flow->points) moving += p.moving;
+  ASSERT_GT(moving, 0);
+  EXPECT_EQ(static_cast<int>(window_.cameraView(0)->overlay().flow.size()), moving);
+  EXPECT_GT(window_.cameraView(2)->overlay().flow.size(), 0u);
+
+  const size_t depth_points = window_.depthCloudView()->cloud().size();
+  QTest::keyClick(&window_, Qt::Key_2, Qt::AltModifier);
+  EXPECT_EQ(window_.cloudColours(), MainWindow::CloudColours::kSpeed);
+  EXPECT_EQ(window_.depthCloudView()->cloud().size(), flow->points.size());
+  QTest::keyClick(&window_, Qt::Key_3, Qt::AltModifier);
+  EXPECT_EQ(window_.cloudColours(), MainWindow::CloudColours::kCluster);
+  EXPECT_EQ(window_.depthCloudView()->cloud().size(), flow->points.size());
+  QTest::keyClick(&window_, Qt::Key_1, Qt::AltModifier);
+  EXPECT_EQ(window_.depthCloudView()->cloud().size(), depth_points);  // the depth map again
+  QTest::keyClick(&window_, Qt::Key_F);
+  EXPECT_TRUE(window_.cameraView(0)->overlay().flow.empty());
+}
+
 }  // namespace
 }  // namespace triact

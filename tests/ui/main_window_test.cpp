@@ -267,5 +267,30 @@ TEST(MainWindowRecentTest, OpenedSequencesAreOfferedAgainMostRecentFirst) {
   EXPECT_EQ(again.recentSequences()[0], recent[1]);  // now the most recent
 }
 
+TEST(MainWindowEnlargeTest, OneCameraEnlargedByKeyOrDoubleClickAndAllThreeBack) {
+  test::TempDir dir;
+  test::writePatternSequence(dir.path());
+  MainWindow window;
+  window.setErrorDialogsEnabled(false);
+  window.resize(1200, 800);
+  ASSERT_TRUE(window.openSequence(QString::fromStdString(dir.path())));
+  ASSERT_TRUE(test::showAndWait(&window));
+  const int side_by_side = window.cameraView(1)->width();
+  QTest::keyClick(&window, Qt::Key_2, Qt::ControlModifier);
+  EXPECT_EQ(window.enlargedCamera(), 1);
+  EXPECT_FALSE(window.cameraView(0)->isVisible());
+  EXPECT_FALSE(window.cameraView(2)->isVisible());
+  QApplication::processEvents();
+  EXPECT_GT(window.cameraView(1)->width(), 2 * side_by_side);
+  QTest::mouseDClick(window.cameraView(1), Qt::LeftButton);  // back to all three
+  EXPECT_EQ(window.enlargedCamera(), -1);
+  EXPECT_TRUE(window.cameraView(0)->isVisible());
+  QTest::mouseDClick(window.cameraView(2), Qt::LeftButton);
+  EXPECT_EQ(window.enlargedCamera(), 2);
+  QTest::keyClick(&window, Qt::Key_0, Qt::ControlModifier);
+  EXPECT_EQ(window.enlargedCamera(), -1);
+  EXPECT_TRUE(window.cameraView(2)->isVisible() && window.cameraView(0)->isVisible());
+}
+
 }  // namespace
 }  // namespace triact
