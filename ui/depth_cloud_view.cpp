@@ -558,7 +558,7 @@ vtkPolyData* DepthCloudView::polyData() const { return poly_data_.Get(); }
 vtkRenderer* DepthCloudView::renderer() const { return renderer_.Get(); }
 
 void DepthCloudView::updateCaption() {
-  QString text = tr("cam0 depth");
+  QString text = points_note_.isEmpty() ? tr("cam0 depth") : tr("stage 1");
   if (frame_ >= 0) text += tr("   frame %1").arg(QString::fromStdString(frameFileStem(frame_)));
   if (!cloud_.empty()) text += tr("   %1 points").arg(cloud_.size());
   if (!points_note_.isEmpty()) text += "\n" + points_note_;
