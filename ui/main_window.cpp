@@ -734,15 +734,7 @@ QString MainWindow::loadResults() {
     return title + ": " + QString::fromStdString(e.what());
   }
 
-  // The hand's error, where the frame has a ground-truth wrist.
-  std::vector<HandErrorPlot::Point> errors;
-  for (const HandRecord& h : results_->hand) {
-    auto gt = sequence_->groundTruth().find(h.frame);
-    if (gt != sequence_->groundTruth().end() && gt->second.hasWrist())
-      errors.push_back({h.frame, (h.wrist - gt->second.wrist).norm()});
-  }
-  plot_->setFrameRange(sequence_->frames().front(), sequence_->frames().back());
-  plot_->setErrors(errors);
+  showHandErrors();
   // The actions are in the label lanes above the plot, on the same x axis.
   lanes_->setRecognised(results_->segments);
   // Fig. 7: the likelihoods and the mode, with the number of tracks; shown with stage 3.
@@ -885,6 +877,18 @@ bool MainWindow::runPipeline() {
   }
   const std::string out = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
   run_thread_ = new PipelineThread(sequence_, pipeline_options_, model, out, hand_selection_, this);
+  run_thread_->setPartialInterval(partial_interval_ms_);
+  // The results so far, shown as they come: the overlays and the error plot follow the run.
+  connect(run_thread_, &PipelineThread::partialResults, this, [this](std::shared_ptr<const RunResults> so_far) {
+    if (!run_thread_ || !sequence_ ||
+        (std::filesystem::path(sequence_->path()) / kResultsFolder).string() != run_thread_->outDir())
+      return;
+    results_ = so_far;
+    showHandErrors();
+    plot_->show();
+    showFrame(navigator_->index());
+    emit partialResultsShown(static_cast<int>(so_far->hand.size()));
+  });
   connect(run_thread_, &PipelineThread::progressed, this, [this](int done, int total, const QString&) {
     run_progress_->setRange(0, total);
     run_progress_->setValue(done);
@@ -903,10 +907,12 @@ bool MainWindow::runPipeline() {
     emit runFinished("finished");
   });
   connect(run_thread_, &PipelineThread::cancelled, this, [this] {
+    restoreResults();
     endRun(tr("Run cancelled"));
     emit runFinished("cancelled");
   });
   connect(run_thread_, &PipelineThread::failed, this, [this](const QString& message) {
+    restoreResults();
     endRun(QString());
     reportError(tr("The run failed"), message);
     emit runFinished("failed");
@@ -942,6 +948,28 @@ void MainWindow::hideProgressWidgets() {
   statusBar()->removeWidget(cancel_button_);
   cancel_run_->setEnabled(false);
   run_->setEnabled(true);
+}
+
+void MainWindow::restoreResults() {
+  // What a run showed as it went is not on disk: back to what is.
+  if (!sequence_ || !run_thread_ ||
+      (std::filesystem::path(sequence_->path()) / kResultsFolder).string() != run_thread_->outDir())
+    return;
+  loadResults();
+  labelsChanged();
+  showFrame(navigator_->index());
+}
+
+void MainWindow::showHandErrors() {
+  // The hand's error, where the frame has a ground-truth wrist.
+  std::vector<HandErrorPlot::Point> errors;
+  for (const HandRecord& h : results_->hand) {
+    auto gt = sequence_->groundTruth().find(h.frame);
+    if (gt != sequence_->groundTruth().end() && gt->second.hasWrist())
+      errors.push_back({h.frame, (h.wrist - gt->second.wrist).norm()});
+  }
+  plot_->setFrameRange(sequence_->frames().front(), sequence_->frames().back());
+  plot_->setErrors(errors);
 }
 
 void MainWindow::setCloudColours(CloudColours colours) {

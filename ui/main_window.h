@@ -89,6 +89,8 @@ class MainWindow : public QMainWindow {
   // with the model in modelDir() when it was trained for the sequence's task. Returns false
   // (and reports why) when nothing is open, a run is going or the model cannot be read.
   bool runPipeline();
+  // How often a run sends its results so far to be shown (ms; 0: every frame).
+  void setPartialResultsInterval(int ms) { partial_interval_ms_ = ms; }
   // Asks a run that is going to stop; it writes nothing ("Run cancelled").
   void cancelRun();
   bool isRunning() const { return run_thread_ != nullptr; }
@@ -226,6 +228,8 @@ class MainWindow : public QMainWindow {
   void errorReported(const QString& title, const QString& message);
   // Frame index `index` is now shown in every view.
   void frameShown(int index);
+  // A running pipeline's results so far are shown (the overlays and the error plot).
+  void partialResultsShown(int frames);
   // A run started by runPipeline ended: `outcome` is "finished", "cancelled" or "failed".
   void runFinished(const QString& outcome);
   // A retrain started by retrain() ended: "finished", "cancelled" or "failed".
@@ -255,6 +259,10 @@ class MainWindow : public QMainWindow {
   void updatePolylines(int frame);
   // The progress bar and Cancel in the status bar while a run or a retrain goes.
   void showProgressWidgets();
+  // The hand's error against the ground truth, into the plot (from results_).
+  void showHandErrors();
+  // After a cancelled or failed run: the results on disk again, not the partial ones.
+  void restoreResults();
   void hideProgressWidgets();
   // Reads `sequence_`'s results, if any; returns what went wrong ("" when nothing did).
   QString loadResults();
@@ -318,6 +326,7 @@ class MainWindow : public QMainWindow {
   FramePrefetcher* prefetcher_ = nullptr;
   int last_index_ = -1;
   int enlarged_camera_ = -1;
+  int partial_interval_ms_ = 500;
   CloudColours cloud_colours_ = CloudColours::kDepth;
   bool flow_points_ = false;
   QAction* flow_points_action_ = nullptr;

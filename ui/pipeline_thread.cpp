@@ -1,5 +1,6 @@
 #include "ui/pipeline_thread.h"
 
+#include <QElapsedTimer>
 #include <exception>
 
 namespace triact {
@@ -12,7 +13,9 @@ PipelineThread::PipelineThread(std::shared_ptr<const Sequence> sequence, const P
       options_(options),
       hand_(hand),
       model_(std::move(model)),
-      out_dir_(out_dir) {}
+      out_dir_(out_dir) {
+  qRegisterMetaType<std::shared_ptr<const RunResults>>();
+}
 
 PipelineThread::~PipelineThread() {
   stop();
@@ -22,6 +25,13 @@ PipelineThread::~PipelineThread() {
 void PipelineThread::run() {
   try {
     RunController controller(sequence_, options_, hand_, model_);
+    QElapsedTimer since_partial;
+    since_partial.start();
+    controller.setFrameCallback([this, &since_partial](const RunResult& so_far) {
+      if (since_partial.elapsed() < partial_interval_ms_) return;
+      since_partial.restart();
+      emit partialResults(std::make_shared<const RunResults>(toRunResults(so_far)));
+    });
     const Progress progress{[this](std::size_t done, std::size_t total, const std::string& what) {
                               emit progressed(static_cast<int>(done), static_cast<int>(total),
                                               QString::fromStdString(what));

@@ -30,10 +30,14 @@ class PipelineThread : public QThread {
   void stop() { stop_ = true; }
   bool stopRequested() const { return stop_.load(); }
   const std::string& outDir() const { return out_dir_; }
+  // How often the results so far are sent (partialResults), ms; 0: after every frame.
+  void setPartialInterval(int ms) { partial_interval_ms_ = ms; }
 
  signals:
   // From the worker: `done` of `total` frames (what: the stage).
   void progressed(int done, int total, const QString& what);
+  // From the worker: the tracks and the hand so far, every partialInterval ms.
+  void partialResults(std::shared_ptr<const triact::RunResults> so_far);  // qualified: the registered name
   // Exactly one of these ends a run. succeeded: the results are written (`frames` frames in
   // `seconds` s); cancelled: stop() was called and nothing is written; failed: the run or
   // the writing threw (`message` names the file and the problem).
@@ -51,6 +55,10 @@ class PipelineThread : public QThread {
   std::shared_ptr<const RecognitionModel> model_;
   std::string out_dir_;
   std::atomic<bool> stop_{false};
+  int partial_interval_ms_ = 500;
 };
 
 }  // namespace triact
+
+// Sent across threads in a queued signal.
+Q_DECLARE_METATYPE(std::shared_ptr<const triact::RunResults>)

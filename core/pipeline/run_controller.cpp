@@ -57,10 +57,20 @@ RunResult RunController::run(const Progress& progress) {
       result.recognition.push_back(recogniser->step(frame, seq.timeMs(frame) / 1000.0, positions));
     }
     ++result.frames;
+    if (frame_callback_) frame_callback_(result);
     progress.report(i + 1, frames.size(), "tracking " + seq.path());
   }
   result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   return result;
+}
+
+RunResults toRunResults(const RunResult& result) {
+  RunResults r;
+  r.tracks.reserve(result.tracks.size());
+  for (const TrackRow& t : result.tracks) r.tracks.push_back({t.frame, t.track_id, t.ellipsoid});
+  r.hand.reserve(result.hand.size());
+  for (const HandRow& h : result.hand) r.hand.push_back({h.frame, h.track_id, h.wrist, h.reinit});
+  return r;
 }
 
 bool modelFitsSequence(const RecognitionModel& model, const Sequence& sequence) {

@@ -5,10 +5,13 @@
 // writes") into a folder of their own, each file atomically, and only when the run finished.
 
 #include <Eigen/Core>
+#include <functional>
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/io/run_results.h"
 #include "core/io/sequence.h"
 #include "core/recognition/model.h"
 #include "core/recognition/recogniser.h"
@@ -65,13 +68,21 @@ class RunController {
                 std::shared_ptr<const RecognitionModel> model = nullptr);
   // Runs over every frame; throws triact::Error when stopped (nothing is written then).
   RunResult run(const Progress& progress = {});
+  // Called after every frame with the results so far (in the thread that runs), for a
+  // caller that shows them as they come.
+  void setFrameCallback(std::function<void(const RunResult& so_far)> callback) { frame_callback_ = std::move(callback); }
 
  private:
   std::shared_ptr<const Sequence> sequence_;
   PipelineOptions options_;
   HandSelection hand_;
   std::shared_ptr<const RecognitionModel> model_;
+  std::function<void(const RunResult&)> frame_callback_;
 };
+
+// The results of stages 1-2 so far as a reader of the results folder would see them (for the
+// GUI, which shows RunResults).
+RunResults toRunResults(const RunResult& result);
 
 // True when `model` was trained for `sequence`'s task (task.yaml: the same cycle of actions,
 // the same classes), so stage 3 can run with it; false when the sequence has no task.

@@ -59,6 +59,14 @@ TEST_F(MainWindowRunTest, RunPipelineWritesTheResultsAndShowsThem) {
 
   QSignalSpy finished(&window_, &MainWindow::runFinished);
   QSignalSpy errors(&window_, &MainWindow::errorReported);
+  // The results so far are shown while the run goes, after every frame here.
+  window_.setPartialResultsInterval(0);
+  QSignalSpy partial(&window_, &MainWindow::partialResultsShown);
+  int hand_rows_seen = -1;
+  QObject::connect(&window_, &MainWindow::partialResultsShown, [&](int rows) {
+    if (hand_rows_seen < 0) hand_rows_seen = rows;
+    EXPECT_EQ(window_.results() ? static_cast<int>(window_.results()->hand.size()) : -1, rows);
+  });
   QTest::keyClick(&window_, Qt::Key_R, Qt::ControlModifier);
   ASSERT_TRUE(window_.isRunning());
   EXPECT_TRUE(window_.runProgressBar()->isVisible());
@@ -71,6 +79,9 @@ TEST_F(MainWindowRunTest, RunPipelineWritesTheResultsAndShowsThem) {
 
   ASSERT_TRUE(finished.count() > 0 || finished.wait(kRunTimeoutMs));
   EXPECT_EQ(finished.at(0).at(0).toString(), "finished");
+  EXPECT_GE(partial.count(), 2);
+  EXPECT_GE(hand_rows_seen, 1);  // the first shown held the first frame or so, not the whole run
+  EXPECT_LT(hand_rows_seen, static_cast<int>(window_.sequence()->numFrames()));
   EXPECT_EQ(errors.count(), 0) << (errors.isEmpty() ? "" : errors.at(0).at(1).toString().toStdString());
   EXPECT_FALSE(window_.isRunning());
   EXPECT_FALSE(window_.runProgressBar()->isVisible());
