@@ -94,7 +94,8 @@ SceneOverlay makeSceneOverlay(const Sequence& sequence, const RunResults* result
     for (const TrackRecord* t = first; t != last; ++t) {
       const bool is_hand = hand && hand->track_id == t->track_id;
       if (!(shown(OverlayKind::kTracks) || (is_hand && shown(OverlayKind::kHand)))) continue;
-      SceneOverlay::Glyph g{t->ellipsoid, is_hand && shown(OverlayKind::kHand) ? handColour() : trackColour(t->track_id)};
+      SceneOverlay::Glyph g{t->ellipsoid, is_hand && shown(OverlayKind::kHand) ? handColour() : trackColour(t->track_id),
+                            t->track_id};
       g.ellipsoid.reference = sequence.rig().cam(0).R;
       scene.ellipsoids.push_back(g);
     }

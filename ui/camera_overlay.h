@@ -63,6 +63,7 @@ struct SceneOverlay {
   struct Glyph {
     Ellipsoid ellipsoid;
     QColor colour;
+    int track_id = -1;
   };
   struct Marker {
     Eigen::Vector3d position = Eigen::Vector3d::Zero();

@@ -194,6 +194,7 @@ vtkSmartPointer<vtkUnsignedCharArray> colourArray() {
 }  // namespace
 
 void DepthCloudView::setScene(const SceneOverlay& scene) {
+  glyphs_ = scene.ellipsoids;
   const auto& ellipsoids = scene.ellipsoids;
   const auto& markers = scene.markers;
   {
@@ -264,32 +265,65 @@ void DepthCloudView::setRig(const Rig& rig) {
 
 vtkPolyData* DepthCloudView::frustaData() const { return frusta_.Get(); }
 
-std::optional<Eigen::Vector3d> DepthCloudView::pointAt(const QPoint& pos) const {
-  if (cloud_.empty()) return std::nullopt;
+DepthCloudView::DisplayProjection DepthCloudView::displayProjection() const {
+  DisplayProjection d;
   const int* size = renderer_->GetSize();
-  if (size[0] <= 0 || size[1] <= 0) return std::nullopt;
-  const double ratio = devicePixelRatioF();
-  const double px = pos.x() * ratio, py = size[1] - pos.y() * ratio;  // VTK's display origin is bottom-left
+  d.width = size[0];
+  d.height = size[1];
+  d.ratio = devicePixelRatioF();
   vtkMatrix4x4* m = renderer_->GetActiveCamera()->GetCompositeProjectionTransformMatrix(
       renderer_->GetTiledAspectRatio(), -1, 1);
-  Eigen::Matrix4d composite;
   for (int r = 0; r < 4; ++r)
-    for (int c = 0; c < 4; ++c) composite(r, c) = m->GetElement(r, c);
-  const double tolerance2 = 36.0 * ratio * ratio;  // 6 px
-  double nearest_z = 2.0;  // normalised depth; the view volume ends at 1
+    for (int c = 0; c < 4; ++c) d.composite(r, c) = m->GetElement(r, c);
+  return d;
+}
+
+std::optional<Eigen::Vector3d> DepthCloudView::DisplayProjection::toWidget(const Eigen::Vector3d& p) const {
+  const Eigen::Vector4d h = composite * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
+  if (h.w() <= 0 || width <= 0 || height <= 0) return std::nullopt;  // behind the viewer
+  // VTK's display origin is bottom-left, the widget's top-left; z: normalised depth.
+  return Eigen::Vector3d((h.x() / h.w() + 1.0) * 0.5 * width / ratio, (1.0 - (h.y() / h.w() + 1.0) * 0.5) * height / ratio,
+                         h.z() / h.w());
+}
+
+std::optional<Eigen::Vector3d> DepthCloudView::pointAt(const QPoint& pos) const {
+  if (cloud_.empty()) return std::nullopt;
+  const DisplayProjection d = displayProjection();
+  double nearest_z = 2.0;  // the view volume ends at 1
   std::optional<Eigen::Vector3d> out;
   for (const auto& p : cloud_.points) {
-    const Eigen::Vector4d h = composite * Eigen::Vector4d(p.x(), p.y(), p.z(), 1.0);
-    if (h.w() <= 0) continue;  // behind the viewer
-    const double x = (h.x() / h.w() + 1.0) * 0.5 * size[0], y = (h.y() / h.w() + 1.0) * 0.5 * size[1];
-    const double z = h.z() / h.w();
-    // Of the points under the mouse, the one nearest the viewer: what the user sees there.
-    if ((x - px) * (x - px) + (y - py) * (y - py) <= tolerance2 && z < nearest_z) {
-      nearest_z = z;
+    const auto w = d.toWidget(p.cast<double>());
+    // Of the points within 6 px of the mouse, the one nearest the viewer: what the user sees there.
+    if (w && (w->x() - pos.x()) * (w->x() - pos.x()) + (w->y() - pos.y()) * (w->y() - pos.y()) <= 36.0 &&
+        w->z() < nearest_z) {
+      nearest_z = w->z();
       out = p.cast<double>();
     }
   }
   return out;
+}
+
+int DepthCloudView::trackAt(const QPoint& pos) const {
+  const DisplayProjection d = displayProjection();
+  int best = -1;
+  double best_radius = 0.0;
+  for (const SceneOverlay::Glyph& g : glyphs_) {
+    const auto centre = d.toWidget(g.ellipsoid.center);
+    if (!centre) continue;
+    // The outline's size on screen from the largest semi-axis, laid across the view.
+    double radius = 0.0;
+    for (int k = 0; k < 3; ++k) {
+      const auto edge = d.toWidget(g.ellipsoid.center + g.ellipsoid.orientation().col(k) * g.ellipsoid.axes[k]);
+      if (edge) radius = std::max(radius, std::hypot(edge->x() - centre->x(), edge->y() - centre->y()));
+    }
+    const double dist = std::hypot(centre->x() - pos.x(), centre->y() - pos.y());
+    // Inside, and the smallest of those holding the point: the one in front of a larger one.
+    if (dist <= radius && (best < 0 || radius < best_radius)) {
+      best = g.track_id;
+      best_radius = radius;
+    }
+  }
+  return best;
 }
 
 void DepthCloudView::pick(const Eigen::Vector3d& point) {
@@ -339,8 +373,10 @@ bool DepthCloudView::eventFilter(QObject* watched, QEvent* event) {
     } else if (event->type() == QEvent::MouseButtonRelease) {
       const auto* e = static_cast<QMouseEvent*>(event);
       // A click, not the end of a turn of the view.
-      if (e->button() == Qt::LeftButton && (e->pos() - press_pos_).manhattanLength() <= 3)
+      if (e->button() == Qt::LeftButton && (e->pos() - press_pos_).manhattanLength() <= 3) {
+        if (const int track = trackAt(e->pos()); track >= 0) emit trackClicked(track);
         if (const auto p = pointAt(e->pos())) pick(*p);
+      }
     }
   }
   return QVTKOpenGLStereoWidget::eventFilter(watched, event);

@@ -84,6 +84,9 @@ class DepthCloudView : public QVTKOpenGLStereoWidget {
   // distance, mm.
   std::optional<Eigen::Vector3d> pointAt(const QPoint& pos) const;
   void pick(const Eigen::Vector3d& point);
+  // The track whose ellipsoid is drawn under widget position `pos` (the smallest when
+  // several are), or -1. A click on one selects its track (trackClicked).
+  int trackAt(const QPoint& pos) const;
   void clearPicks();
   const std::vector<Eigen::Vector3d>& picks() const { return picks_; }
   // The distance between the two picked points, mm (0 with fewer than two).
@@ -91,6 +94,7 @@ class DepthCloudView : public QVTKOpenGLStereoWidget {
 
  signals:
   void pointPicked(double x, double y, double z);
+  void trackClicked(int track_id);
 
  protected:
   // The embedded window's mouse events, for picking (the window gets them, not the widget).
@@ -154,6 +158,15 @@ class DepthCloudView : public QVTKOpenGLStereoWidget {
   vtkNew<vtkTextActor> caption_;
   vtkNew<vtkTextActor> message_actor_;
   void updatePicks();
+  // World to widget coordinates (x, y in pixels, z normalised depth) with the view now.
+  struct DisplayProjection {
+    Eigen::Matrix4d composite = Eigen::Matrix4d::Identity();
+    int width = 0, height = 0;
+    double ratio = 1.0;
+    std::optional<Eigen::Vector3d> toWidget(const Eigen::Vector3d& world) const;
+  };
+  DisplayProjection displayProjection() const;
+  std::vector<SceneOverlay::Glyph> glyphs_;
   // Unit-sphere glyphs placed and scaled into `out`, one colour per glyph.
   vtkNew<vtkPolyData> ellipsoids_, markers_, frusta_, picked_;
   vtkNew<vtkPolyDataMapper> ellipsoids_mapper_, markers_mapper_, frusta_mapper_, picked_mapper_;

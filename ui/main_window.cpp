@@ -34,6 +34,7 @@
 #include <exception>
 #include <filesystem>
 #include <vector>
+#include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
 
@@ -143,6 +144,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   connect(lanes_, &LabelLanes::editRefused, this, [this](const QString& why) { statusBar()->showMessage(why, 5000); });
   connect(labels_, &LabelDocument::changed, this, &MainWindow::labelsChanged);
   connect(labels_, &LabelDocument::modifiedChanged, this, &QWidget::setWindowModified);
+  connect(depth_view_, &DepthCloudView::trackClicked, this, &MainWindow::selectTrack);
   for (int c = 0; c < kNumCameras; ++c) {
     connect(camera_views_[c], &CameraView::trackClicked, this, &MainWindow::selectTrack);
     connect(camera_views_[c], &CameraView::doubleClicked, this,
@@ -776,10 +778,30 @@ int MainWindow::frameIndex() const { return sequence_ ? navigator_->index() : -1
 void MainWindow::showFrame(int index) {
   if (!sequence_ || index < 0 || index >= static_cast<int>(sequence_->numFrames())) return;
   const int frame = sequence_->frames()[index];
-  // The next frames the way the user goes are decoded meanwhile.
-  const int direction = last_index_ < 0 ? 0 : (index > last_index_ ? 1 : index < last_index_ ? -1 : 0);
+  // The next frames the way the user goes are decoded meanwhile: after a step or a short
+  // skip (playing, stepping, dragging the slider); after a far jump nothing is known of the
+  // next one, and decoding guesses would only take a core from this frame.
+  const int moved = last_index_ < 0 ? 0 : index - last_index_;
   last_index_ = index;
-  prefetcher_->shown(sequence_, index, direction);
+  if (moved != 0 && std::abs(moved) <= prefetcher_->ahead())
+    prefetcher_->shown(sequence_, index, moved > 0 ? 1 : -1);
+  else if (moved == 0)
+    prefetcher_->shown(sequence_, index, 1);
+  else
+    prefetcher_->shown(nullptr, index, 0);  // drops what was asked for
+  // The frame's three images and depth map decoded side by side into the cache (a jump
+  // finds none of them there); a file that fails is read again below and reported.
+  cv::parallel_for_(cv::Range(0, kNumCameras + 1), [&](const cv::Range& range) {
+    for (int k = range.start; k < range.end; ++k) {
+      try {
+        if (k < kNumCameras)
+          sequence_->image(k, frame);
+        else
+          sequence_->depth(frame);
+      } catch (...) {
+      }
+    }
+  });
   QStringList errors;
   for (int c = 0; c < kNumCameras; ++c) {
     try {

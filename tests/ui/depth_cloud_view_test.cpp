@@ -217,5 +217,49 @@ TEST(DepthCloudViewTest, AClickPicksTheCloudPointUnderItAndTwoPicksAreMeasured) 
   EXPECT_DOUBLE_EQ(view.pickedDistance(), 0.0);
 }
 
+TEST(DepthCloudViewTest, AClickOnAnEllipsoidSelectsItsTrack) {
+  const Camera cam = test::patternRig().cam(0);
+  DepthCloudView view;
+  view.resize(400, 300);
+  view.setCamera(cam);
+  view.setDepth(test::patternDepth(cam, 2), 2);
+  ASSERT_TRUE(test::showAndWait(&view));
+  view.resetView();
+  // Two tracks in front of the cloud, on cam0's axis: a big one and a small one before it.
+  const Eigen::Vector3d ahead = cam.backProject(Eigen::Vector2d(cam.width / 2.0, cam.height / 2.0), 1500.0);
+  SceneOverlay scene;
+  SceneOverlay::Glyph big, small;
+  big.ellipsoid.center = ahead;
+  big.ellipsoid.axes = Eigen::Vector3d(200, 150, 100);
+  big.ellipsoid.reference = cam.R;
+  big.track_id = 3;
+  small = big;
+  small.ellipsoid.axes = Eigen::Vector3d(40, 40, 40);
+  small.track_id = 9;
+  scene.ellipsoids = {big, small};
+  view.setScene(scene);
+  view.renderNow();
+  vtkRenderer* renderer = view.renderer();
+  renderer->SetWorldPoint(ahead.x(), ahead.y(), ahead.z(), 1.0);
+  renderer->WorldToDisplay();
+  const double ratio = view.devicePixelRatioF();
+  const QPoint centre(int(renderer->GetDisplayPoint()[0] / ratio),
+                      int((renderer->GetSize()[1] - renderer->GetDisplayPoint()[1]) / ratio));
+  // 100 mm to the side: outside the small one (40 mm), inside the big one (200 mm).
+  const Eigen::Vector3d side = ahead + cam.R.row(0).transpose() * 100.0;
+  renderer->SetWorldPoint(side.x(), side.y(), side.z(), 1.0);
+  renderer->WorldToDisplay();
+  const QPoint beside(int(renderer->GetDisplayPoint()[0] / ratio),
+                      int((renderer->GetSize()[1] - renderer->GetDisplayPoint()[1]) / ratio));
+  ASSERT_GT((beside - centre).manhattanLength(), 3);
+  EXPECT_EQ(view.trackAt(centre), 9);   // the small one, inside both
+  EXPECT_EQ(view.trackAt(beside), 3);   // only the big one
+  EXPECT_EQ(view.trackAt(QPoint(2, 2)), -1);
+  QSignalSpy clicked(&view, &DepthCloudView::trackClicked);
+  QTest::mouseClick(view.embeddedOpenGLWindow(), Qt::LeftButton, Qt::NoModifier, beside);
+  ASSERT_EQ(clicked.count(), 1);
+  EXPECT_EQ(clicked.at(0).at(0).toInt(), 3);
+}
+
 }  // namespace
 }  // namespace triact
