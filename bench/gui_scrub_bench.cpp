@@ -8,6 +8,7 @@
 #include <benchmark/benchmark.h>
 
 #include <QApplication>
+#include <QSlider>
 #include <QSurfaceFormat>
 #include <QTemporaryDir>
 #include <filesystem>
@@ -18,6 +19,7 @@
 #include "core/pipeline/run_controller.h"
 #include "core/synth/generator.h"
 #include "ui/camera_view.h"
+#include "ui/frame_navigator.h"
 #include "ui/depth_cloud_view.h"
 #include "ui/frame_prefetcher.h"
 #include "ui/main_window.h"
@@ -58,10 +60,12 @@ std::unique_ptr<triact::MainWindow> openWindow() {
   return window;
 }
 
-// Forward through the sequence, one frame per step (the prefetcher loads ahead), from a
-// cold cache on every pass: 80 frames are more than the cache holds.
+// Forward through the sequence with the slider held down (a drag), one frame per step (the
+// prefetcher loads ahead), from a cold cache on every pass: 80 frames are more than the
+// cache holds. While dragging, the 3D view follows at its render rate (15 Hz).
 void BM_ScrubForward(benchmark::State& state) {
   auto window = openWindow();
+  window->frameNavigator()->slider()->setSliderDown(true);
   const int n = static_cast<int>(window->sequence()->numFrames());
   int i = 0;
   for (auto _ : state) {
@@ -72,9 +76,10 @@ void BM_ScrubForward(benchmark::State& state) {
 }
 BENCHMARK(BM_ScrubForward)->Unit(benchmark::kMillisecond)->MinTime(4.0)->UseRealTime();
 
-// Jumps to random frames (dragging the slider fast): nothing is prefetched usefully.
+// Jumps to random frames (dragging the slider fast, far): nothing is prefetched usefully.
 void BM_ScrubRandom(benchmark::State& state) {
   auto window = openWindow();
+  window->frameNavigator()->slider()->setSliderDown(true);
   const int n = static_cast<int>(window->sequence()->numFrames());
   std::mt19937 rng(7);
   for (auto _ : state) showAndPaint(*window, static_cast<int>(rng() % n));

@@ -8,6 +8,7 @@
 #include <vtkNew.h>
 
 #include <QColor>
+#include <algorithm>
 #include <QElapsedTimer>
 #include <QPoint>
 #include <QString>
@@ -114,6 +115,11 @@ class DepthCloudView : public QVTKOpenGLStereoWidget {
   QImage picture();
   // The view renders at most this often while changes come faster (default 66 ms: 15 Hz).
   void setMinRenderInterval(int ms) { min_render_interval_ms_ = ms; }
+  // How long until the view renders a change at once again (0: now).
+  int msUntilRenderDue() const {
+    if (!last_render_.isValid()) return 0;
+    return static_cast<int>(std::max<qint64>(0, min_render_interval_ms_ - last_render_.elapsed()));
+  }
 
   // Several changes drawn as one: between beginChanges() and endChanges() the view does
   // not render; endChanges() renders once if anything changed. (Each render of a large

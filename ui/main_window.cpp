@@ -21,12 +21,14 @@
 #include <QPainter>
 #include <QProgressBar>
 #include <QSettings>
+#include <QSlider>
 #include <QSpinBox>
 #include <QSplitter>
 #include <QStatusBar>
 #include <QStringList>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
 #include <QVBoxLayout>
@@ -91,6 +93,15 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 
   navigator_ = new FrameNavigator;
   prefetcher_ = new FramePrefetcher(this);
+  pending_3d_ = new QTimer(this);
+  pending_3d_->setSingleShot(true);
+  connect(pending_3d_, &QTimer::timeout, this, [this] {
+    if (!sequence_ || pending_3d_index_ < 0 || pending_3d_index_ >= static_cast<int>(sequence_->numFrames())) return;
+    QStringList errors;
+    show3D(pending_3d_index_, &errors);
+    pending_3d_index_ = -1;
+    if (!errors.isEmpty()) statusBar()->showMessage(errors.join("; "));
+  });
   plot_ = new HandErrorPlot;
   plot_->setObjectName("handErrorPlot");
   likelihood_plot_ = new LikelihoodPlot;
@@ -789,9 +800,14 @@ void MainWindow::showFrame(int index) {
     prefetcher_->shown(sequence_, index, 1);
   else
     prefetcher_->shown(nullptr, index, 0);  // drops what was asked for
-  // The frame's three images and depth map decoded side by side into the cache (a jump
-  // finds none of them there); a file that fails is read again below and reported.
-  cv::parallel_for_(cv::Range(0, kNumCameras + 1), [&](const cv::Range& range) {
+  // While playing or dragging the slider, the 3D view is brought to the frame only as often
+  // as it renders (depth_view_'s interval): decoding the depth map and building the cloud of
+  // frames it would never draw would hold up the cameras and the timeline.
+  const bool scrubbing = navigator_->isPlaying() || navigator_->slider()->isSliderDown();
+  const bool show_3d = !scrubbing || depth_view_->msUntilRenderDue() == 0;
+  // The frame's files decoded side by side into the cache (a jump finds none of them
+  // there); a file that fails is read again below and reported.
+  cv::parallel_for_(cv::Range(0, kNumCameras + (show_3d ? 1 : 0)), [&](const cv::Range& range) {
     for (int k = range.start; k < range.end; ++k) {
       try {
         if (k < kNumCameras)
@@ -823,6 +839,27 @@ void MainWindow::showFrame(int index) {
       errors << QString::fromStdString(e.what());
     }
   }
+  if (show_3d) {
+    pending_3d_index_ = -1;
+    show3D(index, &errors);
+  } else {
+    pending_3d_index_ = index;
+    if (!pending_3d_->isActive()) pending_3d_->start(depth_view_->msUntilRenderDue());
+  }
+  plot_->setCurrentFrame(frame);
+  likelihood_plot_->setCurrentFrame(frame);
+  labels_->advanceTo(frame);  // a key's segment follows playback
+  lanes_->setCurrentFrame(frame);
+  // A stale message would blame this frame for another one's broken file.
+  if (errors.isEmpty())
+    statusBar()->clearMessage();
+  else
+    statusBar()->showMessage(errors.join("; "));
+  emit frameShown(index);
+}
+
+void MainWindow::show3D(int index, QStringList* errors) {
+  const int frame = sequence_->frames()[index];
   // The cloud, the scene and the lines of this frame, rendered once.
   depth_view_->beginChanges();
   std::array<bool, kNumOverlayKinds> visible{};
@@ -848,21 +885,11 @@ void MainWindow::showFrame(int index) {
       depth_view_->setDepth(sequence_->depth(frame), frame);
     } catch (const std::exception& e) {
       depth_view_->setMessage(QString::fromStdString(e.what()), frame);
-      errors << QString::fromStdString(e.what());
+      errors->append(QString::fromStdString(e.what()));
     }
   }
-  plot_->setCurrentFrame(frame);
-  likelihood_plot_->setCurrentFrame(frame);
-  labels_->advanceTo(frame);  // a key's segment follows playback
-  lanes_->setCurrentFrame(frame);
   updatePolylines(frame);
   depth_view_->endChanges();
-  // A stale message would blame this frame for another one's broken file.
-  if (errors.isEmpty())
-    statusBar()->clearMessage();
-  else
-    statusBar()->showMessage(errors.join("; "));
-  emit frameShown(index);
 }
 
 bool MainWindow::runPipeline() {

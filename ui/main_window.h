@@ -32,6 +32,7 @@
 class QAction;
 class QMenu;
 class QProgressBar;
+class QTimer;
 class QToolButton;
 
 namespace triact {
@@ -259,6 +260,9 @@ class MainWindow : public QMainWindow {
   void updatePolylines(int frame);
   // The progress bar and Cancel in the status bar while a run or a retrain goes.
   void showProgressWidgets();
+  // The 3D view brought to frame index `index` (cloud, scene, lines); what fails goes to
+  // `errors`.
+  void show3D(int index, QStringList* errors);
   // The hand's error against the ground truth, into the plot (from results_).
   void showHandErrors();
   // After a cancelled or failed run: the results on disk again, not the partial ones.
@@ -327,6 +331,8 @@ class MainWindow : public QMainWindow {
   int last_index_ = -1;
   int enlarged_camera_ = -1;
   int partial_interval_ms_ = 500;
+  QTimer* pending_3d_ = nullptr;  // brings the 3D view to pending_3d_index_ when it renders next
+  int pending_3d_index_ = -1;
   CloudColours cloud_colours_ = CloudColours::kDepth;
   bool flow_points_ = false;
   QAction* flow_points_action_ = nullptr;

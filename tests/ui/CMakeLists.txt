@@ -33,7 +33,7 @@ target_compile_definitions(ui_test PRIVATE
 find_program(XVFB_RUN xvfb-run REQUIRED)
 foreach(suite CameraOverlayTest CameraOverlayColourTest CameraViewTest DepthCloudTest DepthCloudViewTest
         EventListTest FrameNavigatorTest HandErrorPlotTest LabelDocumentTest LabelLanesTest LikelihoodPlotTest ModelDocumentTest OptionsPanelTest
-        MainWindowReferencesTest MainWindowTest MainWindowRecentTest MainWindowEnlargeTest MainWindowLabelsTest MainWindowResultsTest MainWindowRunTest MainWindowRenderTest)
+        MainWindowReferencesTest MainWindowTest MainWindowRecentTest MainWindowEnlargeTest MainWindowScrubTest MainWindowLabelsTest MainWindowResultsTest MainWindowRunTest MainWindowRenderTest)
   add_test(NAME ui.${suite}
            COMMAND ${XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:ui_test> --gtest_filter=${suite}.*)
   # xvfb-run -a picks a free display by looking for lock files, which two starting at

@@ -292,5 +292,29 @@ TEST(MainWindowEnlargeTest, OneCameraEnlargedByKeyOrDoubleClickAndAllThreeBack) 
   EXPECT_TRUE(window.cameraView(2)->isVisible() && window.cameraView(0)->isVisible());
 }
 
+TEST(MainWindowScrubTest, WhileTheSliderIsDraggedThe3DViewFollowsAtItsRenderRate) {
+  test::TempDir dir;
+  test::writePatternSequence(dir.path());  // frames 0 1 2 4 5
+  MainWindow window;
+  window.setErrorDialogsEnabled(false);
+  window.resize(1000, 700);
+  ASSERT_TRUE(window.openSequence(QString::fromStdString(dir.path())));
+  ASSERT_TRUE(test::showAndWait(&window));
+  window.depthCloudView()->setMinRenderInterval(400);
+  window.depthCloudView()->renderNow();  // it has just rendered: the next is due in 400 ms
+  window.frameNavigator()->slider()->setSliderDown(true);
+  window.setFrameIndex(1);
+  window.setFrameIndex(2);
+  // The cameras follow every frame; the 3D view waits for its next render.
+  EXPECT_EQ(window.cameraView(0)->frame(), 2);
+  EXPECT_EQ(window.depthCloudView()->frame(), 0);
+  EXPECT_TRUE(QTest::qWaitFor([&] { return window.depthCloudView()->frame() == 2; }, 3000));
+  // Not dragging: every view at once.
+  window.frameNavigator()->slider()->setSliderDown(false);
+  window.depthCloudView()->renderNow();
+  window.setFrameIndex(3);
+  EXPECT_EQ(window.depthCloudView()->frame(), 4);
+}
+
 }  // namespace
 }  // namespace triact
