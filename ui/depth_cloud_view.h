@@ -74,6 +74,7 @@ class DepthCloudView : public QVTKOpenGLStereoWidget {
   // as small spheres. Replaces the ones before.
   void setScene(const SceneOverlay& scene);
   int numEllipsoids() const { return num_ellipsoids_; }
+  const std::vector<SceneOverlay::Glyph>& ellipsoids() const { return glyphs_; }
   int numMarkers() const { return num_markers_; }
   // The rig's three cameras as frusta (lines to the image corners, 120 mm deep).
   void setRig(const Rig& rig);

@@ -680,7 +680,8 @@ bool MainWindow::openSequence(const QString& path) {
   rememberRecent(QFileInfo(QString::fromStdString(sequence_->path())).absoluteFilePath());
   last_index_ = -1;
   hand_selection_ = {};  // the new sequence's hand is found as usual until a user marks it
-  selectTrack(-1);
+  selected_track_ = -1;  // (the views are shown afresh below)
+  for (CameraView* v : camera_views_) v->setSelectedTrack(-1);
   setWindowTitle(tr("Triact - %1[*]").arg(QFileInfo(QString::fromStdString(sequence_->path())).fileName()));
 
   std::vector<double> times;
@@ -864,7 +865,10 @@ void MainWindow::show3D(int index, QStringList* errors) {
   depth_view_->beginChanges();
   std::array<bool, kNumOverlayKinds> visible{};
   for (int k = 0; k < kNumOverlayKinds; ++k) visible[k] = overlay_actions_[k]->isChecked();
-  depth_view_->setScene(makeSceneOverlay(*sequence_, results_.get(), frame, visible));
+  SceneOverlay scene = makeSceneOverlay(*sequence_, results_.get(), frame, visible);
+  for (auto& g : scene.ellipsoids)
+    if (g.track_id == selected_track_) g.colour = Qt::white;  // the pick, as in the cameras
+  depth_view_->setScene(scene);
   const SceneFlowFrame* flow = cloud_colours_ == CloudColours::kDepth ? nullptr : sceneFlowAt(index);
   if (flow) {
     std::vector<Eigen::Vector3f> points;
@@ -1060,6 +1064,11 @@ void MainWindow::setEnlargedCamera(int camera) {
 void MainWindow::selectTrack(int track_id) {
   selected_track_ = track_id;
   for (CameraView* v : camera_views_) v->setSelectedTrack(track_id);
+  const int index = navigator_->index();
+  if (sequence_ && index >= 0 && index < static_cast<int>(sequence_->numFrames())) {
+    QStringList errors;
+    show3D(index, &errors);
+  }
   if (track_id >= 0) statusBar()->showMessage(tr("Track %1 selected").arg(track_id), 5000);
 }
 

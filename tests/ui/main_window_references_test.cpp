@@ -19,6 +19,7 @@
 #include "tests/ui/ui_test_util.h"
 #include "ui/agreement_view.h"
 #include "ui/camera_view.h"
+#include "ui/depth_cloud_view.h"
 #include "ui/label_document.h"
 #include "ui/label_lanes.h"
 #include "ui/main_window.h"
@@ -61,6 +62,9 @@ TEST(MainWindowReferencesTest, APickedTrackBecomesTheHandOfTheNextRun) {
   QTest::mouseClick(view, Qt::LeftButton, Qt::NoModifier, view->toWidget(pick->ellipse.center).toPoint());
   EXPECT_EQ(window.selectedTrack(), id);
   EXPECT_EQ(window.cameraView(2)->selectedTrack(), id);  // every view shows the pick
+  int white = 0;
+  for (const auto& g : window.depthCloudView()->ellipsoids()) white += g.track_id == id && g.colour == QColor(Qt::white);
+  EXPECT_EQ(white, 1);  // the 3D view too
 
   QSignalSpy finished(&window, &MainWindow::runFinished);
   QTest::keyClick(&window, Qt::Key_H, Qt::ControlModifier);
