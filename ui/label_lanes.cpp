@@ -6,6 +6,7 @@
 #include <QPainter>
 #include <algorithm>
 #include <cmath>
+#include <tuple>
 
 #include "ui/label_document.h"
 
@@ -86,10 +87,8 @@ int LabelLanes::selectedSegment() const {
 std::optional<std::pair<int, SegmentSide>> LabelLanes::selectedBoundary() const {
   if (!boundary_) return std::nullopt;
   const auto& s = editedSegments();
-  for (int i = 0; i < static_cast<int>(s.size()); ++i) {
-    if (boundary_->second == SegmentSide::kBegin && s[i].begin_frame == boundary_->first) return {{i, SegmentSide::kBegin}};
-    if (boundary_->second == SegmentSide::kEnd && s[i].end_frame + 1 == boundary_->first) return {{i, SegmentSide::kEnd}};
-  }
+  for (int i = 0; i < static_cast<int>(s.size()); ++i)
+    if (segmentEdge(s[i], boundary_->second) == boundary_->first) return {{i, boundary_->second}};
   return std::nullopt;
 }
 
@@ -113,7 +112,7 @@ void LabelLanes::selectBoundaryAt(int frame) {
       selected_begin_ = frame;
       break;
     }
-    if (s[i].end_frame + 1 == frame) {
+    if (segmentEdge(s[i], SegmentSide::kEnd) == frame) {
       boundary_ = {frame, SegmentSide::kEnd};
       selected_begin_ = s[i].begin_frame;
     }
@@ -188,7 +187,7 @@ bool LabelLanes::nudgeBoundary(int delta) {
   const auto edited = moveBoundary(s, b->first, b->second, target);
   if (!applyEdit(edited, tr("Move boundary"))) return false;
   const Segment& moved = document_->segments()[b->first];
-  const int edge = b->second == SegmentSide::kBegin ? moved.begin_frame : moved.end_frame + 1;
+  const int edge = segmentEdge(moved, b->second);
   boundary_ = {edge, b->second};
   selected_begin_ = moved.begin_frame;
   emit frameClicked(edge);
@@ -196,14 +195,25 @@ bool LabelLanes::nudgeBoundary(int delta) {
   return true;
 }
 
+std::optional<std::pair<int, SegmentSide>> LabelLanes::edgeNear(double x) const {
+  const auto& s = editedSegments();
+  std::optional<std::pair<int, SegmentSide>> nearest;
+  double best = kGrabPixels;
+  // The nearest within reach; of two at one place (touching segments) the later segment's
+  // begin, which moves the shared boundary.
+  for (int i = 0; i < static_cast<int>(s.size()); ++i)
+    for (SegmentSide side : {SegmentSide::kBegin, SegmentSide::kEnd}) {
+      const double d = std::abs(xOfFrame(segmentEdge(s[i], side)) - x);
+      if (d <= best) {
+        best = d;
+        nearest = {i, side};
+      }
+    }
+  return nearest;
+}
+
 int LabelLanes::boundaryFrom(int direction) const {
-  std::vector<int> edges;
-  for (const auto& s : editedSegments()) {
-    edges.push_back(s.begin_frame);
-    edges.push_back(s.end_frame + 1);
-  }
-  std::sort(edges.begin(), edges.end());
-  edges.erase(std::unique(edges.begin(), edges.end()), edges.end());
+  const std::vector<int> edges = segmentEdges(editedSegments());
   if (direction > 0) {
     auto it = std::upper_bound(edges.begin(), edges.end(), current_frame_);
     return it == edges.end() ? -1 : *it;
@@ -281,7 +291,7 @@ void LabelLanes::paintEvent(QPaintEvent*) {
   const auto boundary = selectedBoundary();
   if (boundary && !dragging_) {
     const Segment& s = edited[boundary->first];
-    const double bx = xOfFrame(boundary->second == SegmentSide::kBegin ? s.begin_frame : s.end_frame + 1);
+    const double bx = xOfFrame(segmentEdge(s, boundary->second));
     painter.setPen(QPen(QColor(kCursor), 3.0));
     painter.drawLine(QPointF(bx, r0.top() - 2), QPointF(bx, r0.bottom() + 2));
   }
@@ -299,24 +309,13 @@ void LabelLanes::mousePressEvent(QMouseEvent* event) {
   const int frame = frameAtX(p.x());
   const QRect r0 = laneRect(0);
   if (document_ && p.y() >= r0.top() - kLaneGap && p.y() <= r0.bottom() + kLaneGap) {
-    // A boundary within a few pixels is grabbed; the nearest one when several are.
+    // A boundary within a few pixels is grabbed.
     const auto& s = editedSegments();
-    double best = kGrabPixels;
-    drag_index_ = -1;
-    for (int i = 0; i < static_cast<int>(s.size()); ++i) {
-      for (SegmentSide side : {SegmentSide::kBegin, SegmentSide::kEnd}) {
-        const double d = std::abs(xOfFrame(side == SegmentSide::kBegin ? s[i].begin_frame : s[i].end_frame + 1) - p.x());
-        if (d <= best) {
-          best = d;
-          drag_index_ = i;
-          drag_side_ = side;
-        }
-      }
-    }
-    if (drag_index_ >= 0) {
+    if (const auto grabbed = edgeNear(p.x())) {
+      std::tie(drag_index_, drag_side_) = *grabbed;
       dragging_ = true;
       drag_start_ = drag_preview_ = s;
-      selectBoundaryAt(drag_side_ == SegmentSide::kBegin ? s[drag_index_].begin_frame : s[drag_index_].end_frame + 1);
+      selectBoundaryAt(segmentEdge(s[drag_index_], drag_side_));
     } else {
       selectSegment(segmentAt(s, frame));
     }
@@ -327,12 +326,9 @@ void LabelLanes::mousePressEvent(QMouseEvent* event) {
 void LabelLanes::mouseMoveEvent(QMouseEvent* event) {
   if (!(event->buttons() & Qt::LeftButton)) {
     // Show where a boundary can be grabbed.
-    bool near = false;
     const QRect r0 = laneRect(0);
-    if (event->localPos().y() >= r0.top() && event->localPos().y() <= r0.bottom())
-      for (const auto& s : editedSegments())
-        near = near || std::abs(xOfFrame(s.begin_frame) - event->localPos().x()) <= kGrabPixels ||
-               std::abs(xOfFrame(s.end_frame + 1) - event->localPos().x()) <= kGrabPixels;
+    const bool near = event->localPos().y() >= r0.top() && event->localPos().y() <= r0.bottom() &&
+                      edgeNear(event->localPos().x()).has_value();
     setCursor(near ? Qt::SizeHorCursor : Qt::ArrowCursor);
     return QWidget::mouseMoveEvent(event);
   }
@@ -354,7 +350,7 @@ void LabelLanes::mouseReleaseEvent(QMouseEvent* event) {
   const SegmentSide side = drag_side_;
   if (applyEdit(preview, tr("Move boundary"))) {
     const Segment& s = preview[index];
-    boundary_ = {side == SegmentSide::kBegin ? s.begin_frame : s.end_frame + 1, side};
+    boundary_ = {segmentEdge(s, side), side};
     selected_begin_ = s.begin_frame;
   }
   update();

@@ -89,6 +89,8 @@ class LabelLanes : public QWidget {
  private:
   int numLanes() const { return hasComparison() ? 3 : 2; }
   int targetSegment() const;  // selected, else under the current frame, else -1
+  // The boundary (segment, side) drawn within a few pixels of x on the edited lane, if any.
+  std::optional<std::pair<int, SegmentSide>> edgeNear(double x) const;
   const std::vector<Segment>& editedSegments() const;
   void paintLane(QPainter& painter, int lane, const std::vector<Segment>& segments, const QString& name);
   bool applyEdit(const std::vector<Segment>& segments, const QString& text);

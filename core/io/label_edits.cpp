@@ -106,12 +106,12 @@ std::vector<Segment> eraseSegment(const std::vector<Segment>& segments, int inde
   return out;
 }
 
-std::vector<int> segmentBoundaries(const std::vector<Segment>& segments) {
+std::vector<int> segmentEdges(const std::vector<Segment>& segments) {
   std::vector<int> frames;
   frames.reserve(2 * segments.size());
   for (const auto& s : segments) {
-    frames.push_back(s.begin_frame);
-    frames.push_back(s.end_frame);
+    frames.push_back(segmentEdge(s, SegmentSide::kBegin));
+    frames.push_back(segmentEdge(s, SegmentSide::kEnd));
   }
   std::sort(frames.begin(), frames.end());
   frames.erase(std::unique(frames.begin(), frames.end()), frames.end());

@@ -32,9 +32,13 @@ std::vector<Segment> splitSegment(const std::vector<Segment>& segments, int inde
 std::vector<Segment> mergeWithNext(const std::vector<Segment>& segments, int index);
 std::vector<Segment> setSegmentAction(const std::vector<Segment>& segments, int index, const std::string& action);
 std::vector<Segment> eraseSegment(const std::vector<Segment>& segments, int index);
-// The frames where a segment begins or ends, sorted, each once: where "jump to the
-// previous/next boundary" goes.
-std::vector<int> segmentBoundaries(const std::vector<Segment>& segments);
+// The edge of a segment's side, as a frame: its begin frame, or the frame after its end (so
+// that touching segments share one edge).
+inline int segmentEdge(const Segment& s, SegmentSide side) {
+  return side == SegmentSide::kBegin ? s.begin_frame : s.end_frame + 1;
+}
+// Every segment's edges, sorted, each once: where "jump to the previous/next boundary" goes.
+std::vector<int> segmentEdges(const std::vector<Segment>& segments);
 
 // Labelling with a key per action while the frames go by, as in ELAN's segmentation mode:
 // press() starts a segment of an action at the current frame and ends the open one before

@@ -69,7 +69,10 @@ TEST(LabelEdits, SplitMergeRelabelAndErase) {
   EXPECT_EQ(mergeWithNext(kThree, 2), kThree);
   EXPECT_EQ(setSegmentAction(kThree, 2, "clean")[2], (Segment{25, 30, "clean"}));
   EXPECT_EQ(eraseSegment(kThree, 0), (Segments{{10, 19, "transfer"}, {25, 30, "plug"}}));
-  EXPECT_EQ(segmentBoundaries(kThree), (std::vector<int>{0, 9, 10, 19, 25, 30}));
+  // Edges: where a segment begins, or the frame after it ends (10 is both).
+  EXPECT_EQ(segmentEdges(kThree), (std::vector<int>{0, 10, 20, 25, 31}));
+  EXPECT_EQ(segmentEdge(kThree[1], SegmentSide::kBegin), 10);
+  EXPECT_EQ(segmentEdge(kThree[1], SegmentSide::kEnd), 20);
 }
 
 TEST(LabelEdits, LiveLabellingFollowsTheFramesAndEndsTheOpenSegment) {
