@@ -500,9 +500,7 @@ void MainWindow::labelsChanged() {
 std::vector<Segment> MainWindow::readLabelsFile(const QString& path, QString* tier_note) const {
   const std::string file = QDir::cleanPath(path).toStdString();
   if (!path.endsWith(".eaf", Qt::CaseInsensitive)) return readLabels(file, sequence_->task());
-  std::vector<double> times;
-  for (int f : sequence_->frames()) times.push_back(sequence_->timeMs(f));
-  const auto tiers = readEaf(file, FrameClock(sequence_->frames(), times), sequence_->task());
+  const auto tiers = readEaf(file, FrameClock(sequence_->frames(), frame_times_), sequence_->task());
   auto it = std::find_if(tiers.begin(), tiers.end(), [](const EafTier& t) { return t.name == "labels"; });
   if (it == tiers.end()) it = tiers.begin();
   if (tier_note && tiers.size() > 1)
@@ -548,9 +546,7 @@ bool MainWindow::exportLabels(const QString& path) {
       std::vector<EafTier> tiers = {{"labels", labels_->segments()}};
       if (results_ && !results_->segments.empty()) tiers.push_back({"run", results_->segments});
       if (lanes_->hasComparison()) tiers.push_back({"comparison", lanes_->comparison()});
-      std::vector<double> times;
-      for (int f : sequence_->frames()) times.push_back(sequence_->timeMs(f));
-      writeEaf(file, tiers, FrameClock(sequence_->frames(), times), sequence_->task());
+      writeEaf(file, tiers, FrameClock(sequence_->frames(), frame_times_), sequence_->task());
     } else {
       writeLabels(file, labels_->segments());
     }
@@ -684,14 +680,14 @@ bool MainWindow::openSequence(const QString& path) {
   for (CameraView* v : camera_views_) v->setSelectedTrack(-1);
   setWindowTitle(tr("Triact - %1[*]").arg(QFileInfo(QString::fromStdString(sequence_->path())).fileName()));
 
-  std::vector<double> times;
-  times.reserve(sequence_->numFrames());
+  frame_times_.clear();
+  frame_times_.reserve(sequence_->numFrames());
   times_.clear();
   for (int frame : sequence_->frames()) {
-    times.push_back(sequence_->timeMs(frame));
-    times_[frame] = times.back();
+    frame_times_.push_back(sequence_->timeMs(frame));
+    times_[frame] = frame_times_.back();
   }
-  navigator_->setFrames(sequence_->frames(), times);
+  navigator_->setFrames(sequence_->frames(), frame_times_);
   depth_view_->setCamera(sequence_->rig().cam(0));
   depth_view_->setRig(sequence_->rig());
   depth_view_->clearPicks();
@@ -736,7 +732,7 @@ QString MainWindow::loadResults() {
   likelihood_plot_->clear();
   likelihood_plot_->hide();
   lanes_->setRecognised({});
-  const std::string dir = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
+  const std::string dir = resultsDir();
   if (!hasRunResults(dir)) return {};
   try {
     results_ = std::make_shared<const RunResults>(readRunResults(dir));
@@ -928,14 +924,12 @@ bool MainWindow::runPipeline() {
       return false;
     }
   }
-  const std::string out = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
+  const std::string out = resultsDir();
   run_thread_ = new PipelineThread(sequence_, pipeline_options_, model, out, hand_selection_, this);
   run_thread_->setPartialInterval(partial_interval_ms_);
   // The results so far, shown as they come: the overlays and the error plot follow the run.
   connect(run_thread_, &PipelineThread::partialResults, this, [this](std::shared_ptr<const RunResults> so_far) {
-    if (!run_thread_ || !sequence_ ||
-        (std::filesystem::path(sequence_->path()) / kResultsFolder).string() != run_thread_->outDir())
-      return;
+    if (!runIsForOpenSequence()) return;
     results_ = so_far;
     showHandErrors();
     plot_->show();
@@ -947,10 +941,9 @@ bool MainWindow::runPipeline() {
     run_progress_->setValue(done);
   });
   connect(run_thread_, &PipelineThread::succeeded, this, [this](int frames, double seconds) {
-    const std::string out = run_thread_->outDir();
     QString status = tr("Run finished: %1 frames in %2 s").arg(frames).arg(seconds, 0, 'f', 1);
     // The window may have opened another sequence meanwhile: only its own results are shown.
-    if (sequence_ && (std::filesystem::path(sequence_->path()) / kResultsFolder).string() == out) {
+    if (runIsForOpenSequence()) {
       const QString results_error = loadResults();
       labelsChanged();  // the agreement with the new run
       showFrame(navigator_->index());
@@ -1005,12 +998,18 @@ void MainWindow::hideProgressWidgets() {
 
 void MainWindow::restoreResults() {
   // What a run showed as it went is not on disk: back to what is.
-  if (!sequence_ || !run_thread_ ||
-      (std::filesystem::path(sequence_->path()) / kResultsFolder).string() != run_thread_->outDir())
-    return;
+  if (!runIsForOpenSequence()) return;
   loadResults();
   labelsChanged();
   showFrame(navigator_->index());
+}
+
+std::string MainWindow::resultsDir() const {
+  return (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
+}
+
+bool MainWindow::runIsForOpenSequence() const {
+  return run_thread_ && sequence_ && resultsDir() == run_thread_->outDir();
 }
 
 void MainWindow::showHandErrors() {
@@ -1242,7 +1241,7 @@ bool MainWindow::retrain() {
   if (!confirmLabelsSaved()) return false;  // training reads labels.csv
   RecognitionModel keep;
   if (model_doc_->isLoaded()) keep = model_doc_->model();
-  const std::string out = (std::filesystem::path(sequence_->path()) / kResultsFolder).string();
+  const std::string out = resultsDir();
   retrain_thread_ = new RetrainThread(project_, keep, sequence_, out, this);
   connect(retrain_thread_, &RetrainThread::progressed, this, [this](int done, int total, const QString& what) {
     run_progress_->setRange(0, total);

@@ -263,6 +263,11 @@ class MainWindow : public QMainWindow {
   // The 3D view brought to frame index `index` (cloud, scene, lines); what fails goes to
   // `errors`.
   void show3D(int index, QStringList* errors);
+  // Where the open sequence's run results lie (SEQ/triact).
+  std::string resultsDir() const;
+  // Whether the run going writes the open sequence's results (the window may have opened
+  // another sequence since it started).
+  bool runIsForOpenSequence() const;
   // The hand's error against the ground truth, into the plot (from results_).
   void showHandErrors();
   // After a cancelled or failed run: the results on disk again, not the partial ones.
@@ -315,7 +320,8 @@ class MainWindow : public QMainWindow {
   std::map<std::string, QAction*> label_actions_;
   QAction* undo_ = nullptr;
   QAction* redo_ = nullptr;
-  std::map<int, double> times_;  // frame -> time, ms
+  std::vector<double> frame_times_;  // of sequence_->frames(), ms
+  std::map<int, double> times_;      // frame -> time, ms (what the scoring takes)
   QuestionHandler ask_;
 
   HandSelection hand_selection_;
