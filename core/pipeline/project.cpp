@@ -1,11 +1,10 @@
 #include "core/pipeline/project.h"
 
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/io/csv.h"
+#include "core/io/json_file.h"
 #include "core/util/error.h"
 
 namespace fs = std::filesystem;
@@ -31,14 +30,7 @@ std::string relativeTo(const fs::path& base, const std::string& p) {
 }  // namespace
 
 Project readProject(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw fileError(path, "cannot be read");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw fileError(path, std::string("is not valid JSON: ") + e.what());
-  }
+  const nlohmann::json j = readJsonFile(path);
   if (!j.is_object() || j.value("format", "") != kFormat)
     throw keyError(path, "format", std::string("expected \"") + kFormat + "\"; this is not a Triact project");
   if (!j.contains("version") || !j["version"].is_number_integer() || j["version"].get<int>() != kProjectVersion)

@@ -2,11 +2,10 @@
 
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <nlohmann/json.hpp>
-#include <sstream>
 
 #include "core/io/csv.h"
+#include "core/io/json_file.h"
 #include "core/util/error.h"
 
 namespace triact {
@@ -72,26 +71,12 @@ void saveModel(const std::string& dir, const RecognitionModel& m) {
   }
 }
 
-namespace {
-
-nlohmann::json readJson(const std::string& path) {
-  std::ifstream in(path);
-  if (!in) throw fileError(path, "cannot be read");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw fileError(path, std::string("not valid JSON: ") + e.what());
-  }
-}
-
-}  // namespace
-
 RecognitionModel loadModel(const std::string& dir) {
   if (!fs::is_directory(dir)) throw fileError(dir, "is not a model folder (train one with: triact train SEQ... --model DIR)");
   RecognitionModel m;
   const std::string model_path = (fs::path(dir) / "model.json").string();
   if (!fs::exists(model_path)) throw fileError(model_path, "missing: not a model folder");
-  const nlohmann::json j = readJson(model_path);
+  const nlohmann::json j = readJsonFile(model_path);
   try {
     if (j.value("format", "") != "triact-model") throw keyError(model_path, "format", "expected \"triact-model\"");
     if (!j.contains("version") || !j["version"].is_number_integer())
@@ -119,7 +104,7 @@ RecognitionModel loadModel(const std::string& dir) {
     throw fileError(model_path, std::string("malformed: ") + e.what());
   }
   const std::string refs_path = (fs::path(dir) / "references.json").string();
-  const nlohmann::json refs = readJson(refs_path);
+  const nlohmann::json refs = readJsonFile(refs_path);
   try {
     if (!refs.is_array()) throw fileError(refs_path, "expected an array of reference trajectories");
     for (const auto& r : refs) {
