@@ -158,6 +158,12 @@ vtkPolyData* unitSphere() {
   return sphere->GetOutput();
 }
 
+void appendColour(vtkUnsignedCharArray* colours, const QColor& c) {
+  const unsigned char rgb[3] = {static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
+                                static_cast<unsigned char>(c.blue())};
+  colours->InsertNextTypedTuple(rgb);
+}
+
 // Appends the unit sphere mapped by x -> centre + A x, its cells in `colour`.
 void appendSphere(const Eigen::Vector3d& centre, const Eigen::Matrix3d& a, const QColor& colour, vtkPoints* points,
                   vtkCellArray* polys, vtkUnsignedCharArray* colours) {
@@ -169,8 +175,6 @@ void appendSphere(const Eigen::Vector3d& centre, const Eigen::Matrix3d& a, const
     const Eigen::Vector3d x = centre + a * Eigen::Vector3d(p[0], p[1], p[2]);
     points->InsertNextPoint(x.x(), x.y(), x.z());
   }
-  const unsigned char rgb[3] = {static_cast<unsigned char>(colour.red()), static_cast<unsigned char>(colour.green()),
-                                static_cast<unsigned char>(colour.blue())};
   vtkCellArray* cells = sphere->GetPolys();
   cells->InitTraversal();
   vtkIdType n = 0;
@@ -180,7 +184,7 @@ void appendSphere(const Eigen::Vector3d& centre, const Eigen::Matrix3d& a, const
     shifted->Reset();
     for (vtkIdType k = 0; k < n; ++k) shifted->InsertNextId(base + ids[k]);
     polys->InsertNextCell(shifted);
-    colours->InsertNextTypedTuple(rgb);
+    appendColour(colours, colour);
   }
 }
 
@@ -243,16 +247,13 @@ void DepthCloudView::setRig(const Rig& rig) {
       const Eigen::Vector3d p = cam.backProject(corners[k], depth);
       ids[k] = points->InsertNextPoint(p.x(), p.y(), p.z());
     }
-    const QColor colour = colours_of[c];
-    const unsigned char rgb[3] = {static_cast<unsigned char>(colour.red()), static_cast<unsigned char>(colour.green()),
-                                  static_cast<unsigned char>(colour.blue())};
     for (int k = 0; k < 4; ++k) {
       const vtkIdType edge[2] = {apex, ids[k]};
       lines->InsertNextCell(2, edge);
-      colours->InsertNextTypedTuple(rgb);
+      appendColour(colours, colours_of[c]);
       const vtkIdType side[2] = {ids[k], ids[(k + 1) % 4]};
       lines->InsertNextCell(2, side);
-      colours->InsertNextTypedTuple(rgb);
+      appendColour(colours, colours_of[c]);
     }
   }
   frusta_->Initialize();
@@ -344,22 +345,17 @@ void DepthCloudView::updatePicks() {
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> polys, lines;
   auto colours = colourArray();
+  if (picks_.size() == 2) {
+    // Lines come before polys in a poly data's cells: the line's colour goes first.
+    const vtkIdType line[2] = {points->InsertNextPoint(picks_[0].data()), points->InsertNextPoint(picks_[1].data())};
+    lines->InsertNextCell(2, line);
+    appendColour(colours, Qt::white);
+  }
   for (const auto& p : picks_) appendSphere(p, Eigen::Matrix3d::Identity() * 10.0, QColor(Qt::white), points, polys, colours);
   picked_->Initialize();
   picked_->SetPoints(points);
+  picked_->SetLines(lines);
   picked_->SetPolys(polys);
-  if (picks_.size() == 2) {
-    // Lines come before polys in a poly data's cells: the line's colour goes first.
-    const vtkIdType a = points->InsertNextPoint(picks_[0].data()), b = points->InsertNextPoint(picks_[1].data());
-    const vtkIdType line[2] = {a, b};
-    lines->InsertNextCell(2, line);
-    auto all = colourArray();
-    const unsigned char white[3] = {255, 255, 255};
-    all->InsertNextTypedTuple(white);
-    for (vtkIdType i = 0; i < colours->GetNumberOfTuples(); ++i) all->InsertNextTuple(colours->GetTuple(i));
-    colours = all;
-    picked_->SetLines(lines);
-  }
   picked_->GetCellData()->SetScalars(colours);
   picked_->Modified();
   updateCaption();
@@ -404,18 +400,13 @@ QImage DepthCloudView::picture() {
 void DepthCloudView::setPolylines(const std::vector<Polyline>& lines) {
   vtkNew<vtkPoints> points;
   vtkNew<vtkCellArray> cells;
-  vtkNew<vtkUnsignedCharArray> colours;
-  colours->SetNumberOfComponents(3);
-  colours->SetName("colour");
+  auto colours = colourArray();
   num_polylines_ = 0;
   for (const Polyline& line : lines) {
     if (line.points.size() < 2) continue;
     cells->InsertNextCell(static_cast<vtkIdType>(line.points.size()));
     for (const auto& p : line.points) cells->InsertCellPoint(points->InsertNextPoint(p.x(), p.y(), p.z()));
-    const unsigned char rgb[3] = {static_cast<unsigned char>(line.colour.red()),
-                                  static_cast<unsigned char>(line.colour.green()),
-                                  static_cast<unsigned char>(line.colour.blue())};
-    colours->InsertNextTypedTuple(rgb);
+    appendColour(colours, line.colour);
     ++num_polylines_;
   }
   lines_->SetPoints(points);
@@ -503,16 +494,11 @@ void DepthCloudView::setColouredPoints(const std::vector<Eigen::Vector3f>& world
   cloud_.points = world;
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
-  vtkNew<vtkUnsignedCharArray> rgb;
-  rgb->SetNumberOfComponents(3);
-  rgb->SetName("colour");
+  auto rgb = colourArray();
   vtkNew<vtkCellArray> vertices;
   for (size_t i = 0; i < world.size(); ++i) {
     const vtkIdType id = points->InsertNextPoint(world[i].x(), world[i].y(), world[i].z());
-    const QColor c = i < colours.size() ? colours[i] : QColor(Qt::gray);
-    const unsigned char v[3] = {static_cast<unsigned char>(c.red()), static_cast<unsigned char>(c.green()),
-                                static_cast<unsigned char>(c.blue())};
-    rgb->InsertNextTypedTuple(v);
+    appendColour(rgb, i < colours.size() ? colours[i] : QColor(Qt::gray));
     vertices->InsertNextCell(1, &id);
   }
   poly_data_->Initialize();
