@@ -16,6 +16,7 @@ void TrackerOptions::check() const {
     throw Error("tracker option birth/merge distance: expected positive distances");
   if (!(wrist_offset_mm >= 0.0)) throw Error("tracker option wrist_offset_mm: expected a distance >= 0");
   if (cluster_pull < 0.0 || cluster_pull > 1.0) throw Error("tracker option cluster_pull: expected 0 to 1");
+  if (hand_shift_gain < 0.0 || hand_shift_gain > 1.0) throw Error("tracker option hand_shift_gain: expected 0 to 1");
 }
 
 Tracker::Tracker(const Rig& rig, const TrackerOptions& options) : rig_(rig), options_(options) { options_.check(); }
@@ -121,14 +122,32 @@ void Tracker::movePiece(Ellipsoid& e, const TargetModel& model, const SceneFlowF
   }
 }
 
+Eigen::Vector3d Tracker::flowDisplacement(const std::vector<Eigen::Vector3f>& points,
+                                          const std::vector<Eigen::Vector3f>& velocities, double dt_s) const {
+  const double sigma = options_.hand_sigma_mm;
+  const double limit2 = std::pow(options_.hand_truncation * sigma, 2);
+  Eigen::Vector3d sum = Eigen::Vector3d::Zero();
+  double mass = 0.0;
+  for (size_t n = 0; n < points.size(); ++n) {
+    const Eigen::Vector3d step = velocities[n].cast<double>() * dt_s;
+    const double d2 = (points[n].cast<double>() - step - palm_).squaredNorm();
+    if (d2 > limit2) continue;
+    const double w = std::exp(-0.5 * d2 / (sigma * sigma));
+    sum += w * step;
+    mass += w;
+  }
+  return mass > 0.0 ? Eigen::Vector3d(sum / mass) : Eigen::Vector3d::Zero();
+}
+
 void Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const std::vector<Eigen::Vector3f>& points,
-                       const std::vector<float>& greys) {
+                       const std::vector<Eigen::Vector3f>& velocities, const std::vector<float>& greys, double dt_s) {
   // The image stage has turned the hand's ellipsoid; its centre follows the hand's own
   // point-cloud mean shift from the last palm position. Without moving points under the
   // kernel the hand holds still (or is hidden): it stays.
+  if (options_.hand_flow && dt_s > 0.0) palm_ += flowDisplacement(points, velocities, dt_s);
   const HandShift shift = handMeanShift(palm_, model, points, greys);
   if (shift.found) {
-    palm_ = shift.palm;
+    palm_ += options_.hand_shift_gain * (shift.palm - palm_);
     hidden_steps_ = 0;
     if (const auto axis = handAxis(palm_, points)) hand_axis_ = *axis;
   } else {
@@ -160,15 +179,19 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
   TrackerFrame out;
   out.frame = sf.frame;
   // The moving points with their grey values, for the point-cloud stage.
-  std::vector<Eigen::Vector3f> points;
+  std::vector<Eigen::Vector3f> points, velocities;
   std::vector<float> greys;
   for (const auto& p : sf.points) {
     if (!p.moving) continue;
     points.push_back(p.world);
+    velocities.push_back(p.velocity);
     const int u = std::clamp(cvRound(p.pixel.x), 0, images[0].cols - 1);
     const int v = std::clamp(cvRound(p.pixel.y), 0, images[0].rows - 1);
     greys.push_back(images[0].at<uint8_t>(v, u));
   }
+
+  const double dt_s = last_time_ms_ >= 0.0 && sf.has_velocity ? (sf.time_ms - last_time_ms_) / 1000.0 : 0.0;
+  last_time_ms_ = sf.time_ms;
 
   // 1. Move every track: image stage, then point-cloud stage; update its model.
   for (auto& t : tracks_) {
@@ -176,7 +199,7 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
     MeanShiftResult first = imageMeanShift(t.ellipsoid, t.model, images, rig_, options_.mean_shift);
     Ellipsoid e = first.ellipsoid;
     if (t.id == hand_id_) {
-      moveHand(e, t.model, points, greys);
+      moveHand(e, t.model, points, velocities, greys, dt_s);
     } else {
       movePiece(e, t.model, sf, points, greys);
     }

@@ -37,6 +37,14 @@ struct TrackerOptions {
   double hand_distal_bias = 0.1;     // preference for the arm's distal end, per sigma
   bool hand_appearance = false;      // weight points by the hand's target model, as eq. (1): off, as the
                                      // hand's greys match the forearm's (mean error 150 -> 87 mm, track_09)
+  // [ours] Before its mean shift the palm moves with the scene flow of the points that were
+  // around it in the previous frame; then only this fraction of the mean shift's correction
+  // is applied (1: the mean shift alone). The mean shift alone is drawn to wherever the
+  // moving points are densest, the fingers or the forearm; the flow carries the palm with the
+  // hand's own points. Over the 9 tracking sequences: mean error 88.6 -> 79.0 mm, the worst
+  // sequence 167 -> 110 mm (gain 0.15: about the same; 1: no change).
+  bool hand_flow = true;
+  double hand_shift_gain = 0.3;
   int hand_min_points = 20;          // fewer moving points under the kernel: the hand holds still or is hidden
   double hand_radius_mm = 90.0;      // the hand's own points, for its axis
   double arm_radius_mm = 250.0;      // the arm around the hand: which end of the hand's axis is the wrist
@@ -92,7 +100,10 @@ class Tracker {
   void movePiece(Ellipsoid& e, const TargetModel& model, const SceneFlowFrame& sf,
                  const std::vector<Eigen::Vector3f>& points, const std::vector<float>& greys) const;
   void moveHand(Ellipsoid& e, const TargetModel& model, const std::vector<Eigen::Vector3f>& points,
-                const std::vector<float>& greys);
+                const std::vector<Eigen::Vector3f>& velocities, const std::vector<float>& greys, double dt_s);
+  // The palm's displacement by the flow of the points that were near it a step ago (none: zero).
+  Eigen::Vector3d flowDisplacement(const std::vector<Eigen::Vector3f>& points,
+                                   const std::vector<Eigen::Vector3f>& velocities, double dt_s) const;
   // A new track on `e`, its model from the frame's images; recorded as born in `out`.
   Track& startTrack(const Ellipsoid& e, const std::array<cv::Mat, 3>& images, int frame, TrackerFrame& out);
   void adoptHand(Track& t, bool reinitialised, TrackerFrame& out);
@@ -106,6 +117,7 @@ class Tracker {
   int hand_id_ = -1;
   Eigen::Vector3d palm_ = Eigen::Vector3d::Zero();                // the hand's position
   Eigen::Vector3d hand_axis_ = Eigen::Vector3d(0.0, -1.0, 0.0);  // unit, palm towards wrist
+  double last_time_ms_ = -1.0;
   int hidden_steps_ = 0;                                          // steps without points under the hand's kernel
 };
 

@@ -8,9 +8,12 @@ namespace {
 
 using test::idealRig;
 
+constexpr double kFrameMs = 71.4;
+
 SceneFlowFrame frameWithObjects(int frame, const std::vector<Eigen::Vector3d>& centres) {
   SceneFlowFrame f;
   f.frame = frame;
+  f.time_ms = kFrameMs * frame;
   f.has_velocity = true;
   for (const auto& c : centres) {
     SceneObject o;
@@ -48,10 +51,12 @@ TEST(Tracker, DuplicatesMergeAndExplainedClustersStartNoTrack) {
 
 // Moving points on a synthetic arm in the ideal rig (world = cam0: y down, z depth): a
 // forearm from the elbow down to the wrist, then a denser hand below it.
-void addArm(SceneFlowFrame& f, const Eigen::Vector3d& wrist) {
+// `step`: how far the arm moved since the last frame (the points' scene flow).
+void addArm(SceneFlowFrame& f, const Eigen::Vector3d& wrist, const Eigen::Vector3d& step = Eigen::Vector3d::Zero()) {
   auto add = [&](const Eigen::Vector3d& p) {
     ScenePoint s;
     s.world = p.cast<float>();
+    s.velocity = (step * (1000.0 / kFrameMs)).cast<float>();
     s.moving = true;
     f.points.push_back(s);
   };
@@ -79,18 +84,49 @@ TEST(Tracker, HandFollowsTheEndOfTheArmAndNotTheForearm) {
   const auto images = test::uniformImages(128);
   TrackerFrame f;
   Eigen::Vector3d w = wrist;
+  const Eigen::Vector3d motion(12.0, 4.0, 0.0);  // the arm moves by 12.6 mm per step
   for (int step = 0; step < 12; ++step) {
     SceneFlowFrame sf = frameWithObjects(step, {});
-    addArm(sf, w);
+    addArm(sf, w, motion);
     f = tracker.step(sf, images);
-    w += Eigen::Vector3d(12.0, 4.0, 0.0);  // the arm moves by 12.6 mm per step
+    w += motion;
   }
-  w -= Eigen::Vector3d(12.0, 4.0, 0.0);
+  w -= motion;
   ASSERT_TRUE(f.hand.has_value());
   // The wrist estimate is near the true wrist, not up the forearm (the plain centroid of the
   // arm's points lies 60 mm up the arm, the forearm's middle 130 mm).
   EXPECT_LT((*f.hand - w).norm(), 30.0) << f.hand->transpose();
   EXPECT_FALSE(f.hand_reinitialised);
+}
+
+// With no mean-shift correction at all, the hand follows its points' scene flow alone, and
+// without the flow it stays where it was.
+TEST(Tracker, HandMovesWithTheSceneFlowOfItsPoints) {
+  const Eigen::Vector3d motion(10.0, -5.0, 0.0);
+  for (const bool flow : {true, false}) {
+    TrackerOptions o;
+    o.hand_flow = flow;
+    o.hand_shift_gain = 0.0;
+    Tracker tracker(idealRig(), o);
+    const Eigen::Vector3d wrist(0, 0, 2500);
+    tracker.setHandSeed(wrist + Eigen::Vector3d(0, 75, 0));
+    const auto images = test::uniformImages(128);
+    Eigen::Vector3d w = wrist, first_estimate;
+    TrackerFrame f;
+    for (int step = 0; step <= 10; ++step) {
+      SceneFlowFrame sf = frameWithObjects(step, {});
+      addArm(sf, w, motion);
+      f = tracker.step(sf, images);
+      ASSERT_TRUE(f.hand.has_value());
+      if (step == 0) first_estimate = *f.hand;
+      w += motion;
+    }
+    // The arm moved 112 mm. Without the flow the palm stays; its wrist estimate turns a little
+    // with the hand's axis, which it takes from whatever points are still under it.
+    const Eigen::Vector3d expected = flow ? Eigen::Vector3d(10.0 * motion) : Eigen::Vector3d::Zero();
+    EXPECT_LT((*f.hand - first_estimate - expected).norm(), flow ? 2.0 : 20.0)
+        << "flow " << flow << ": " << (*f.hand - first_estimate).transpose();
+  }
 }
 
 TEST(Tracker, HandHoldsStillWithoutPointsAndIsReinitialisedFromAMovingTrackNearIt) {
