@@ -141,8 +141,9 @@ Eigen::Vector3d Tracker::flowDisplacement(const std::vector<Eigen::Vector3f>& po
 
 void Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const std::vector<Eigen::Vector3f>& points,
                        const std::vector<Eigen::Vector3f>& velocities, const std::vector<float>& greys, double dt_s) {
-  // The image stage has turned the hand's ellipsoid; its centre follows the hand's own
-  // point-cloud mean shift from the last palm position. Without moving points under the
+  // The image stage has turned the hand's ellipsoid; its centre is the palm, which moves with
+  // the scene flow of the points around it (hand_flow) and then hand_shift_gain of the way to
+  // where the hand's own point-cloud mean shift converges. Without moving points under the
   // kernel the hand holds still (or is hidden): it stays.
   if (options_.hand_flow && dt_s > 0.0) palm_ += flowDisplacement(points, velocities, dt_s);
   const HandShift shift = handMeanShift(palm_, model, points, greys);
