@@ -6,7 +6,12 @@ namespace triact {
 
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames, int lag) {
   std::vector<Segment> runs;
-  for (const auto& f : frames) {
+  // The frames before the first one with a full window of some track (no relevant track) are
+  // the start-up, in which nothing was recognised: they are no segment, not even unknown.
+  size_t start = 0;
+  while (start < frames.size() && frames[start].track_id < 0) ++start;
+  for (size_t i = start; i < frames.size(); ++i) {
+    const RecognitionFrame& f = frames[i];
     if (!runs.empty() && runs.back().action == f.action) {
       runs.back().end_frame = f.frame;
     } else {
@@ -19,14 +24,19 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
     const bool short_run = r.end_frame - r.begin_frame + 1 < min_frames;
     if (!out.empty() && (short_run || out.back().action == r.action)) {
       out.back().end_frame = r.end_frame;
+    } else if (out.size() == 1 && out.back().end_frame - out.back().begin_frame + 1 < min_frames) {
+      // A short first run has no run before it to join: the run after it takes it over.
+      out.back().end_frame = r.end_frame;
+      out.back().action = r.action;
     } else {
       out.push_back(r);
     }
   }
   if (lag > 0 && !out.empty()) {
-    const int first = out.front().begin_frame, last = out.back().end_frame;
+    // After a start-up the first segment moves back too; else it begins at the first frame.
+    const int first = frames.front().frame, last = out.back().end_frame;
     for (size_t i = 0; i < out.size(); ++i) {
-      out[i].begin_frame = i == 0 ? first : std::max(first, out[i].begin_frame - lag);
+      out[i].begin_frame = i == 0 && start == 0 ? first : std::max(first, out[i].begin_frame - lag);
       out[i].end_frame = i + 1 == out.size() ? last : std::max(first, out[i].end_frame - lag);
     }
     // A segment shorter than the lag may vanish at the start.

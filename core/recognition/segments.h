@@ -9,7 +9,9 @@
 namespace triact {
 
 // Runs of one action over consecutive frames; a run shorter than min_frames joins the run
-// before it (the recogniser's flicker is no segment of its own). A frame's action is that of
+// before it (the recogniser's flicker is no segment of its own), the first such run the one
+// after it. The start-up, the first frames before any track has a full window (no relevant
+// track), is no segment: nothing was recognised there. A frame's action is that of
 // the window ending there, whose middle lies `lag` frames earlier: the segments are moved back
 // by that much (the first begins at the first frame, the last ends at the last).
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames = 3, int lag = 0);

@@ -45,10 +45,9 @@ TEST(Recogniser, FollowsTheCycleAndEntersSafetyModeOnAnInterruption) {
   std::vector<std::string> got, want;
   for (const auto& seg : segments) got.push_back(seg.action);
   for (const auto& seg : s.labels) want.push_back(seg.action);
-  // The first window is not yet full: the recogniser starts in safety mode (unknown).
-  ASSERT_FALSE(got.empty());
-  EXPECT_EQ(got.front(), "unknown");
-  got.erase(got.begin());
+  // Until the first window is full the recogniser is in safety mode, but that start-up is no
+  // segment: the first one is the labelled first action.
+  ASSERT_TRUE(frames.front().safety);
   EXPECT_EQ(got, want);
   // The interruption: safety mode within 0.5 s (7 frames) of its start, and regular again after.
   const Segment& interruption = s.labels[7];  // after wipe, transfer, fasten, transfer, wipe, transfer, fasten
@@ -62,6 +61,51 @@ TEST(Recogniser, FollowsTheCycleAndEntersSafetyModeOnAnInterruption) {
   ASSERT_GE(entered, 0);
   EXPECT_LE(entered - interruption.begin_frame, 7);
   EXPECT_FALSE(frames[interruption.end_frame + 30].safety);
+}
+
+// Frames 0.. with the given actions; "-" is a frame without a relevant track.
+std::vector<RecognitionFrame> framesOf(const std::vector<std::string>& actions) {
+  std::vector<RecognitionFrame> out;
+  for (size_t i = 0; i < actions.size(); ++i) {
+    RecognitionFrame f;
+    f.frame = static_cast<int>(i);
+    f.safety = actions[i] == "unknown" || actions[i] == "-";
+    f.action = actions[i] == "-" ? "unknown" : actions[i];
+    f.track_id = actions[i] == "-" ? -1 : 3;
+    out.push_back(f);
+  }
+  return out;
+}
+
+std::vector<std::string> repeat(const std::string& action, int n) { return std::vector<std::string>(n, action); }
+
+TEST(Segments, TheStartUpIsNoSegmentAndAShortFirstRunJoinsTheNext) {
+  // Start-up (4 frames without a track), 2 frames of safety while the evidence builds up,
+  // then transfer; later a 2-frame flicker inside screw, and a track lost mid-sequence.
+  std::vector<std::string> a = repeat("-", 4);
+  for (const auto& part : {repeat("unknown", 2), repeat("transfer", 6), repeat("screw", 5), repeat("plug", 2),
+                           repeat("screw", 5), repeat("-", 6), repeat("transfer", 6)})
+    a.insert(a.end(), part.begin(), part.end());
+  const auto segments = segmentsFromFrames(framesOf(a), 4);
+  ASSERT_EQ(segments.size(), 4u);
+  EXPECT_EQ(segments[0].action, "transfer");
+  EXPECT_EQ(segments[0].begin_frame, 4);  // the start-up's 4 frames are left out
+  EXPECT_EQ(segments[0].end_frame, 11);
+  EXPECT_EQ(segments[1].action, "screw");
+  EXPECT_EQ(segments[1].end_frame, 23);   // the plug flicker joined it
+  EXPECT_EQ(segments[2].action, "unknown");  // no track mid-sequence: safety, a segment of unknown
+  EXPECT_EQ(segments[2].begin_frame, 24);
+  EXPECT_EQ(segments[3].action, "transfer");
+  // With a lag the first segment moves back too, but not before the sequence's first frame.
+  const auto lagged = segmentsFromFrames(framesOf(a), 4, 6);
+  ASSERT_EQ(lagged.size(), 4u);
+  EXPECT_EQ(lagged[0].begin_frame, 0);
+  EXPECT_EQ(lagged[1].begin_frame, 12 - 6);
+  // Without a start-up the first segment begins at the first frame, as before.
+  const auto plain = segmentsFromFrames(framesOf(repeat("clean", 10)), 4, 3);
+  ASSERT_EQ(plain.size(), 1u);
+  EXPECT_EQ(plain[0].begin_frame, 0);
+  EXPECT_EQ(plain[0].end_frame, 9);
 }
 
 TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {

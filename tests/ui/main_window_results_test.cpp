@@ -198,9 +198,10 @@ TEST_F(MainWindowResultsTest, RecognisedActionsAndTheLabelsAreLanesOverThePlot) 
   for (int f : seq->frames()) {
     RecognitionFrame r;
     r.frame = f;
-    r.safety = f < seq->frames()[4];
+    // Safety mode over the first half (unknown motion of track 1), then a known action.
+    r.safety = f < seq->frames()[6];
     r.action = r.safety ? "unknown" : classes[2];
-    r.track_id = r.safety ? -1 : 1;
+    r.track_id = 1;
     r.likelihood.assign(classes.size(), 1.0 / classes.size());
     frames.push_back(r);
   }
@@ -222,7 +223,7 @@ TEST_F(MainWindowResultsTest, RecognisedActionsAndTheLabelsAreLanesOverThePlot) 
   const LikelihoodPlot* likelihoods = window_.likelihoodPlot();
   EXPECT_FALSE(likelihoods->isHidden());
   EXPECT_EQ(likelihoods->rows().size(), seq->frames().size());
-  EXPECT_NEAR(likelihoods->safetyFraction(), 4.0 / seq->frames().size(), 1e-9);
+  EXPECT_NEAR(likelihoods->safetyFraction(), 6.0 / seq->frames().size(), 1e-9);
   EXPECT_GT(likelihoods->maxTrackCount(), 0);
   EXPECT_EQ(window_.labelDocument()->segments(), seq->labels());
 }
