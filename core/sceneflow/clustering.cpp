@@ -6,6 +6,7 @@
 #include <limits>
 #include <nanoflann.hpp>
 #include <numeric>
+#include <opencv2/core/utility.hpp>
 
 #include "core/util/error.h"
 
@@ -62,13 +63,20 @@ std::vector<std::vector<int>> clusterPoints(const std::vector<Eigen::Vector3f>& 
   const float radius2 = static_cast<float>(o.max_distance_mm * o.max_distance_mm);
   const float dv2 = static_cast<float>(o.max_velocity_difference_mm_s * o.max_velocity_difference_mm_s);
   const size_t k = static_cast<size_t>(std::min(n, o.neighbours + 1));
-  std::vector<uint32_t> neighbours(k);
-  std::vector<float> distances2(k);
+  // The neighbour searches in parallel, then the joins in a fixed order (the same components
+  // whatever the threads).
+  std::vector<uint32_t> neighbours(k * n);
+  std::vector<float> distances2(k * n);
+  std::vector<uint32_t> found(n);
+  cv::parallel_for_(cv::Range(0, n), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i)
+      found[i] = static_cast<uint32_t>(
+          tree.knnSearch(positions[i].data(), k, neighbours.data() + k * i, distances2.data() + k * i));
+  });
   for (int i = 0; i < n; ++i) {
-    const size_t found = tree.knnSearch(positions[i].data(), k, neighbours.data(), distances2.data());
-    for (size_t h = 0; h < found; ++h) {
-      const int j = static_cast<int>(neighbours[h]);
-      if (j == i || distances2[h] > radius2) continue;
+    for (size_t h = 0; h < found[i]; ++h) {
+      const int j = static_cast<int>(neighbours[k * i + h]);
+      if (j == i || distances2[k * i + h] > radius2) continue;
       if ((velocities[i] - velocities[j]).squaredNorm() > dv2) continue;
       const int a = findRoot(parent, i), b = findRoot(parent, j);
       if (a != b) parent[std::max(a, b)] = std::min(a, b);

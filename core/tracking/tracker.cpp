@@ -3,6 +3,7 @@
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
+#include <opencv2/core/utility.hpp>
 
 #include "core/util/error.h"
 
@@ -194,21 +195,26 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
   const double dt_s = last_time_ms_ >= 0.0 && sf.has_velocity ? (sf.time_ms - last_time_ms_) / 1000.0 : 0.0;
   last_time_ms_ = sf.time_ms;
 
-  // 1. Move every track: image stage, then point-cloud stage; update its model.
-  for (auto& t : tracks_) {
-    const Eigen::Vector3d before = t.ellipsoid.center;
-    MeanShiftResult first = imageMeanShift(t.ellipsoid, t.model, images, rig_, options_.mean_shift);
-    Ellipsoid e = first.ellipsoid;
-    if (t.id == hand_id_) {
-      moveHand(e, t.model, points, velocities, greys, dt_s);
-    } else {
-      movePiece(e, t.model, sf, points, greys);
+  // 1. Move every track: image stage, then point-cloud stage; update its model. The tracks
+  // move independently of each other, in parallel (only the hand's step changes the
+  // tracker's own state, and there is one hand): the result does not depend on the threads.
+  cv::parallel_for_(cv::Range(0, static_cast<int>(tracks_.size())), [&](const cv::Range& range) {
+    for (int i = range.start; i < range.end; ++i) {
+      Track& t = tracks_[static_cast<size_t>(i)];
+      const Eigen::Vector3d before = t.ellipsoid.center;
+      MeanShiftResult first = imageMeanShift(t.ellipsoid, t.model, images, rig_, options_.mean_shift);
+      Ellipsoid e = first.ellipsoid;
+      if (t.id == hand_id_) {
+        moveHand(e, t.model, points, velocities, greys, dt_s);
+      } else {
+        movePiece(e, t.model, sf, points, greys);
+      }
+      t.ellipsoid = e;
+      t.model.update(TargetModel::fromEllipsoid(e, images, rig_, options_.model), options_.model.update_rate);
+      t.static_steps = (e.center - before).norm() < options_.static_motion_mm ? t.static_steps + 1 : 0;
+      ++t.age;
     }
-    t.ellipsoid = e;
-    t.model.update(TargetModel::fromEllipsoid(e, images, rig_, options_.model), options_.model.update_rate);
-    t.static_steps = (e.center - before).norm() < options_.static_motion_mm ? t.static_steps + 1 : 0;
-    ++t.age;
-  }
+  });
 
   // 2. Delete tracks that have not moved for too long.
   std::vector<Track> kept;
