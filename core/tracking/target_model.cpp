@@ -39,15 +39,20 @@ TargetModel TargetModel::fromEllipsoid(const Ellipsoid& e, const std::array<cv::
   const double step_mm = o.grid_pixels * cam0.pixelFootprint(std::max(1.0, cam0.depth(e.center)));
   const Eigen::Matrix3d R = e.orientation();
   const Eigen::Vector3d toward_camera = (cam0.center() - e.center).normalized();
-  // Parametrise the surface by (phi, psi); the angular steps give about step_mm on it.
+  // Parametrise the surface by (phi, psi); the angular steps give about step_mm on it: each
+  // ring of constant psi gets as many points as its circumference needs (fewer towards the
+  // poles), and each point stands for its share of the ring.
   const double a = e.axes.x(), b = e.axes.y(), c = e.axes.z();
   const int n_phi = std::max(8, static_cast<int>(std::ceil(2.0 * M_PI * std::max(a, b) / step_mm)));
   const int n_psi = std::max(4, static_cast<int>(std::ceil(M_PI * std::max({a, b, c}) / step_mm)));
   double total = 0.0;
   for (int j = 1; j < n_psi; ++j) {
     const double psi = M_PI * j / n_psi;
-    for (int i = 0; i < n_phi; ++i) {
-      const double phi = 2.0 * M_PI * i / n_phi;
+    const int n_ring = std::max(8, static_cast<int>(std::ceil(n_phi * std::sin(psi))));
+    // Surface elements shrink towards the poles of the parametrisation.
+    const double area = std::sin(psi) * n_phi / n_ring;
+    for (int i = 0; i < n_ring; ++i) {
+      const double phi = 2.0 * M_PI * i / n_ring;
       const Eigen::Vector3d unit(std::cos(phi) * std::sin(psi), std::sin(phi) * std::sin(psi), std::cos(psi));
       const Eigen::Vector3d local = e.axes.cwiseProduct(unit);
       const Eigen::Vector3d normal = R * unit.cwiseQuotient(e.axes).normalized();
@@ -56,8 +61,6 @@ TargetModel TargetModel::fromEllipsoid(const Ellipsoid& e, const std::array<cv::
       const double r2 = (local.x() / a) * (local.x() / a) + (local.y() / b) * (local.y() / b);
       const double w = std::max(0.0, 1.0 - r2);
       if (w <= 0.0) continue;
-      // Surface elements shrink towards the poles of the parametrisation.
-      const double area = std::sin(psi);
       const float grey = meanGrey(e.center + R * local, images, rig);
       if (grey < 0.0f) continue;
       model.q_[model.binOf(grey)] += static_cast<float>(w * area);
