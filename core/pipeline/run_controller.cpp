@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <filesystem>
+#include <future>
 #include <sstream>
 
 #include "core/io/csv.h"
@@ -43,10 +44,15 @@ RunResult RunController::run(const Progress& progress) {
   std::vector<int> frames = seq.frames();
   if (options_.max_frames > 0 && frames.size() > static_cast<size_t>(options_.max_frames))
     frames.resize(static_cast<size_t>(options_.max_frames));
+  // The next frame's images are read and decoded while this one is processed.
+  auto load = [&seq](int frame) { return std::async(std::launch::async, [&seq, frame] { return seq.images(frame); }); };
+  std::future<std::array<cv::Mat, 3>> next;
+  if (!frames.empty()) next = load(frames.front());
   for (size_t i = 0; i < frames.size(); ++i) {
     if (progress.stopRequested()) throw Error("run: stopped at frame " + std::to_string(frames[i]) + "; nothing written");
     const int frame = frames[i];
-    const std::array<cv::Mat, 3> images = seq.images(frame);
+    const std::array<cv::Mat, 3> images = next.get();
+    if (i + 1 < frames.size()) next = load(frames[i + 1]);
     const SceneFlowFrame sf = sceneflow.process(frame, seq.timeMs(frame), images);
     const TrackerFrame tf = tracker.step(sf, images);
     for (const auto& t : tf.tracks) result.tracks.push_back({frame, t.id, t.ellipsoid});
