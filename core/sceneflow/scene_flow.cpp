@@ -31,7 +31,10 @@ SceneFlow::SceneFlow(const Rig& rig, const SceneFlowOptions& options)
 
 SceneFlow::~SceneFlow() = default;
 
-void SceneFlow::reset() { previous_.release(); }
+void SceneFlow::reset() {
+  previous_.release();
+  previous_depth_.release();
+}
 
 SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv::Mat, 3>& images) {
   SceneFlowFrame out;
@@ -42,6 +45,13 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
   out.timings.stereo_ms = millisecondsSince(start);
   out.grid_cells = stereo.grid.area();
 
+  // This frame's depth on cam0's matching grid, for the next frame's depth steps.
+  const int ds = options_.stereo.downsample;
+  auto cellOf = [&](const cv::Point2f& px) {
+    return cv::Point(cvRound((px.x + 0.5f) / ds - 0.5f), cvRound((px.y + 0.5f) / ds - 0.5f));
+  };
+  cv::Mat depth_grid(stereo.grid, CV_32F, cv::Scalar(0.0f));
+  const cv::Rect grid_rect(0, 0, stereo.grid.width, stereo.grid.height);
   out.points.reserve(stereo.points.size());
   for (const auto& p : stereo.points) {
     ScenePoint sp;
@@ -49,6 +59,8 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
     sp.pixel = p.pixel;
     sp.depth = p.depth;
     out.points.push_back(sp);
+    const cv::Point cell = cellOf(p.pixel);
+    if (grid_rect.contains(cell)) depth_grid.at<float>(cell) = p.depth;
   }
 
   const double dt_ms = time_ms - previous_time_ms_;
@@ -71,6 +83,13 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
       const Eigen::Vector3f cam_velocity(-d[0] * p.depth / fx * per_second, -d[1] * p.depth / fy * per_second, 0.0f);
       p.velocity = R0t * cam_velocity;
       p.moving = p.velocity.squaredNorm() > threshold2;
+      if (previous_depth_.size() == depth_grid.size()) {
+        const cv::Point source = cellOf(cv::Point2f(p.pixel.x + d[0], p.pixel.y + d[1]));
+        if (grid_rect.contains(source)) {
+          const float before = previous_depth_.at<float>(source);
+          if (before > 0.0f) p.depth_step = p.depth - before;
+        }
+      }
     }
     out.has_velocity = true;
 
@@ -101,6 +120,7 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
     out.timings.clustering_ms = millisecondsSince(start);
   }
   previous_ = images[0].clone();
+  previous_depth_ = depth_grid;
   previous_time_ms_ = time_ms;
   return out;
 }

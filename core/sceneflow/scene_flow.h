@@ -3,11 +3,13 @@
 // all moving objects. Per frame triple: trinocular stereo gives 3D points with their cam0
 // pixels; dense optical flow on cam0 from the previous frame gives each point its lateral
 // 3D velocity (V_X = Z u / f_x, V_Y = Z v / f_y per second; the velocity along depth is not
-// computed, as in the paper); points faster than a threshold are moving; graph-based
+// computed, as in the paper; each point keeps its depth step along the flow, see ScenePoint);
+// points faster than a threshold are moving; graph-based
 // clustering of the moving points gives the objects, each approximated by an ellipsoid.
 
 #include <Eigen/Core>
 #include <array>
+#include <limits>
 #include <memory>
 #include <opencv2/core.hpp>
 #include <vector>
@@ -34,6 +36,11 @@ struct ScenePoint {
   Eigen::Vector3f velocity = Eigen::Vector3f::Zero();  // world, mm/s (lateral to cam0)
   cv::Point2f pixel;                                    // cam0, px
   float depth = 0.0f;                                   // z in cam0, mm
+  // [ours] The change of depth since the previous frame: this depth minus the previous frame's
+  // at the pixel the optical flow says the point came from (NaN where that had none). Too
+  // noisy per point for the velocity, which stays lateral as in the paper; robust as the
+  // median over an object's points (the hand's flow step).
+  float depth_step = std::numeric_limits<float>::quiet_NaN();
   int cluster = -1;                                     // index into SceneFlowFrame::objects, -1: none
   bool moving = false;
 };
@@ -76,6 +83,7 @@ class SceneFlow {
   TrinocularStereo stereo_;
   OpticalFlow flow_;
   cv::Mat previous_;
+  cv::Mat previous_depth_;  // CV_32F on cam0's matching grid: the previous frame's depth, 0: none
   double previous_time_ms_ = 0.0;
 };
 

@@ -123,35 +123,56 @@ void Tracker::movePiece(Ellipsoid& e, const TargetModel& model, const SceneFlowF
   }
 }
 
-Eigen::Vector3d Tracker::flowDisplacement(const std::vector<Eigen::Vector3f>& points,
-                                          const std::vector<Eigen::Vector3f>& velocities, double dt_s) const {
+Eigen::Vector3d Tracker::flowDisplacement(const MovingPoints& moving, double dt_s) const {
+  // Laterally the weighted mean of the points' steps; in depth (hand_depth_flow) the weighted
+  // median of their depth steps, as a point's depth step is a difference of two stereo depths
+  // and, at the hand's outline, sometimes one of the background's.
   const double sigma = options_.hand_sigma_mm;
   const double limit2 = std::pow(options_.hand_truncation * sigma, 2);
+  const Eigen::Vector3d depth_axis = rig_.cam(0).R.row(2).transpose();  // cam0's optical axis, world
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double mass = 0.0;
-  for (size_t n = 0; n < points.size(); ++n) {
-    const Eigen::Vector3d step = velocities[n].cast<double>() * dt_s;
-    const double d2 = (points[n].cast<double>() - step - palm_).squaredNorm();
+  std::vector<std::pair<double, double>> depth_steps;  // (step, weight)
+  for (size_t n = 0; n < moving.points.size(); ++n) {
+    const double dz = moving.depth_steps[n];
+    const bool in_depth = options_.hand_depth_flow && std::isfinite(dz);
+    const Eigen::Vector3d lateral = moving.velocities[n].cast<double>() * dt_s;
+    const Eigen::Vector3d step = in_depth ? Eigen::Vector3d(lateral + dz * depth_axis) : lateral;
+    const double d2 = (moving.points[n].cast<double>() - step - palm_).squaredNorm();
     if (d2 > limit2) continue;
     const double w = std::exp(-0.5 * d2 / (sigma * sigma));
-    sum += w * step;
+    sum += w * lateral;
     mass += w;
+    if (in_depth) depth_steps.emplace_back(dz, w);
   }
-  return mass > 0.0 ? Eigen::Vector3d(sum / mass) : Eigen::Vector3d::Zero();
+  if (mass <= 0.0) return Eigen::Vector3d::Zero();
+  Eigen::Vector3d displacement = sum / mass;
+  if (!depth_steps.empty()) {
+    std::sort(depth_steps.begin(), depth_steps.end());
+    double total = 0.0, acc = 0.0;
+    for (const auto& [dz, w] : depth_steps) total += w;
+    for (const auto& [dz, w] : depth_steps) {
+      acc += w;
+      if (acc >= 0.5 * total) {
+        displacement += dz * depth_axis;
+        break;
+      }
+    }
+  }
+  return displacement;
 }
 
-void Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const std::vector<Eigen::Vector3f>& points,
-                       const std::vector<Eigen::Vector3f>& velocities, const std::vector<float>& greys, double dt_s) {
+void Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const MovingPoints& moving, double dt_s) {
   // The image stage has turned the hand's ellipsoid; its centre is the palm, which moves with
   // the scene flow of the points around it (hand_flow) and then hand_shift_gain of the way to
   // where the hand's own point-cloud mean shift converges. Without moving points under the
   // kernel the hand holds still (or is hidden): it stays.
-  if (options_.hand_flow && dt_s > 0.0) palm_ += flowDisplacement(points, velocities, dt_s);
-  const HandShift shift = handMeanShift(palm_, model, points, greys);
+  if (options_.hand_flow && dt_s > 0.0) palm_ += flowDisplacement(moving, dt_s);
+  const HandShift shift = handMeanShift(palm_, model, moving.points, moving.greys);
   if (shift.found) {
     palm_ += options_.hand_shift_gain * (shift.palm - palm_);
     hidden_steps_ = 0;
-    if (const auto axis = handAxis(palm_, points)) hand_axis_ = *axis;
+    if (const auto axis = handAxis(palm_, moving.points)) hand_axis_ = *axis;
   } else {
     ++hidden_steps_;
   }
@@ -181,15 +202,15 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
   TrackerFrame out;
   out.frame = sf.frame;
   // The moving points with their grey values, for the point-cloud stage.
-  std::vector<Eigen::Vector3f> points, velocities;
-  std::vector<float> greys;
+  MovingPoints moving;
   for (const auto& p : sf.points) {
     if (!p.moving) continue;
-    points.push_back(p.world);
-    velocities.push_back(p.velocity);
+    moving.points.push_back(p.world);
+    moving.velocities.push_back(p.velocity);
+    moving.depth_steps.push_back(p.depth_step);
     const int u = std::clamp(cvRound(p.pixel.x), 0, images[0].cols - 1);
     const int v = std::clamp(cvRound(p.pixel.y), 0, images[0].rows - 1);
-    greys.push_back(images[0].at<uint8_t>(v, u));
+    moving.greys.push_back(images[0].at<uint8_t>(v, u));
   }
 
   const double dt_s = last_time_ms_ >= 0.0 && sf.has_velocity ? (sf.time_ms - last_time_ms_) / 1000.0 : 0.0;
@@ -205,9 +226,9 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
       MeanShiftResult first = imageMeanShift(t.ellipsoid, t.model, images, rig_, options_.mean_shift);
       Ellipsoid e = first.ellipsoid;
       if (t.id == hand_id_) {
-        moveHand(e, t.model, points, velocities, greys, dt_s);
+        moveHand(e, t.model, moving, dt_s);
       } else {
-        movePiece(e, t.model, sf, points, greys);
+        movePiece(e, t.model, sf, moving.points, moving.greys);
       }
       t.ellipsoid = e;
       t.model.update(TargetModel::fromEllipsoid(e, images, rig_, options_.model), options_.model.update_rate);

@@ -44,6 +44,10 @@ struct TrackerOptions {
   // hand's own points. Over the 9 tracking sequences: mean error 88.6 -> 79.0 mm, the worst
   // sequence 167 -> 110 mm (gain 0.15: about the same; 1: no change).
   bool hand_flow = true;
+  // [ours] ... and in depth by the weighted median of those points' depth steps (the flow is
+  // lateral): reaching towards or away from the camera, the palm no longer lags behind in
+  // depth. Over the 9 tracking sequences: mean error 79.0 -> 73.7 mm, track_04 108 -> 82 mm.
+  bool hand_depth_flow = true;
   double hand_shift_gain = 0.3;
   int hand_min_points = 20;          // fewer moving points under the kernel: the hand holds still or is hidden
   double hand_radius_mm = 90.0;      // the hand's own points, for its axis
@@ -99,11 +103,14 @@ class Tracker {
   std::optional<Eigen::Vector3d> handAxis(const Eigen::Vector3d& palm, const std::vector<Eigen::Vector3f>& points) const;
   void movePiece(Ellipsoid& e, const TargetModel& model, const SceneFlowFrame& sf,
                  const std::vector<Eigen::Vector3f>& points, const std::vector<float>& greys) const;
-  void moveHand(Ellipsoid& e, const TargetModel& model, const std::vector<Eigen::Vector3f>& points,
-                const std::vector<Eigen::Vector3f>& velocities, const std::vector<float>& greys, double dt_s);
+  // The frame's moving points, what the hand's step needs of them.
+  struct MovingPoints {
+    std::vector<Eigen::Vector3f> points, velocities;
+    std::vector<float> greys, depth_steps;
+  };
+  void moveHand(Ellipsoid& e, const TargetModel& model, const MovingPoints& moving, double dt_s);
   // The palm's displacement by the flow of the points that were near it a step ago (none: zero).
-  Eigen::Vector3d flowDisplacement(const std::vector<Eigen::Vector3f>& points,
-                                   const std::vector<Eigen::Vector3f>& velocities, double dt_s) const;
+  Eigen::Vector3d flowDisplacement(const MovingPoints& moving, double dt_s) const;
   // A new track on `e`, its model from the frame's images; recorded as born in `out`.
   Track& startTrack(const Ellipsoid& e, const std::array<cv::Mat, 3>& images, int frame, TrackerFrame& out);
   void adoptHand(Track& t, bool reinitialised, TrackerFrame& out);

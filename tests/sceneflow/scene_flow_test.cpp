@@ -3,6 +3,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include "core/synth/renderer.h"
 
 namespace triact {
@@ -66,6 +69,46 @@ TEST(SceneFlow, ObjectMovingAtAKnownSpeedHasThatVelocity) {
     }
   EXPECT_GT(wall_points, 1000);
   EXPECT_LT(wall_moving, 0.01 * wall_points);
+}
+
+// The depth step: a box moving towards the camera (and sideways, so that it moves in cam0's
+// image) by 30 mm per frame. Its points' median depth step is -30 mm give or take the stereo's
+// pixel locking (+-20 mm a frame at 2.5 m), which does not add up over frames: the sum of the
+// medians follows the box. The wall's is 0.
+TEST(SceneFlow, PointsKnowHowFarTheirDepthChangedAlongTheFlow) {
+  const Rig rig = idealRig();
+  SceneFlow flow(rig, SceneFlowOptions{});
+  const auto wall = texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1);
+  const Eigen::Vector3d step(15.0, 0.0, -30.0);  // mm per frame
+  auto median = [](std::vector<float> v) {
+    std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
+    return v[v.size() / 2];
+  };
+  double sum = 0.0;
+  const int frames = 7;
+  for (int f = 0; f < frames; ++f) {
+    const SceneFlowFrame sf =
+        flow.process(f, f * 71.0, render(rig, {wall, texturedBox(Eigen::Vector3d(0, 0, 2600) + f * step, {120, 100, 40}, 2)}));
+    std::vector<float> box, still;
+    for (const auto& p : sf.points) {
+      if (!std::isfinite(p.depth_step)) continue;
+      (p.depth < 3000.0f ? box : still).push_back(p.depth_step);
+    }
+    if (f == 0) {
+      EXPECT_TRUE(box.empty() && still.empty());  // no previous frame
+      continue;
+    }
+    ASSERT_GT(box.size(), 200u);
+    ASSERT_GT(still.size(), 1000u);
+    EXPECT_NEAR(median(box), step.z(), 25.0) << "frame " << f;
+    EXPECT_NEAR(median(still), 0.0, 3.0) << "frame " << f;
+    sum += median(box);
+  }
+  EXPECT_NEAR(sum, (frames - 1) * step.z(), 15.0);
+  // After reset() there are no previous depths.
+  flow.reset();
+  const SceneFlowFrame first = flow.process(frames, frames * 71.0, render(rig, {wall}));
+  for (const auto& p : first.points) ASSERT_FALSE(std::isfinite(p.depth_step));
 }
 
 TEST(SceneFlow, StaticSceneGivesNoObjects) {

@@ -52,11 +52,14 @@ TEST(Tracker, DuplicatesMergeAndExplainedClustersStartNoTrack) {
 // Moving points on a synthetic arm in the ideal rig (world = cam0: y down, z depth): a
 // forearm from the elbow down to the wrist, then a denser hand below it.
 // `step`: how far the arm moved since the last frame (the points' scene flow).
+// As stage 1 gives them: the velocity is lateral (x, y in this rig), the depth step along z.
 void addArm(SceneFlowFrame& f, const Eigen::Vector3d& wrist, const Eigen::Vector3d& step = Eigen::Vector3d::Zero()) {
   auto add = [&](const Eigen::Vector3d& p) {
     ScenePoint s;
     s.world = p.cast<float>();
-    s.velocity = (step * (1000.0 / kFrameMs)).cast<float>();
+    s.velocity = (Eigen::Vector3d(step.x(), step.y(), 0.0) * (1000.0 / kFrameMs)).cast<float>();
+    s.depth = static_cast<float>(p.z());
+    s.depth_step = static_cast<float>(step.z());
     s.moving = true;
     f.points.push_back(s);
   };
@@ -126,6 +129,44 @@ TEST(Tracker, HandMovesWithTheSceneFlowOfItsPoints) {
     const Eigen::Vector3d expected = flow ? Eigen::Vector3d(10.0 * motion) : Eigen::Vector3d::Zero();
     EXPECT_LT((*f.hand - first_estimate - expected).norm(), flow ? 2.0 : 20.0)
         << "flow " << flow << ": " << (*f.hand - first_estimate).transpose();
+  }
+}
+
+// The same along depth, where the points have no velocity but a depth step: the palm moves
+// by their median depth step; without the depth flow it stays at its depth.
+TEST(Tracker, HandMovesInDepthWithTheDepthStepsOfItsPoints) {
+  const Eigen::Vector3d motion(0.0, 0.0, 25.0);
+  for (const bool depth_flow : {true, false}) {
+    TrackerOptions o;
+    o.hand_depth_flow = depth_flow;
+    o.hand_shift_gain = 0.0;
+    Tracker tracker(idealRig(), o);
+    const Eigen::Vector3d wrist(0, 0, 2500);
+    tracker.setHandSeed(wrist + Eigen::Vector3d(0, 75, 0));
+    const auto images = test::uniformImages(128);
+    Eigen::Vector3d w = wrist, first_estimate;
+    TrackerFrame f;
+    for (int step = 0; step <= 6; ++step) {
+      SceneFlowFrame sf = frameWithObjects(step, {});
+      addArm(sf, w, step == 0 ? Eigen::Vector3d::Zero() : motion);
+      // Points at the outline whose depth step is wrong (the stereo depth before was another
+      // surface's): a mean would follow them by some 20 mm per step, the median does not.
+      for (int k = 0; k < 40; ++k) {
+        ScenePoint s;
+        s.world = (w + Eigen::Vector3d(-20.0 + 1.0 * k, 90.0, 0.0)).cast<float>();
+        s.depth = s.world.z();
+        s.depth_step = -80.0f;
+        s.moving = true;
+        sf.points.push_back(s);
+      }
+      f = tracker.step(sf, images);
+      ASSERT_TRUE(f.hand.has_value());
+      if (step == 0) first_estimate = *f.hand;
+      w += motion;
+    }
+    const double moved = f.hand->z() - first_estimate.z();
+    if (depth_flow) EXPECT_NEAR(moved, 6 * motion.z(), 3.0);
+    else EXPECT_NEAR(moved, 0.0, 10.0);
   }
 }
 
