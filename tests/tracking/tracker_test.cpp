@@ -3,6 +3,8 @@
 
 #include <gtest/gtest.h>
 
+#include <functional>
+
 namespace triact {
 namespace {
 
@@ -102,6 +104,31 @@ TEST(Tracker, HandFollowsTheEndOfTheArmAndNotTheForearm) {
   EXPECT_FALSE(f.hand_reinitialised);
 }
 
+// A tracker with options `o` over steps + 1 frames of the synthetic arm moving by `motion` per
+// frame, seeded at its palm; `extra(frame, wrist)` may add points to each frame. Returns the
+// wrist estimates of the first and of the last frame.
+std::pair<Eigen::Vector3d, Eigen::Vector3d> followArm(
+    const TrackerOptions& o, const Eigen::Vector3d& motion, int steps,
+    const std::function<void(SceneFlowFrame&, const Eigen::Vector3d&)>& extra = nullptr) {
+  Tracker tracker(idealRig(), o);
+  const Eigen::Vector3d wrist(0, 0, 2500);
+  tracker.setHandSeed(wrist + Eigen::Vector3d(0, 75, 0));
+  const auto images = test::uniformImages(128);
+  Eigen::Vector3d w = wrist, first = Eigen::Vector3d::Zero(), last = Eigen::Vector3d::Zero();
+  for (int step = 0; step <= steps; ++step) {
+    SceneFlowFrame sf = frameWithObjects(step, {});
+    addArm(sf, w, motion);
+    if (extra) extra(sf, w);
+    const TrackerFrame f = tracker.step(sf, images);
+    EXPECT_TRUE(f.hand.has_value()) << "step " << step;
+    if (!f.hand) break;
+    if (step == 0) first = *f.hand;
+    last = *f.hand;
+    w += motion;
+  }
+  return {first, last};
+}
+
 // With no mean-shift correction at all, the hand follows its points' scene flow alone, and
 // without the flow it stays where it was.
 TEST(Tracker, HandMovesWithTheSceneFlowOfItsPoints) {
@@ -110,25 +137,11 @@ TEST(Tracker, HandMovesWithTheSceneFlowOfItsPoints) {
     TrackerOptions o;
     o.hand_flow = flow;
     o.hand_shift_gain = 0.0;
-    Tracker tracker(idealRig(), o);
-    const Eigen::Vector3d wrist(0, 0, 2500);
-    tracker.setHandSeed(wrist + Eigen::Vector3d(0, 75, 0));
-    const auto images = test::uniformImages(128);
-    Eigen::Vector3d w = wrist, first_estimate;
-    TrackerFrame f;
-    for (int step = 0; step <= 10; ++step) {
-      SceneFlowFrame sf = frameWithObjects(step, {});
-      addArm(sf, w, motion);
-      f = tracker.step(sf, images);
-      ASSERT_TRUE(f.hand.has_value());
-      if (step == 0) first_estimate = *f.hand;
-      w += motion;
-    }
+    const auto [first, last] = followArm(o, motion, 10);
     // The arm moved 112 mm. Without the flow the palm stays; its wrist estimate turns a little
     // with the hand's axis, which it takes from whatever points are still under it.
     const Eigen::Vector3d expected = flow ? Eigen::Vector3d(10.0 * motion) : Eigen::Vector3d::Zero();
-    EXPECT_LT((*f.hand - first_estimate - expected).norm(), flow ? 2.0 : 20.0)
-        << "flow " << flow << ": " << (*f.hand - first_estimate).transpose();
+    EXPECT_LT((last - first - expected).norm(), flow ? 2.0 : 20.0) << "flow " << flow << ": " << (last - first).transpose();
   }
 }
 
@@ -136,37 +149,25 @@ TEST(Tracker, HandMovesWithTheSceneFlowOfItsPoints) {
 // by their median depth step; without the depth flow it stays at its depth.
 TEST(Tracker, HandMovesInDepthWithTheDepthStepsOfItsPoints) {
   const Eigen::Vector3d motion(0.0, 0.0, 25.0);
+  // Points at the outline whose depth step is wrong (the stereo depth before was another
+  // surface's): a mean would follow them by some 20 mm per step, the median does not.
+  auto outline = [](SceneFlowFrame& sf, const Eigen::Vector3d& w) {
+    for (int k = 0; k < 40; ++k) {
+      ScenePoint s;
+      s.world = (w + Eigen::Vector3d(-20.0 + 1.0 * k, 90.0, 0.0)).cast<float>();
+      s.depth = s.world.z();
+      s.depth_step = -80.0f;
+      s.moving = true;
+      sf.points.push_back(s);
+    }
+  };
   for (const bool depth_flow : {true, false}) {
     TrackerOptions o;
     o.hand_depth_flow = depth_flow;
     o.hand_shift_gain = 0.0;
-    Tracker tracker(idealRig(), o);
-    const Eigen::Vector3d wrist(0, 0, 2500);
-    tracker.setHandSeed(wrist + Eigen::Vector3d(0, 75, 0));
-    const auto images = test::uniformImages(128);
-    Eigen::Vector3d w = wrist, first_estimate;
-    TrackerFrame f;
-    for (int step = 0; step <= 6; ++step) {
-      SceneFlowFrame sf = frameWithObjects(step, {});
-      addArm(sf, w, step == 0 ? Eigen::Vector3d::Zero() : motion);
-      // Points at the outline whose depth step is wrong (the stereo depth before was another
-      // surface's): a mean would follow them by some 20 mm per step, the median does not.
-      for (int k = 0; k < 40; ++k) {
-        ScenePoint s;
-        s.world = (w + Eigen::Vector3d(-20.0 + 1.0 * k, 90.0, 0.0)).cast<float>();
-        s.depth = s.world.z();
-        s.depth_step = -80.0f;
-        s.moving = true;
-        sf.points.push_back(s);
-      }
-      f = tracker.step(sf, images);
-      ASSERT_TRUE(f.hand.has_value());
-      if (step == 0) first_estimate = *f.hand;
-      w += motion;
-    }
-    const double moved = f.hand->z() - first_estimate.z();
-    if (depth_flow) EXPECT_NEAR(moved, 6 * motion.z(), 3.0);
-    else EXPECT_NEAR(moved, 0.0, 10.0);
+    const auto [first, last] = followArm(o, motion, 6, outline);
+    EXPECT_NEAR(last.z() - first.z(), depth_flow ? 6 * motion.z() : 0.0, depth_flow ? 3.0 : 10.0)
+        << "depth flow " << depth_flow;
   }
 }
 
