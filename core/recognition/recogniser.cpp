@@ -16,6 +16,7 @@ void RecognitionOptions::check() const {
   if (!(epsilon_mm > 0.0)) throw Error("recognition option epsilon_mm: expected a distance > 0");
   if (phase_offsets < 0) throw Error("recognition option phase_offsets: expected >= 0");
   if (regular_after < 1) throw Error("recognition option regular_after: expected >= 1");
+  if (!(min_window_path_mm >= 0.0)) throw Error("recognition option min_window_path_mm: expected a length >= 0");
   if (max_frame_gap < 1) throw Error("recognition option max_frame_gap: expected >= 1");
 }
 
@@ -107,6 +108,11 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   for (const auto& [id, h] : histories_) {
     Window w;
     if (!windowAt(h.frames, h.times, h.points, h.points.size() - 1, model_.window, options_.max_frame_gap, w)) continue;
+    // A frozen track (the hand's, hidden, keeps its last position) says nothing about what is
+    // done: without it the recogniser may have no candidate, which is safety mode.
+    double path = 0.0;
+    for (size_t i = 1; i < w.points.size(); ++i) path += (w.points[i] - w.points[i - 1]).norm();
+    if (path < options_.min_window_path_mm) continue;
     candidates.push_back(id);
     discriminant[id] = model_.classifiers.discriminant(w, task_, up_);
     windows[id] = std::move(w);

@@ -34,6 +34,8 @@ struct RecognitionOptions {
   double unknown_threshold = 0.5;  // safety when the relevant track's p(unknown) is above this
   double min_likelihood = 0.05;    // safety when no particle's likelihood reaches this (nothing matches)
   int regular_after = 2;           // steps with evidence before leaving safety mode
+  double min_window_path_mm = 1.0; // [ours] a track that moved less over its window (a hidden hand's track
+                                   // holds its last position) is no evidence: not a candidate
   int max_frame_gap = 1;           // a larger jump of the frame index is a dropped frame: safety
   unsigned seed = 1;
   void check() const;
