@@ -148,7 +148,8 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   hand_sigma_mm: " << o.tracker.hand_sigma_mm << "\n   hand_distal_bias: " << o.tracker.hand_distal_bias
       << "\n   hand_appearance: " << (o.tracker.hand_appearance ? 1 : 0)
       << "\n   hand_flow: " << (o.tracker.hand_flow ? 1 : 0) << "\n   hand_depth_flow: " << (o.tracker.hand_depth_flow ? 1 : 0)
-      << "\n   hand_shift_gain: " << o.tracker.hand_shift_gain
+      << "\n   hand_shift_gain: " << o.tracker.hand_shift_gain << "\n   hand_axis_rate: " << o.tracker.hand_axis_rate
+      << "\n   hand_axis_flip_steps: " << o.tracker.hand_axis_flip_steps
       << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm << "\n";
   if (!result.classes.empty())

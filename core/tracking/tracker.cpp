@@ -18,6 +18,8 @@ void TrackerOptions::check() const {
   if (!(wrist_offset_mm >= 0.0)) throw Error("tracker option wrist_offset_mm: expected a distance >= 0");
   if (cluster_pull < 0.0 || cluster_pull > 1.0) throw Error("tracker option cluster_pull: expected 0 to 1");
   if (hand_shift_gain < 0.0 || hand_shift_gain > 1.0) throw Error("tracker option hand_shift_gain: expected 0 to 1");
+  if (!(hand_axis_rate > 0.0) || hand_axis_rate > 1.0) throw Error("tracker option hand_axis_rate: expected a fraction in (0, 1]");
+  if (hand_axis_flip_steps < 1) throw Error("tracker option hand_axis_flip_steps: expected at least 1 step");
 }
 
 Tracker::Tracker(const Rig& rig, const TrackerOptions& options) : rig_(rig), options_(options) { options_.check(); }
@@ -172,11 +174,27 @@ void Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const MovingPoint
   if (shift.found) {
     palm_ += options_.hand_shift_gain * (shift.palm - palm_);
     hidden_steps_ = 0;
-    if (const auto axis = handAxis(palm_, moving.points)) hand_axis_ = *axis;
+    if (const auto axis = handAxis(palm_, moving.points)) updateHandAxis(*axis);
   } else {
     ++hidden_steps_;
   }
   e.center = palm_;
+}
+
+void Tracker::updateHandAxis(const Eigen::Vector3d& measured) {
+  Eigen::Vector3d a = measured;
+  if (a.dot(hand_axis_) < 0.0) {
+    if (++axis_reversed_steps_ < options_.hand_axis_flip_steps) {
+      a = -a;  // the same line; the arm-based sign is not trusted yet
+    } else {
+      hand_axis_ = a;  // reversed long enough: the sign was wrong
+      axis_reversed_steps_ = 0;
+      return;
+    }
+  } else {
+    axis_reversed_steps_ = 0;
+  }
+  hand_axis_ = ((1.0 - options_.hand_axis_rate) * hand_axis_ + options_.hand_axis_rate * a).normalized();
 }
 
 Track& Tracker::startTrack(const Ellipsoid& e, const std::array<cv::Mat, 3>& images, int frame, TrackerFrame& out) {
@@ -195,6 +213,7 @@ void Tracker::adoptHand(Track& t, bool reinitialised, TrackerFrame& out) {
   t.ellipsoid.axes = options_.hand_axes_mm;
   palm_ = t.ellipsoid.center;
   hidden_steps_ = 0;
+  axis_reversed_steps_ = 0;
   out.hand_reinitialised = reinitialised;
 }
 

@@ -51,6 +51,13 @@ struct TrackerOptions {
   double hand_shift_gain = 0.3;
   int hand_min_points = 20;          // fewer moving points under the kernel: the hand holds still or is hidden
   double hand_radius_mm = 90.0;      // the hand's own points, for its axis
+  // [ours] The axis measured in a frame turns the hand's axis only this fraction of the way
+  // (1: the measurement alone), and a measurement pointing the other way counts as the same
+  // line until it has done so for hand_axis_flip_steps steps in a row: the hand does not turn
+  // round in 71 ms, but its points' major axis often does (8-20 % of the frames), which moved
+  // the wrist estimate by up to 150 mm. Over the 9 tracking sequences: 73.7 -> 69.2 mm.
+  double hand_axis_rate = 0.3;
+  int hand_axis_flip_steps = 8;
   double arm_radius_mm = 250.0;      // the arm around the hand: which end of the hand's axis is the wrist
   Eigen::Vector3d hand_axes_mm = Eigen::Vector3d(90.0, 60.0, 45.0);  // the hand track's ellipsoid
   int max_hand_hidden_steps = 28;    // hidden for longer (2 s at 14 fps) it is re-initialised; with 5 steps a hand
@@ -115,6 +122,8 @@ class Tracker {
   Track& startTrack(const Ellipsoid& e, const std::array<cv::Mat, 3>& images, int frame, TrackerFrame& out);
   void adoptHand(Track& t, bool reinitialised, TrackerFrame& out);
   int nearestTrack(const Eigen::Vector3d& point, double max_distance) const;
+  // Turns hand_axis_ towards a measured axis (unit, palm towards wrist), see hand_axis_rate.
+  void updateHandAxis(const Eigen::Vector3d& measured);
 
   Rig rig_;
   TrackerOptions options_;
@@ -125,6 +134,7 @@ class Tracker {
   Eigen::Vector3d palm_ = Eigen::Vector3d::Zero();                // the hand's position
   Eigen::Vector3d hand_axis_ = Eigen::Vector3d(0.0, -1.0, 0.0);  // unit, palm towards wrist
   double last_time_ms_ = -1.0;
+  int axis_reversed_steps_ = 0;  // steps in a row whose measured axis pointed against hand_axis_
   int hidden_steps_ = 0;                                          // steps without points under the hand's kernel
 };
 

@@ -171,6 +171,56 @@ TEST(Tracker, HandMovesInDepthWithTheDepthStepsOfItsPoints) {
   }
 }
 
+// The synthetic arm of addArm with its wrist 75 mm above `palm`, mirrored about the palm: the
+// hand's points lie about the same place, the forearm below it instead of above.
+void addArmReversed(SceneFlowFrame& f, const Eigen::Vector3d& palm) {
+  SceneFlowFrame upright;
+  addArm(upright, palm - Eigen::Vector3d(0, 75, 0));
+  for (ScenePoint p : upright.points) {
+    p.world = (2.0 * palm - p.world.cast<double>()).cast<float>();
+    f.points.push_back(p);
+  }
+}
+
+// A frame whose points make the hand's axis point the other way does not turn the wrist
+// estimate round; only as many such frames in a row as hand_axis_flip_steps do. With the
+// measured axis alone (rate 1, one step) a single frame does.
+TEST(Tracker, OneFrameOfAReversedAxisDoesNotTurnTheHandRound) {
+  for (const bool smoothed : {true, false}) {
+    TrackerOptions o;
+    o.hand_shift_gain = 0.0;  // the palm stays where it is seeded: only the axis changes
+    o.hand_flow = false;
+    if (!smoothed) o.hand_axis_rate = 1.0, o.hand_axis_flip_steps = 1;
+    Tracker tracker(idealRig(), o);
+    const Eigen::Vector3d wrist(0, 0, 2500), palm = wrist + Eigen::Vector3d(0, 75, 0);
+    tracker.setHandSeed(palm);
+    const auto images = test::uniformImages(128);
+    TrackerFrame f;
+    for (int step = 0; step < 4; ++step) {
+      SceneFlowFrame sf = frameWithObjects(step, {});
+      addArm(sf, wrist);
+      f = tracker.step(sf, images);
+    }
+    ASSERT_TRUE(f.hand.has_value());
+    EXPECT_LT((*f.hand - wrist).norm(), 20.0) << "upright, smoothed " << smoothed;
+    // One frame in which the hand's points lie the other way round about the palm.
+    SceneFlowFrame flipped = frameWithObjects(4, {});
+    addArmReversed(flipped, palm);
+    f = tracker.step(flipped, images);
+    const double towards_old = (*f.hand - palm).dot(wrist - palm) / 75.0;
+    if (smoothed) EXPECT_GT(towards_old, 0.9) << "one reversed frame turned the axis round";
+    else EXPECT_LT(towards_old, -0.9) << "the measurement alone follows the reversed frame";
+    if (!smoothed) continue;
+    // Reversed for hand_axis_flip_steps frames in a row: the axis turns round.
+    for (int step = 5; step < 4 + o.hand_axis_flip_steps; ++step) {
+      SceneFlowFrame sf = frameWithObjects(step, {});
+      addArmReversed(sf, palm);
+      f = tracker.step(sf, images);
+    }
+    EXPECT_LT((*f.hand - palm).dot(wrist - palm) / 75.0, -0.9) << "a lasting reversal is taken";
+  }
+}
+
 TEST(Tracker, HandHoldsStillWithoutPointsAndIsReinitialisedFromAMovingTrackNearIt) {
   TrackerOptions o;
   o.max_hand_hidden_steps = 2;
