@@ -538,7 +538,7 @@ void DepthCloudView::resetView() {
     return;
   }
   // Camera axes in world coordinates: x_c = R X + t, so the rows of R are the axes.
-  const Eigen::Vector3d forward = camera_->R.row(2).transpose();
+  const Eigen::Vector3d forward = camera_->opticalAxis();
   const Eigen::Vector3d up = -camera_->R.row(1).transpose();  // image v points down
   const double fov = 2.0 * std::atan(0.5 * camera_->height / camera_->fy());
   Eigen::Vector3d focal = camera_->center() + 1000.0 * forward;

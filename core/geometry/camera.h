@@ -23,6 +23,8 @@ struct Camera {
   Eigen::Vector3d toWorld(const Eigen::Vector3d& cam) const { return R.transpose() * (cam - t); }
   // Optical centre in world coordinates.
   Eigen::Vector3d center() const { return -R.transpose() * t; }
+  // The optical axis (the camera's z axis, the direction it looks in), in world coordinates.
+  Eigen::Vector3d opticalAxis() const { return R.row(2).transpose(); }
   // Depth (z in camera coordinates) of a world point.
   double depth(const Eigen::Vector3d& world) const { return R.row(2).dot(world) + t.z(); }
 

@@ -47,9 +47,6 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
 
   // This frame's depth on cam0's matching grid, for the next frame's depth steps.
   const int ds = options_.stereo.downsample;
-  auto cellOf = [&](const cv::Point2f& px) {
-    return cv::Point(cvRound((px.x + 0.5f) / ds - 0.5f), cvRound((px.y + 0.5f) / ds - 0.5f));
-  };
   cv::Mat depth_grid(stereo.grid, CV_32F, cv::Scalar(0.0f));
   const cv::Rect grid_rect(0, 0, stereo.grid.width, stereo.grid.height);
   out.points.reserve(stereo.points.size());
@@ -59,7 +56,7 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
     sp.pixel = p.pixel;
     sp.depth = p.depth;
     out.points.push_back(sp);
-    const cv::Point cell = cellOf(p.pixel);
+    const cv::Point cell = matchingCell(p.pixel, ds);
     if (grid_rect.contains(cell)) depth_grid.at<float>(cell) = p.depth;
   }
 
@@ -84,7 +81,7 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
       p.velocity = R0t * cam_velocity;
       p.moving = p.velocity.squaredNorm() > threshold2;
       if (previous_depth_.size() == depth_grid.size()) {
-        const cv::Point source = cellOf(cv::Point2f(p.pixel.x + d[0], p.pixel.y + d[1]));
+        const cv::Point source = matchingCell(cv::Point2f(p.pixel.x + d[0], p.pixel.y + d[1]), ds);
         if (grid_rect.contains(source)) {
           const float before = previous_depth_.at<float>(source);
           if (before > 0.0f) p.depth_step = p.depth - before;

@@ -104,8 +104,8 @@ StereoResult TrinocularStereo::compute(const std::array<cv::Mat, 3>& images) con
       for (int u = 0; u < disp.cols; ++u) {
         if (!(d[u] > 0.0f)) continue;  // NaN: no confident match
         const float z_rect = fb / (d[u] * ds);
-        const int cu = cvRound((px[u][0] + 0.5f) / ds - 0.5f);
-        const int cv_ = cvRound((px[u][1] + 0.5f) / ds - 0.5f);
+        const cv::Point c = matchingCell(cv::Point2f(px[u][0], px[u][1]), ds);
+        const int cu = c.x, cv_ = c.y;
         if (cu < 0 || cv_ < 0 || cu >= result.grid.width || cv_ >= result.grid.height) continue;
         Cell& cell = cells[static_cast<size_t>(cv_) * result.grid.width + cu];
         const Eigen::Vector3f point(ray[u][0] * z_rect, ray[u][1] * z_rect, ray[u][2] * z_rect);

@@ -39,6 +39,11 @@ struct StereoOptions {
   void check() const;  // throws triact::Error naming the option
 };
 
+// The cell of cam0's matching grid (1/downsample of the image size) that holds a cam0 pixel.
+inline cv::Point matchingCell(const cv::Point2f& cam0_pixel, int downsample) {
+  return cv::Point(cvRound((cam0_pixel.x + 0.5f) / downsample - 0.5f), cvRound((cam0_pixel.y + 0.5f) / downsample - 0.5f));
+}
+
 // One 3D point with the cam0 pixel where it is seen.
 struct StereoPoint {
   Eigen::Vector3f world;  // mm

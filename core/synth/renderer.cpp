@@ -9,7 +9,7 @@ namespace triact::synth {
 CameraRenderer::CameraRenderer(const Camera& camera) : camera_(camera), origin_(camera.center()) {
   rays_.resize(static_cast<size_t>(camera.width) * camera.height);
   z_per_range_.create(camera.height, camera.width, CV_32F);
-  const Eigen::Vector3d axis = camera.R.row(2).transpose();  // optical axis in world
+  const Eigen::Vector3d axis = camera.opticalAxis();
   for (int v = 0; v < camera.height; ++v)
     for (int u = 0; u < camera.width; ++u) {
       const Eigen::Vector3d d = camera.rayDirection(Eigen::Vector2d(u, v));

@@ -104,7 +104,7 @@ std::optional<Eigen::Vector3d> Tracker::handAxis(const Eigen::Vector3d& palm,
 void Tracker::movePiece(Ellipsoid& e, const TargetModel& model, const SceneFlowFrame& sf,
                         const std::vector<Eigen::Vector3f>& points, const std::vector<float>& greys) const {
   // The point cloud holds the near surface: shift in, mean-shift, shift back.
-  const Eigen::Vector3d depth_dir = rig_.cam(0).R.row(2).transpose();  // cam0's optical axis, world
+  const Eigen::Vector3d depth_dir = rig_.cam(0).opticalAxis();
   const Eigen::Vector3d surface = 0.5 * e.axes.z() * depth_dir;
   Ellipsoid near = e;
   near.center -= surface;
@@ -131,7 +131,7 @@ Eigen::Vector3d Tracker::flowDisplacement(const MovingPoints& moving, double dt_
   // and, at the hand's outline, sometimes one of the background's.
   const double sigma = options_.hand_sigma_mm;
   const double limit2 = std::pow(options_.hand_truncation * sigma, 2);
-  const Eigen::Vector3d depth_axis = rig_.cam(0).R.row(2).transpose();  // cam0's optical axis, world
+  const Eigen::Vector3d depth_axis = rig_.cam(0).opticalAxis();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double mass = 0.0;
   std::vector<std::pair<double, double>> depth_steps;  // (step, weight)
