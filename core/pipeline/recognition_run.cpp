@@ -127,7 +127,15 @@ std::vector<RecognitionFrame> recogniseTracks(const Sequence& seq, const RunResu
                                               const RecognitionModel& model, const RecognitionOptions& options,
                                               const Progress& progress) {
   std::map<int, std::vector<TrackPosition>> by_frame;
-  for (const auto& r : results.tracks) by_frame[r.frame].push_back({r.track_id, r.ellipsoid.center});
+  // tracks.csv does not say which tracks were observed; the tracker keeps an unobserved track
+  // where it was, so a track that has not moved since its previous row was not observed.
+  std::map<int, Eigen::Vector3d> last;
+  for (const auto& r : results.tracks) {
+    const auto it = last.find(r.track_id);
+    const bool observed = it == last.end() || it->second != r.ellipsoid.center;
+    last[r.track_id] = r.ellipsoid.center;
+    by_frame[r.frame].push_back({r.track_id, r.ellipsoid.center, observed});
+  }
   Recogniser recogniser(model, seq.task(), -seq.rig().cam(0).R.row(1).transpose(), options);
   std::vector<RecognitionFrame> frames;
   const auto& all = seq.frames();

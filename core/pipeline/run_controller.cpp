@@ -59,7 +59,7 @@ RunResult RunController::run(const Progress& progress) {
     if (tf.hand) result.hand.push_back({frame, tf.hand_track, *tf.hand, tf.hand_reinitialised});
     if (recogniser) {
       std::vector<TrackPosition> positions;
-      for (const auto& t : tf.tracks) positions.push_back({t.id, t.ellipsoid.center});
+      for (const auto& t : tf.tracks) positions.push_back({t.id, t.ellipsoid.center, t.observed});
       result.recognition.push_back(recogniser->step(frame, seq.timeMs(frame) / 1000.0, positions));
     }
     ++result.frames;
@@ -150,6 +150,9 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   hand_flow: " << (o.tracker.hand_flow ? 1 : 0) << "\n   hand_depth_flow: " << (o.tracker.hand_depth_flow ? 1 : 0)
       << "\n   hand_shift_gain: " << o.tracker.hand_shift_gain << "\n   hand_axis_rate: " << o.tracker.hand_axis_rate
       << "\n   hand_axis_flip_steps: " << o.tracker.hand_axis_flip_steps
+      << "\n   hand_still_tolerance_mm: " << o.tracker.hand_still_tolerance_mm
+      << "\n   hand_still_grey_tolerance: " << o.tracker.hand_still_grey_tolerance
+      << "\n   hand_still_fraction: " << o.tracker.hand_still_fraction
       << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm << "\n";
   if (!result.classes.empty())

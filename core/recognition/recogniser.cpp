@@ -16,7 +16,6 @@ void RecognitionOptions::check() const {
   if (!(epsilon_mm > 0.0)) throw Error("recognition option epsilon_mm: expected a distance > 0");
   if (phase_offsets < 0) throw Error("recognition option phase_offsets: expected >= 0");
   if (regular_after < 1) throw Error("recognition option regular_after: expected >= 1");
-  if (!(min_window_path_mm >= 0.0)) throw Error("recognition option min_window_path_mm: expected a length >= 0");
   if (max_frame_gap < 1) throw Error("recognition option max_frame_gap: expected >= 1");
 }
 
@@ -93,10 +92,12 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
     h.frames.push_back(frame);
     h.times.push_back(time_s);
     h.points.push_back(t.center);
+    h.observed.push_back(t.observed);
     if (h.points.size() > static_cast<size_t>(model_.window)) {
       h.frames.erase(h.frames.begin());
       h.times.erase(h.times.begin());
       h.points.erase(h.points.begin());
+      h.observed.erase(h.observed.begin());
     }
   }
   for (auto it = histories_.begin(); it != histories_.end();)
@@ -108,11 +109,10 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   for (const auto& [id, h] : histories_) {
     Window w;
     if (!windowAt(h.frames, h.times, h.points, h.points.size() - 1, model_.window, options_.max_frame_gap, w)) continue;
-    // A frozen track (the hand's, hidden, keeps its last position) says nothing about what is
-    // done: without it the recogniser may have no candidate, which is safety mode.
-    double path = 0.0;
-    for (size_t i = 1; i < w.points.size(); ++i) path += (w.points[i] - w.points[i - 1]).norm();
-    if (path < options_.min_window_path_mm) continue;
+    // A track the tracker has not seen over the window (the hand's, gone, keeps its last
+    // position) says nothing about what is done: without it the recogniser may have no
+    // candidate, which is safety mode.
+    if (std::none_of(h.observed.begin() + 1, h.observed.end(), [](bool b) { return b; })) continue;
     candidates.push_back(id);
     discriminant[id] = model_.classifiers.discriminant(w, task_, up_);
     windows[id] = std::move(w);

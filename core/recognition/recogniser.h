@@ -34,8 +34,6 @@ struct RecognitionOptions {
   double unknown_threshold = 0.5;  // safety when the relevant track's p(unknown) is above this
   double min_likelihood = 0.05;    // safety when no particle's likelihood reaches this (nothing matches)
   int regular_after = 2;           // steps with evidence before leaving safety mode
-  double min_window_path_mm = 1.0; // [ours] a track that moved less over its window (a hidden hand's track
-                                   // holds its last position) is no evidence: not a candidate
   int max_frame_gap = 1;           // a larger jump of the frame index is a dropped frame: safety
   unsigned seed = 1;
   void check() const;
@@ -44,6 +42,9 @@ struct RecognitionOptions {
 struct TrackPosition {
   int id = 0;
   Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  // [ours] Whether the tracker measured it this frame; a track unobserved over its whole window
+  // (the hand's, gone, keeps its last position) is no evidence of what is done.
+  bool observed = true;
 };
 
 struct RecognitionFrame {
@@ -74,6 +75,7 @@ class Recogniser {
     std::vector<int> frames;
     std::vector<double> times;
     Trajectory points;
+    std::vector<bool> observed;
   };
   double match(int track, const Trajectory& window, int state, double phase);
   void spread(Particle& p, const std::vector<int>& candidates);

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <opencv2/core/utility.hpp>
+#include <unordered_map>
 
 #include "core/util/error.h"
 
@@ -19,6 +20,9 @@ void TrackerOptions::check() const {
   if (cluster_pull < 0.0 || cluster_pull > 1.0) throw Error("tracker option cluster_pull: expected 0 to 1");
   if (hand_shift_gain < 0.0 || hand_shift_gain > 1.0) throw Error("tracker option hand_shift_gain: expected 0 to 1");
   if (!(hand_axis_rate > 0.0) || hand_axis_rate > 1.0) throw Error("tracker option hand_axis_rate: expected a fraction in (0, 1]");
+  if (!(hand_still_tolerance_mm > 0.0) || !(hand_still_grey_tolerance > 0.0) || !(hand_still_fraction > 0.0) ||
+      hand_still_fraction > 1.0)
+    throw Error("tracker options hand_still_*: expected tolerances > 0 and a fraction in (0, 1]");
   if (hand_axis_flip_steps < 1) throw Error("tracker option hand_axis_flip_steps: expected at least 1 step");
 }
 
@@ -164,21 +168,86 @@ Eigen::Vector3d Tracker::flowDisplacement(const MovingPoints& moving, double dt_
   return displacement;
 }
 
-void Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const MovingPoints& moving, double dt_s) {
+namespace {
+
+constexpr int kCellPx = 4;  // the hand's cells: 4 x 4 px of cam0
+
+int cellKey(const cv::Point2f& pixel) {
+  return (std::max(0, cvFloor(pixel.y / kCellPx)) << 16) | std::max(0, cvFloor(pixel.x / kCellPx));
+}
+
+// The mean grey of cam0's image in a cell.
+float cellGrey(const cv::Mat& image, int key) {
+  const cv::Rect cell = cv::Rect((key & 0xFFFF) * kCellPx, (key >> 16) * kCellPx, kCellPx, kCellPx) &
+                        cv::Rect(0, 0, image.cols, image.rows);
+  return cell.area() > 0 ? static_cast<float>(cv::mean(image(cell))[0]) : -1.0f;
+}
+
+// The nearest depth seen in each cell, of the points that `keep` accepts.
+template <typename Keep>
+std::unordered_map<int, float> nearestDepthByCell(const std::vector<ScenePoint>& points, Keep keep) {
+  std::unordered_map<int, float> cells;
+  for (const auto& p : points) {
+    if (!keep(p)) continue;
+    auto [it, inserted] = cells.emplace(cellKey(p.pixel), p.depth);
+    if (!inserted) it->second = std::min(it->second, p.depth);
+  }
+  return cells;
+}
+
+}  // namespace
+
+void Tracker::rememberHandCells(const SceneFlowFrame& sf, const cv::Mat& image) {
+  const double r2 = options_.hand_radius_mm * options_.hand_radius_mm;
+  const auto cells = nearestDepthByCell(sf.points, [&](const ScenePoint& p) {
+    return p.moving && (p.world.cast<double>() - palm_).squaredNorm() < r2;
+  });
+  hand_cells_.clear();
+  for (const auto& [key, depth] : cells) hand_cells_.push_back({key, depth, cellGrey(image, key)});
+  still_change_ = 0.0;
+}
+
+std::optional<double> Tracker::stillHandDepthChange(const SceneFlowFrame& sf, const cv::Mat& image) const {
+  if (hand_cells_.size() < 5) return std::nullopt;
+  std::unordered_map<int, float> wanted;
+  for (const auto& c : hand_cells_) wanted.emplace(c.key, c.depth);
+  const auto now = nearestDepthByCell(sf.points, [&](const ScenePoint& p) { return wanted.count(cellKey(p.pixel)) > 0; });
+  std::vector<double> changes;
+  for (const auto& c : hand_cells_) {
+    const auto it = now.find(c.key);
+    if (it != now.end() && std::abs(it->second - c.depth) < options_.hand_still_tolerance_mm &&
+        std::abs(cellGrey(image, c.key) - c.grey) < options_.hand_still_grey_tolerance)
+      changes.push_back(it->second - c.depth);
+  }
+  if (changes.size() < options_.hand_still_fraction * static_cast<double>(hand_cells_.size())) return std::nullopt;
+  std::nth_element(changes.begin(), changes.begin() + static_cast<long>(changes.size() / 2), changes.end());
+  return changes[changes.size() / 2];
+}
+
+bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFrame& sf, const cv::Mat& image,
+                       const MovingPoints& moving, double dt_s) {
   // The image stage has turned the hand's ellipsoid; its centre is the palm, which moves with
   // the scene flow of the points around it (hand_flow) and then hand_shift_gain of the way to
   // where the hand's own point-cloud mean shift converges. Without moving points under the
-  // kernel the hand holds still (or is hidden): it stays.
+  // kernel the hand holds still, and its depth is re-measured, or it has gone: it stays.
   if (options_.hand_flow && dt_s > 0.0) palm_ += flowDisplacement(moving, dt_s);
   const HandShift shift = handMeanShift(palm_, model, moving.points, moving.greys);
+  bool observed = shift.found;
   if (shift.found) {
     palm_ += options_.hand_shift_gain * (shift.palm - palm_);
     hidden_steps_ = 0;
     if (const auto axis = handAxis(palm_, moving.points)) updateHandAxis(*axis);
+    rememberHandCells(sf, image);
+  } else if (const auto change = stillHandDepthChange(sf, image)) {
+    palm_ += (*change - still_change_) * rig_.cam(0).opticalAxis();
+    still_change_ = *change;
+    hidden_steps_ = 0;
+    observed = true;
   } else {
     ++hidden_steps_;
   }
   e.center = palm_;
+  return observed;
 }
 
 void Tracker::updateHandAxis(const Eigen::Vector3d& measured) {
@@ -213,6 +282,7 @@ void Tracker::adoptHand(Track& t, bool reinitialised, TrackerFrame& out) {
   t.ellipsoid.axes = options_.hand_axes_mm;
   palm_ = t.ellipsoid.center;
   hidden_steps_ = 0;
+  hand_cells_.clear();
   axis_reversed_steps_ = 0;
   out.hand_reinitialised = reinitialised;
 }
@@ -245,9 +315,10 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
       MeanShiftResult first = imageMeanShift(t.ellipsoid, t.model, images, rig_, options_.mean_shift);
       Ellipsoid e = first.ellipsoid;
       if (t.id == hand_id_) {
-        moveHand(e, t.model, moving, dt_s);
+        t.observed = moveHand(e, t.model, sf, images[0], moving, dt_s);
       } else {
         movePiece(e, t.model, sf, moving.points, moving.greys);
+        t.observed = e.center != before;
       }
       t.ellipsoid = e;
       t.model.update(TargetModel::fromEllipsoid(e, images, rig_, options_.model), options_.model.update_rate);

@@ -58,6 +58,16 @@ struct TrackerOptions {
   // the wrist estimate by up to 150 mm. Over the 9 tracking sequences: 73.7 -> 69.2 mm.
   double hand_axis_rate = 0.3;
   int hand_axis_flip_steps = 8;
+  // [ours] A hand without moving points under its kernel holds still or has gone (hidden, or
+  // lost when it moved away faster than the flow could follow). It holds still while the cam0
+  // cells of its own points, as they were when it last moved, still see it: at least
+  // hand_still_fraction of them a surface within hand_still_tolerance_mm of their depth and a
+  // grey within hand_still_grey_tolerance of theirs (depth alone took the workpiece under a
+  // hand that had gone for the hand). Then it is observed, its depth follows the median change
+  // of those cells, and it is never re-initialised; otherwise it counts as hidden.
+  double hand_still_tolerance_mm = 40.0;
+  double hand_still_grey_tolerance = 10.0;
+  double hand_still_fraction = 0.5;
   double arm_radius_mm = 250.0;      // the arm around the hand: which end of the hand's axis is the wrist
   Eigen::Vector3d hand_axes_mm = Eigen::Vector3d(90.0, 60.0, 45.0);  // the hand track's ellipsoid
   int max_hand_hidden_steps = 28;    // hidden for longer (2 s at 14 fps) it is re-initialised; with 5 steps a hand
@@ -76,6 +86,7 @@ struct Track {
   int static_steps = 0;
   int age = 0;       // steps since birth
   int born_frame = 0;
+  bool observed = true;  // this step measured it (false: it holds its last position, unseen)
 };
 
 // What the tracker reports for one frame.
@@ -115,7 +126,13 @@ class Tracker {
     std::vector<Eigen::Vector3f> points, velocities;
     std::vector<float> greys, depth_steps;
   };
-  void moveHand(Ellipsoid& e, const TargetModel& model, const MovingPoints& moving, double dt_s);
+  // Moves the hand's ellipsoid; returns whether the hand was observed (moving or holding still).
+  bool moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFrame& sf, const cv::Mat& image,
+                const MovingPoints& moving, double dt_s);
+  // The hand holding still (see hand_still_fraction): the median depth change of its cells
+  // since it last moved, or nothing when too few of them still see it.
+  std::optional<double> stillHandDepthChange(const SceneFlowFrame& sf, const cv::Mat& image) const;
+  void rememberHandCells(const SceneFlowFrame& sf, const cv::Mat& image);
   // The palm's displacement by the flow of the points that were near it a step ago (none: zero).
   Eigen::Vector3d flowDisplacement(const MovingPoints& moving, double dt_s) const;
   // A new track on `e`, its model from the frame's images; recorded as born in `out`.
@@ -136,6 +153,14 @@ class Tracker {
   double last_time_ms_ = -1.0;
   int axis_reversed_steps_ = 0;  // steps in a row whose measured axis pointed against hand_axis_
   int hidden_steps_ = 0;                                          // steps without points under the hand's kernel
+  // The cells of the hand's own points when it last moved (nearest depth, mean grey of cam0),
+  // and the median change of their depth since then, as far as the palm has followed it.
+  struct HandCell {
+    int key = 0;
+    float depth = 0.0f, grey = 0.0f;
+  };
+  std::vector<HandCell> hand_cells_;
+  double still_change_ = 0.0;
 };
 
 }  // namespace triact

@@ -119,18 +119,23 @@ TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
   EXPECT_TRUE(f.safety);
   EXPECT_EQ(f.action, "unknown");
   EXPECT_EQ(f.track_id, -1);
-  // A track frozen where it was (a hidden hand's track) is no evidence: safety once its window
-  // holds nothing but that position, even with the classifiers' unknown and the matching's
-  // minimum switched off (no other test could send it to safety).
+  // A track the tracker no longer observes (a hidden hand's, held where it was) is no evidence:
+  // safety once its window holds no observation, even with the classifiers' unknown and the
+  // matching's minimum switched off (no other test could send it to safety). The same still
+  // position observed (a hand holding still at the plug) stays evidence.
   RecognitionOptions trusting;
   trusting.unknown_threshold = 1.0;
   trusting.min_likelihood = 0.0;
-  Recogniser r3(model, model.task, s.up, trusting);
-  for (int i = 0; i < 30; ++i) f = r3.step(s.frames[i], s.times_s[i], {{1, s.points[i]}});
-  ASSERT_FALSE(f.safety);
-  for (int i = 30; i < 30 + model.window; ++i) f = r3.step(s.frames[i], s.times_s[i], {{1, s.points[29]}});
-  EXPECT_TRUE(f.safety);
-  EXPECT_EQ(f.action, "unknown");
+  for (const bool observed : {false, true}) {
+    Recogniser r3(model, model.task, s.up, trusting);
+    for (int i = 0; i < 30; ++i) f = r3.step(s.frames[i], s.times_s[i], {{1, s.points[i]}});
+    ASSERT_FALSE(f.safety);
+    for (int i = 30; i < 30 + model.window; ++i) f = r3.step(s.frames[i], s.times_s[i], {{1, s.points[29], observed}});
+    EXPECT_EQ(f.safety, !observed) << "observed " << observed;
+    if (!observed) {
+      EXPECT_EQ(f.action, "unknown");
+    }
+  }
   Recogniser r2(model, model.task, s.up, RecognitionOptions{});
   for (int i = 0; i < 30; ++i) f = r2.step(s.frames[i], s.times_s[i], {{1, s.points[i]}});
   f = r2.step(35, s.times_s[35], {{1, s.points[35]}});  // frames 30-34 dropped

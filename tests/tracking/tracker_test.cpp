@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <functional>
+#include <stdexcept>
 
 namespace triact {
 namespace {
@@ -55,14 +56,18 @@ TEST(Tracker, DuplicatesMergeAndExplainedClustersStartNoTrack) {
 // forearm from the elbow down to the wrist, then a denser hand below it.
 // `step`: how far the arm moved since the last frame (the points' scene flow).
 // As stage 1 gives them: the velocity is lateral (x, y in this rig), the depth step along z.
-void addArm(SceneFlowFrame& f, const Eigen::Vector3d& wrist, const Eigen::Vector3d& step = Eigen::Vector3d::Zero()) {
+void addArm(SceneFlowFrame& f, const Eigen::Vector3d& wrist, const Eigen::Vector3d& step = Eigen::Vector3d::Zero(),
+            bool moving = true) {
+  static const Rig rig = idealRig();
   auto add = [&](const Eigen::Vector3d& p) {
     ScenePoint s;
     s.world = p.cast<float>();
+    const Eigen::Vector2d pixel = rig.cam(0).project(p);
+    s.pixel = cv::Point2f(static_cast<float>(pixel.x()), static_cast<float>(pixel.y()));
     s.velocity = (Eigen::Vector3d(step.x(), step.y(), 0.0) * (1000.0 / kFrameMs)).cast<float>();
     s.depth = static_cast<float>(p.z());
     s.depth_step = static_cast<float>(step.z());
-    s.moving = true;
+    s.moving = moving;
     f.points.push_back(s);
   };
   for (int i = 0; i < 40; ++i)  // forearm: 260 mm up from the wrist, 30 mm thick
@@ -251,6 +256,62 @@ TEST(Tracker, HandHoldsStillWithoutPointsAndIsReinitialisedFromAMovingTrackNearI
       EXPECT_NEAR(t.ellipsoid.center.x(), 600.0, 1e-9);
     }
   }
+}
+
+// The hand's track in a tracker frame.
+const Track& handTrack(const TrackerFrame& f) {
+  for (const auto& t : f.tracks)
+    if (t.id == f.hand_track) return t;
+  throw std::runtime_error("no hand track");
+}
+
+// A hand that stops moving holds still, observed, while its cells still see it at its depth and
+// grey (the palm follows their depth), and is not re-initialised however long it holds; once
+// they see something else, it is unobserved, stays where it was and counts as hidden.
+TEST(Tracker, AHandHoldingStillIsObservedAndOneThatHasGoneIsNot) {
+  TrackerOptions o;
+  o.max_hand_hidden_steps = 2;
+  Tracker tracker(idealRig(), o);
+  const Eigen::Vector3d motion(10.0, 0.0, 0.0), none = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w(0, 0, 2500);
+  tracker.setHandSeed(w + Eigen::Vector3d(0, 75, 0));
+  const auto images = test::uniformImages(128);
+  TrackerFrame f;
+  int frame = 0;
+  for (; frame < 4; ++frame, w += motion) {
+    SceneFlowFrame sf = frameWithObjects(frame, {});
+    addArm(sf, w, motion);
+    f = tracker.step(sf, images);
+    EXPECT_TRUE(handTrack(f).observed);
+  }
+  w -= motion;
+  const int hand_id = f.hand_track;
+  const double z = handTrack(f).ellipsoid.center.z();
+  // Holding still, 8 mm deeper than when it last moved; a track born 210 mm away after the
+  // hidden limit does not take it over.
+  for (; frame < 9; ++frame) {
+    SceneFlowFrame sf = frameWithObjects(frame, frame == 8 ? std::vector<Eigen::Vector3d>{w + Eigen::Vector3d(210, 75, 0)}
+                                                           : std::vector<Eigen::Vector3d>{});
+    addArm(sf, w + Eigen::Vector3d(0, 0, 8), none, false);
+    f = tracker.step(sf, images);
+    EXPECT_EQ(f.hand_track, hand_id) << "frame " << frame;
+    EXPECT_TRUE(handTrack(f).observed) << "frame " << frame;
+  }
+  EXPECT_NEAR(handTrack(f).ellipsoid.center.z(), z + 8.0, 1.0);
+  // Gone: its cells see a surface of another grey at its depth, then a wall 200 mm behind. It
+  // is held where it was, unobserved, and after the hidden limit a track born near takes it over.
+  const Eigen::Vector3d held = handTrack(f).ellipsoid.center;
+  const auto other_grey = test::uniformImages(90);
+  for (int gone = 0; gone < 3; ++gone, ++frame) {
+    SceneFlowFrame sf = frameWithObjects(frame, {});
+    addArm(sf, w + Eigen::Vector3d(0, 0, gone == 0 ? 8 : 200), none, false);
+    f = tracker.step(sf, gone == 0 ? other_grey : images);
+    EXPECT_FALSE(handTrack(f).observed) << "frame " << frame;
+    EXPECT_EQ(handTrack(f).ellipsoid.center, held);
+  }
+  f = tracker.step(frameWithObjects(frame, {w + Eigen::Vector3d(-210, 75, 0)}), images);
+  EXPECT_NE(f.hand_track, hand_id);
+  EXPECT_TRUE(f.hand_reinitialised);
 }
 
 TEST(Tracker, AHiddenHandWithNoMovingTrackNearIsKeptNotHandedToAFarOne) {
