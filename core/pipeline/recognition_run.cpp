@@ -123,19 +123,22 @@ void keepRecordedReferences(RecognitionModel& model, const RecognitionModel& fro
   }
 }
 
-std::vector<RecognitionFrame> recogniseTracks(const Sequence& seq, const RunResults& results,
-                                              const RecognitionModel& model, const RecognitionOptions& options,
-                                              const Progress& progress) {
+std::map<int, std::vector<TrackPosition>> trackPositionsByFrame(const RunResults& results) {
   std::map<int, std::vector<TrackPosition>> by_frame;
-  // tracks.csv does not say which tracks were observed; the tracker keeps an unobserved track
-  // where it was, so a track that has not moved since its previous row was not observed.
-  std::map<int, Eigen::Vector3d> last;
+  std::map<int, Eigen::Vector3d> last;  // by track id
   for (const auto& r : results.tracks) {
     const auto it = last.find(r.track_id);
     const bool observed = it == last.end() || it->second != r.ellipsoid.center;
     last[r.track_id] = r.ellipsoid.center;
     by_frame[r.frame].push_back({r.track_id, r.ellipsoid.center, observed});
   }
+  return by_frame;
+}
+
+std::vector<RecognitionFrame> recogniseTracks(const Sequence& seq, const RunResults& results,
+                                              const RecognitionModel& model, const RecognitionOptions& options,
+                                              const Progress& progress) {
+  const std::map<int, std::vector<TrackPosition>> by_frame = trackPositionsByFrame(results);
   Recogniser recogniser(model, seq.task(), -seq.rig().cam(0).R.row(1).transpose(), options);
   std::vector<RecognitionFrame> frames;
   const auto& all = seq.frames();

@@ -4,6 +4,7 @@
 // reference trajectory and retrains. No threads here; the callers own them.
 
 #include <functional>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -39,6 +40,11 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& sequence_dir
 // Appends the references that a user recorded in `from` to `model`, by state name (those
 // of states `model` lacks are dropped).
 void keepRecordedReferences(RecognitionModel& model, const RecognitionModel& from);
+
+// The tracks of `results` (tracks.csv) by frame, as the recogniser takes them. The file does
+// not say which tracks the tracker observed; it keeps an unobserved track where it was, so a
+// track that has not moved since its previous row counts as unobserved.
+std::map<int, std::vector<TrackPosition>> trackPositionsByFrame(const RunResults& results);
 
 // Stage 3 over every frame of `sequence` with the tracks of `results` (tracks.csv).
 // Throws triact::Error when stopped.

@@ -66,5 +66,32 @@ TEST(RecognitionRun, RetrainingKeepsTheRecordedReferencesByStateName) {
   EXPECT_EQ(fresh.states[fresh.references[0].state].name, "plug");
 }
 
+TEST(RecognitionRun, ATrackThatHasNotMovedSinceItsPreviousRowWasNotObserved) {
+  RunResults r;
+  const std::vector<Eigen::Vector3d> hand = {{0, 0, 2500}, {0, 0, 2500}, {0, 0.1, 2500}, {0, 0.1, 2500}};
+  for (int f = 0; f < 4; ++f) {
+    TrackRecord t;
+    t.frame = f;
+    t.track_id = 7;
+    t.ellipsoid.center = hand[f];
+    r.tracks.push_back(t);
+    if (f == 2) {  // a track born in frame 2 was observed there
+      t.track_id = 9;
+      r.tracks.push_back(t);
+    }
+  }
+  const auto by_frame = trackPositionsByFrame(r);
+  ASSERT_EQ(by_frame.size(), 4u);
+  const std::vector<bool> expected = {true, false, true, false};
+  for (int f = 0; f < 4; ++f) {
+    ASSERT_FALSE(by_frame.at(f).empty());
+    EXPECT_EQ(by_frame.at(f)[0].id, 7);
+    EXPECT_EQ(by_frame.at(f)[0].observed, expected[f]) << "frame " << f;
+  }
+  ASSERT_EQ(by_frame.at(2).size(), 2u);
+  EXPECT_EQ(by_frame.at(2)[1].id, 9);
+  EXPECT_TRUE(by_frame.at(2)[1].observed);
+}
+
 }  // namespace
 }  // namespace triact
