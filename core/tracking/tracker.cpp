@@ -5,6 +5,7 @@
 #include <cmath>
 #include <opencv2/core/utility.hpp>
 #include <unordered_map>
+#include <unordered_set>
 
 #include "core/util/error.h"
 
@@ -209,8 +210,8 @@ void Tracker::rememberHandCells(const SceneFlowFrame& sf, const cv::Mat& image) 
 
 std::optional<double> Tracker::stillHandDepthChange(const SceneFlowFrame& sf, const cv::Mat& image) const {
   if (hand_cells_.size() < 5) return std::nullopt;
-  std::unordered_map<int, float> wanted;
-  for (const auto& c : hand_cells_) wanted.emplace(c.key, c.depth);
+  std::unordered_set<int> wanted;
+  for (const auto& c : hand_cells_) wanted.insert(c.key);
   const auto now = nearestDepthByCell(sf.points, [&](const ScenePoint& p) { return wanted.count(cellKey(p.pixel)) > 0; });
   std::vector<double> changes;
   for (const auto& c : hand_cells_) {
