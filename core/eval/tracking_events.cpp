@@ -19,11 +19,13 @@ void TrackingEventOptions::check() const {
   if (!(error_threshold_mm >= 0.0)) throw Error("event option error_threshold_mm: expected a distance >= 0");
   if (!(jump_mm >= 0.0)) throw Error("event option jump_mm: expected a distance >= 0");
   if (!(near_hand_mm >= 0.0)) throw Error("event option near_hand_mm: expected a distance >= 0");
+  if (unseen_frames < 1) throw Error("event option unseen_frames: expected a count >= 1");
 }
 
 std::string trackingEventKindName(TrackingEventKind kind) {
   switch (kind) {
     case TrackingEventKind::kHandError: return "hand error";
+    case TrackingEventKind::kHandUnseen: return "hand unseen";
     case TrackingEventKind::kReinit: return "re-initialised";
     case TrackingEventKind::kJump: return "jump";
     case TrackingEventKind::kTrackBorn: return "track born";
@@ -50,8 +52,20 @@ std::vector<TrackingEvent> trackingEvents(const RunResults& results, const Groun
                           (run.frames == 1 ? " frame" : " frames") + " (max " + mm(run.max) + ")"});
     run = {};
   };
+  int held = 0;  // estimates in a row identical to the one before them
+  auto endHeld = [&](size_t i) {  // the run ends before estimate i
+    if (held >= options.unseen_frames)
+      events.push_back({results.hand[i - held].frame, TrackingEventKind::kHandUnseen,
+                        "hand unseen for " + std::to_string(held) + " frames (held where it was last seen)"});
+    held = 0;
+  };
   for (size_t i = 0; i < results.hand.size(); ++i) {
     const HandRecord& h = results.hand[i];
+    if (i > 0 && h.track_id == results.hand[i - 1].track_id && h.wrist == results.hand[i - 1].wrist) {
+      ++held;
+    } else {
+      endHeld(i);
+    }
     const auto gt = ground_truth.find(h.frame);
     const double error =
         gt != ground_truth.end() && gt->second.hasWrist() ? (h.wrist - gt->second.wrist).norm() : -1.0;
@@ -72,6 +86,7 @@ std::vector<TrackingEvent> trackingEvents(const RunResults& results, const Groun
     }
   }
   endRun();
+  endHeld(results.hand.size());
 
   // The tracks: first and last frame of each id, near the hand.
   if (!results.tracks.empty()) {

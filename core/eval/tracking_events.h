@@ -1,7 +1,7 @@
 #pragma once
 // The events of a run worth a look, frame by frame (what the GUI's event list shows): the
-// hand's error above a threshold, re-initialisations of the hand, jumps of the hand's
-// position, and tracks born or deleted near the hand. From a run's results and the
+// hand's error above a threshold, the hand unseen, re-initialisations of the hand, jumps of
+// the hand's position, and tracks born or deleted near the hand. From a run's results and the
 // sequence's ground truth; no Qt.
 
 #include <string>
@@ -16,10 +16,11 @@ struct TrackingEventOptions {
   double error_threshold_mm = 100.0;  // hand error above this is an event (once per run of frames)
   double jump_mm = 80.0;              // the hand moving more than this between consecutive estimates
   double near_hand_mm = 150.0;        // a track born or deleted within this distance of the wrist
-  void check() const;                 // throws triact::Error on a negative distance
+  int unseen_frames = 3;              // the hand held where it was for at least this many frames
+  void check() const;                 // throws triact::Error on a negative distance or count
 };
 
-enum class TrackingEventKind { kHandError, kReinit, kJump, kTrackBorn, kTrackDeleted };
+enum class TrackingEventKind { kHandError, kHandUnseen, kReinit, kJump, kTrackBorn, kTrackDeleted };
 
 struct TrackingEvent {
   int frame = 0;
@@ -27,12 +28,15 @@ struct TrackingEvent {
   std::string text;  // one line for a person, e.g. "hand error above 100 mm for 4 frames (max 182 mm)"
 };
 
-// "hand error", "re-initialised", "jump", "track born", "track deleted".
+// "hand error", "hand unseen", "re-initialised", "jump", "track born", "track deleted".
 std::string trackingEventKindName(TrackingEventKind kind);
 
 // The events of `results`, by frame (and kind within a frame):
 // - hand error: the wrist's distance to the ground-truth wrist above the threshold, one
 //   event per run of consecutive hand estimates above it, at the run's first frame;
+// - hand unseen: a run of at least unseen_frames consecutive hand estimates identical to the
+//   one before them, at the run's first frame. The tracker holds a hand it does not see (gone,
+//   hidden) exactly where it was; one holding still is re-measured and moves a little;
 // - re-initialised: a hand.csv row with reinit=1;
 // - jump: the wrist moved more than jump_mm from the previous hand estimate;
 // - track born / deleted: a track id's first / last frame in tracks.csv, when its centre

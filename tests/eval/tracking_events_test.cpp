@@ -12,8 +12,9 @@
 namespace triact {
 namespace {
 
-// Ten frames, the hand still at (0,0,1000) on track 1 and on the ground truth; track 1 in
-// every frame, track 2 (far from the hand) in every frame.
+// Ten frames, the hand holding still at (0,0,1000) on track 1 and on the ground truth (seen:
+// its depth re-measured, 0.1 mm apart); track 1 in every frame, track 2 (far from the hand) in
+// every frame.
 struct Fixture {
   RunResults results;
   GroundTruth gt;
@@ -22,7 +23,7 @@ struct Fixture {
       HandRecord h;
       h.frame = f;
       h.track_id = 1;
-      h.wrist = {0, 0, 1000};
+      h.wrist = {0, 0, 1000 + 0.1 * (f % 2)};
       results.hand.push_back(h);
       gt[f].wrist = h.wrist;
       addTrack(f, 1, {0, 0, 1000});
@@ -72,6 +73,25 @@ TEST(TrackingEventsTest, ARunOfLargeErrorsIsOneEventAtItsFirstFrame) {
   TrackingEventOptions options;
   options.error_threshold_mm = 80;
   EXPECT_EQ(ofKind(trackingEvents(f.results, f.gt, options), TrackingEventKind::kHandError).size(), 2u);
+}
+
+TEST(TrackingEventsTest, AHandHeldWhereItWasForThreeFramesIsUnseen) {
+  Fixture f;
+  // Held over frames 2-5 (4 estimates like frame 1's), and over 7-8 (2: too short).
+  for (int frame : {2, 3, 4, 5}) f.results.hand[frame].wrist = f.results.hand[1].wrist;
+  for (int frame : {7, 8}) f.results.hand[frame].wrist = f.results.hand[6].wrist;
+  auto unseen = ofKind(trackingEvents(f.results, f.gt), TrackingEventKind::kHandUnseen);
+  ASSERT_EQ(unseen.size(), 1u);
+  EXPECT_EQ(unseen[0].frame, 2);
+  EXPECT_EQ(unseen[0].text, "hand unseen for 4 frames (held where it was last seen)");
+  // Held to the end of the run: the event is there too; a new track is no hold.
+  for (int frame : {7, 8, 9}) f.results.hand[frame].wrist = f.results.hand[6].wrist;
+  unseen = ofKind(trackingEvents(f.results, f.gt), TrackingEventKind::kHandUnseen);
+  ASSERT_EQ(unseen.size(), 2u);
+  EXPECT_EQ(unseen[1].frame, 7);
+  f.results.hand[8].track_id = 5;
+  unseen = ofKind(trackingEvents(f.results, f.gt), TrackingEventKind::kHandUnseen);
+  EXPECT_EQ(unseen.size(), 1u);
 }
 
 TEST(TrackingEventsTest, AReinitialisationIsAnEvent) {
@@ -127,7 +147,8 @@ TEST(TrackingEventsTest, EventsAreByFrameAndEveryKindHasAName) {
   EXPECT_EQ(events[2].frame, 4);
   EXPECT_EQ(events[2].kind, TrackingEventKind::kHandError);
   EXPECT_EQ(events[3].kind, TrackingEventKind::kReinit);
-  for (auto kind : {TrackingEventKind::kHandError, TrackingEventKind::kReinit, TrackingEventKind::kJump,
+  for (auto kind : {TrackingEventKind::kHandError, TrackingEventKind::kHandUnseen, TrackingEventKind::kReinit,
+                    TrackingEventKind::kJump,
                     TrackingEventKind::kTrackBorn, TrackingEventKind::kTrackDeleted})
     EXPECT_FALSE(trackingEventKindName(kind).empty());
   TrackingEventOptions bad;
