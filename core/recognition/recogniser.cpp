@@ -48,6 +48,18 @@ void Recogniser::spread(Particle& p, const std::vector<int>& candidates) {
   p.weight = 1.0 / static_cast<double>(particles_.size());
 }
 
+int recognisedState(const std::vector<HmmState>& states, const std::vector<double>& weights) {
+  std::map<int, double> by_class;
+  for (size_t s = 0; s < states.size(); ++s) by_class[states[s].class_index] += weights[s];
+  const int best_class =
+      std::max_element(by_class.begin(), by_class.end(), [](const auto& a, const auto& b) { return a.second < b.second; })
+          ->first;
+  int best = -1;
+  for (size_t s = 0; s < states.size(); ++s)
+    if (states[s].class_index == best_class && (best < 0 || weights[s] > weights[best])) best = static_cast<int>(s);
+  return best;
+}
+
 double Recogniser::match(int track, const Trajectory& window, int state, double phase) {
   // Phase in bins of 1/20: particles of one state and track share their matches.
   const int bin = std::clamp(static_cast<int>(phase * 20.0), 0, 24);
@@ -180,10 +192,10 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   if (likelihood_sum <= 0.0)
     for (auto& p : particles_) p.weight = 1.0;
 
-  // The estimate: the state with the most weight, its most likely track.
+  // The estimate: the recognised class and state, the state's most likely track.
   std::vector<double> by_state(model_.states.size(), 0.0);
   for (const auto& p : particles_) by_state[p.state] += p.weight;
-  const int best = static_cast<int>(std::max_element(by_state.begin(), by_state.end()) - by_state.begin());
+  const int best = recognisedState(model_.states, by_state);
   std::map<int, double> by_track;
   for (const auto& p : particles_)
     if (p.state == best) by_track[p.track] += p.weight;

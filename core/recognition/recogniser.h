@@ -55,6 +55,12 @@ struct RecognitionFrame {
   std::vector<double> likelihood; // per class of Task::classNames(), sums to 1
 };
 
+// The recognised state, given the particles' weight in each state: the heaviest state of the
+// heaviest class. A class may have several states (a transfer has one per pair of actions), so
+// the class that is most likely overall is recognised even when its weight is spread over its
+// states and another class has the single heaviest state.
+int recognisedState(const std::vector<HmmState>& states, const std::vector<double>& weights);
+
 class Recogniser {
  public:
   // `task` is the sequence's own (its action locations give the spatial context); its

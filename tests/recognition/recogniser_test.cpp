@@ -142,6 +142,20 @@ TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
   EXPECT_TRUE(f.safety);
 }
 
+TEST(Recogniser, RecognisesTheHeaviestClassEvenWhenItsWeightIsSpreadOverItsStates) {
+  // Classes: 0 unknown, 1 transfer, 2 fasten, 3 wipe. Three transfer states of 0.2 each (0.6 in
+  // all) against one fasten state of 0.3: transfer is recognised, in its heaviest state.
+  std::vector<HmmState> states(5);
+  for (int i : {0, 1, 2}) states[i].class_index = 1;
+  states[3].class_index = 2;
+  states[4].class_index = 3;
+  EXPECT_EQ(recognisedState(states, {0.2, 0.2, 0.2, 0.3, 0.1}), 0);
+  EXPECT_EQ(recognisedState(states, {0.1, 0.25, 0.2, 0.3, 0.1}), 1);
+  // With the transfer's weight at 0.25 in all, fasten's single state is the heaviest class.
+  EXPECT_EQ(recognisedState(states, {0.05, 0.15, 0.05, 0.3, 0.1}), 3);
+  EXPECT_EQ(recognisedState(states, {0.05, 0.05, 0.05, 0.1, 0.5}), 4);
+}
+
 TEST(Recogniser, RefusesASequenceWhoseTaskIsNotTheModels) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
   Task other = model.task;
