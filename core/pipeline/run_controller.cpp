@@ -103,7 +103,7 @@ void writeRecognitionResult(const std::string& dir, const std::vector<std::strin
     rec += "\n";
   }
   writeFileAtomic((std::filesystem::path(dir) / "recognition.csv").string(), rec);
-  writeLabels((std::filesystem::path(dir) / "segments.csv").string(), segmentsFromFrames(frames, 6, window / 2));
+  writeLabels((std::filesystem::path(dir) / "segments.csv").string(), segmentsFromFrames(frames, 6, window / 2, window));
 }
 
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& o,

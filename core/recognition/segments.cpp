@@ -4,12 +4,18 @@
 
 namespace triact {
 
-std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames, int lag) {
+std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames, int lag, int window) {
   std::vector<Segment> runs;
   // The frames before the first one with a full window of some track (no relevant track) are
   // the start-up, in which nothing was recognised: they are no segment, not even unknown.
   size_t start = 0;
   while (start < frames.size() && frames[start].track_id < 0) ++start;
+  // [ours] The safety mode of the start-up, while the first evidence builds up, belongs to it
+  // too; and the first decision was made on a window that reaches `window` - 1 frames back.
+  const bool startup = start > 0;
+  size_t first_regular = start;
+  while (first_regular < frames.size() && frames[first_regular].safety) ++first_regular;
+  if (startup && window > 0 && first_regular < frames.size()) start = first_regular;
   for (size_t i = start; i < frames.size(); ++i) {
     const RecognitionFrame& f = frames[i];
     if (!runs.empty() && runs.back().action == f.action) {
@@ -19,6 +25,8 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
       runs.push_back({f.frame, f.frame, f.action});
     }
   }
+  if (startup && window > 0 && !runs.empty())
+    runs.front().begin_frame = std::max(frames.front().frame, runs.front().begin_frame - (window - 1));
   std::vector<Segment> out;
   for (const auto& r : runs) {
     const bool short_run = r.end_frame - r.begin_frame + 1 < min_frames;
@@ -36,7 +44,7 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
     // After a start-up the first segment moves back too; else it begins at the first frame.
     const int first = frames.front().frame, last = out.back().end_frame;
     for (size_t i = 0; i < out.size(); ++i) {
-      out[i].begin_frame = i == 0 && start == 0 ? first : std::max(first, out[i].begin_frame - lag);
+      if (i > 0 || !startup || window <= 0) out[i].begin_frame = i == 0 && !startup ? first : std::max(first, out[i].begin_frame - lag);
       out[i].end_frame = i + 1 == out.size() ? last : std::max(first, out[i].end_frame - lag);
     }
     // A segment shorter than the lag may vanish at the start.

@@ -108,6 +108,34 @@ TEST(Segments, TheStartUpIsNoSegmentAndAShortFirstRunJoinsTheNext) {
   EXPECT_EQ(plain[0].end_frame, 9);
 }
 
+TEST(Segments, TheFirstDecisionAfterTheStartUpCoversTheWindowItWasMadeOn) {
+  // Start-up: 4 frames without a full window, 2 of safety while the evidence builds up; then a
+  // transfer for 3 frames, and screw. The window of the first decision (frame 6) began at frame 0.
+  std::vector<std::string> a = repeat("-", 4);
+  for (const auto& part : {repeat("unknown", 2), repeat("transfer", 3), repeat("screw", 20)})
+    a.insert(a.end(), part.begin(), part.end());
+  const auto segments = segmentsFromFrames(framesOf(a), 4, 4, 8);
+  ASSERT_EQ(segments.size(), 2u);
+  EXPECT_EQ(segments[0].action, "transfer");
+  EXPECT_EQ(segments[0].begin_frame, 0);
+  EXPECT_EQ(segments[0].end_frame, 8 - 4);  // moved back by the lag
+  EXPECT_EQ(segments[1].action, "screw");
+  EXPECT_EQ(segments[1].begin_frame, 9 - 4);
+  EXPECT_EQ(segments[1].end_frame, 28);
+  // Without the window, the start-up's safety is an unknown segment and the short transfer joins it.
+  const auto old = segmentsFromFrames(framesOf(a), 4, 4);
+  ASSERT_EQ(old.size(), 2u);
+  EXPECT_EQ(old[0].action, "unknown");
+  EXPECT_EQ(old[1].action, "screw");
+  // Safety after the first regular frame is no start-up: an interruption stays a segment.
+  std::vector<std::string> b = a;
+  for (int i = 14; i < 20; ++i) b[i] = "unknown";
+  const auto interrupted = segmentsFromFrames(framesOf(b), 4, 4, 8);
+  ASSERT_EQ(interrupted.size(), 4u);
+  EXPECT_EQ(interrupted[2].action, "unknown");
+  EXPECT_EQ(interrupted[2].begin_frame, 14 - 4);
+}
+
 TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
   const TrainingSequence s = test::scriptedSequence(1, -1, 5);
