@@ -23,6 +23,7 @@ triact_test(synth_test SOURCES synth/texture_test.cpp synth/primitive_test.cpp s
             synth/scene_test.cpp synth/generator_test.cpp
             LIBS triact_synth triact_test_support)
 triact_test(cli_test SOURCES app/cli_test.cpp LIBS triact_cli triact_test_support)
+triact_test(util_test SOURCES util/statistics_test.cpp LIBS triact_util)
 triact_test(eval_test SOURCES eval/tracking_events_test.cpp LIBS triact_eval)
 
 

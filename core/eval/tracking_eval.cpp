@@ -8,6 +8,7 @@
 #include "core/io/csv.h"
 #include "core/util/error.h"
 #include "core/util/strings.h"
+#include "core/util/statistics.h"
 
 namespace triact {
 
@@ -50,9 +51,8 @@ TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstim
     for (double e : errors) sum += e, sum2 += e * e;
     s.mean_error_mm = sum / errors.size();
     s.std_error_mm = std::sqrt(std::max(0.0, sum2 / errors.size() - s.mean_error_mm * s.mean_error_mm));
-    std::sort(errors.begin(), errors.end());
-    s.median_error_mm = errors[errors.size() / 2];
-    s.max_error_mm = errors.back();
+    s.median_error_mm = upperMedian(errors);
+    s.max_error_mm = *std::max_element(errors.begin(), errors.end());
   }
   return s;
 }

@@ -9,6 +9,7 @@
 #include <opencv2/core/utility.hpp>
 
 #include "core/util/error.h"
+#include "core/util/statistics.h"
 
 namespace triact {
 
@@ -158,8 +159,7 @@ Ellipsoid fitEllipsoid(const std::vector<Eigen::Vector3f>& positions, const std:
   // Depth is the noisy coordinate: its median is the robust centre.
   std::vector<double> z;
   for (const auto& p : local) z.push_back(p.z());
-  std::nth_element(z.begin(), z.begin() + z.size() / 2, z.end());
-  const double z_median = z[z.size() / 2];
+  const double z_median = upperMedian(std::move(z));
   Eigen::Matrix2d cov = Eigen::Matrix2d::Zero();
   double var_z = 0.0;
   for (const auto& p : local) {

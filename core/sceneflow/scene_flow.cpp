@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "core/util/error.h"
+#include "core/util/statistics.h"
 
 namespace triact {
 
@@ -108,8 +109,7 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
       std::vector<float> axis(members.size());
       for (int k = 0; k < 3; ++k) {
         for (size_t m = 0; m < members.size(); ++m) axis[m] = velocities[members[m]][k];
-        std::nth_element(axis.begin(), axis.begin() + axis.size() / 2, axis.end());
-        object.velocity[k] = axis[axis.size() / 2];
+        object.velocity[k] = upperMedian(axis);
       }
       for (int m : members) out.points[index[m]].cluster = static_cast<int>(out.objects.size());
       out.objects.push_back(object);

@@ -8,6 +8,7 @@
 #include <unordered_set>
 
 #include "core/util/error.h"
+#include "core/util/statistics.h"
 
 namespace triact {
 
@@ -221,8 +222,7 @@ std::optional<double> Tracker::stillHandDepthChange(const SceneFlowFrame& sf, co
       changes.push_back(it->second - c.depth);
   }
   if (changes.size() < options_.hand_still_fraction * static_cast<double>(hand_cells_.size())) return std::nullopt;
-  std::nth_element(changes.begin(), changes.begin() + static_cast<long>(changes.size() / 2), changes.end());
-  return changes[changes.size() / 2];
+  return upperMedian(std::move(changes));
 }
 
 bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFrame& sf, const cv::Mat& image,
