@@ -193,6 +193,8 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   auto* eval = app.add_subcommand("eval", "Score earlier runs against ground truth (tracking table, the paper's Fig. 5)");
   eval->add_option("SEQ", eval_cmd.sequences, "Sequence folders with results in SEQ/triact/")->required();
   eval->add_option("--json", eval_cmd.json, "Write the scores as JSON");
+  eval->add_option("--results", eval_cmd.results,
+                   "The results folder inside each SEQ, e.g. triact/true-hand (default: triact)");
 
   TrainCommand train_cmd;
   auto* train = app.add_subcommand("train", "Learn the recognition model (classifiers, reference trajectories, state "
@@ -220,6 +222,9 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   recognise->add_option("--fresh-weight", recognise_cmd.options.fresh_weight,
                         "Weight of the M new particles' likelihood (0-1)")
       ->capture_default_str();
+  recognise->add_flag("--true-hand", recognise_cmd.true_hand,
+                      "Recognise from the ground truth's hand instead of the tracked one (stage 3 without the "
+                      "tracking's error); writes SEQ/triact/true-hand/, keeps the run's own results");
 
   int bench_frames = 40;
   auto* bench = app.add_subcommand("bench", "Speed of each stage on the built-in synthetic scene (ms per frame triple)");

@@ -59,11 +59,25 @@ int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, 
       throw Error((results / "tracks.csv").string() + ": is missing; run 'triact run " + dir + "' first");
     Progress p{[&](size_t done, size_t total, const std::string& what) { printer.update(done, total, what); },
                &stopFlag()};
-    const auto frames = recogniseTracks(*seq, readRunResults(results.string()), model, cmd.options, p);
-    writeRecognitionResult(results.string(), model.classNames(), frames, model.window);
+    RunResults tracks = readRunResults(results.string());
+    fs::path written = results;
+    if (cmd.true_hand) {
+      tracks = withTrueHand(*seq, std::move(tracks));
+      written = results / "true-hand";
+      std::error_code ec;
+      fs::create_directories(written, ec);
+      if (ec) throw Error(written.string() + ": cannot be created: " + ec.message());
+    }
+    const auto frames = recogniseTracks(*seq, tracks, model, cmd.options, p);
+    if (cmd.true_hand) {
+      // With the hand they were recognised from, so that the folder is a run's results of its own.
+      writeTracksCsv((written / "tracks.csv").string(), tracks.tracks);
+      writeHandCsv((written / "hand.csv").string(), tracks.hand);
+    }
+    writeRecognitionResult(written.string(), model.classNames(), frames, model.window);
     int safety = 0;
     for (const auto& r : frames) safety += r.safety;
-    out << "wrote " << results.string() << ": " << frames.size() << " frames, safety mode in " << safety << "\n";
+    out << "wrote " << written.string() << ": " << frames.size() << " frames, safety mode in " << safety << "\n";
   }
   printer.finish();
   return 0;

@@ -29,6 +29,9 @@ struct RecogniseCommand {
   std::string model;    // default: defaultModelDir()
   std::string results;  // default SEQ/triact
   RecognitionOptions options;
+  // [ours] The ground truth's hand in place of the tracked one (withTrueHand), to judge stage 3
+  // alone; the results go to <results>/true-hand, and the run's own are kept.
+  bool true_hand = false;
 };
 int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, std::ostream& err);
 

@@ -63,4 +63,9 @@ bool hasRunResults(const std::string& dir);
 // segments.csv optional. Throws triact::Error naming the file and line at fault.
 RunResults readRunResults(const std::string& dir);
 
+// Write tracks.csv and hand.csv, as sequence-format.md defines them, atomically (positions in
+// mm to 0.1, theta in radians to 1e-4).
+void writeTracksCsv(const std::string& path, const std::vector<TrackRecord>& tracks);
+void writeHandCsv(const std::string& path, const std::vector<HandRecord>& hand);
+
 }  // namespace triact

@@ -73,7 +73,7 @@ TrainingSequence truthSequence(const Sequence& seq) {
     if (!g.hasWrist() || !g.fingertip.allFinite()) continue;
     t.frames.push_back(frame);
     t.times_s.push_back(seq.timeMs(frame) / 1000.0);
-    t.points.push_back(g.wrist + 0.42 * (g.fingertip - g.wrist));  // the palm's centre
+    t.points.push_back(truePalm(g));
   }
   return t;
 }
@@ -133,6 +133,27 @@ std::map<int, std::vector<TrackPosition>> trackPositionsByFrame(const RunResults
     by_frame[r.frame].push_back({r.track_id, r.ellipsoid.center, observed});
   }
   return by_frame;
+}
+
+Eigen::Vector3d truePalm(const HandGroundTruth& truth) { return truth.wrist + 0.42 * (truth.fingertip - truth.wrist); }
+
+RunResults withTrueHand(const Sequence& seq, RunResults results) {
+  const GroundTruth& truth = seq.groundTruth();
+  std::map<std::pair<int, int>, const HandGroundTruth*> hand_track;  // (frame, the hand's track) -> truth
+  for (auto& h : results.hand) {
+    const auto it = truth.find(h.frame);
+    if (it == truth.end() || !it->second.hasWrist() || !it->second.fingertip.allFinite()) continue;
+    h.wrist = it->second.wrist;
+    hand_track[{h.frame, h.track_id}] = &it->second;
+  }
+  if (hand_track.empty())
+    throw Error(seq.path() + ": has no ground-truth wrist and fingertip in the frames of the run's hand; the true hand "
+                             "needs groundtruth.csv");
+  for (auto& t : results.tracks) {
+    const auto it = hand_track.find({t.frame, t.track_id});
+    if (it != hand_track.end()) t.ellipsoid.center = truePalm(*it->second);
+  }
+  return results;
 }
 
 std::vector<RecognitionFrame> recogniseTracks(const Sequence& seq, const RunResults& results,

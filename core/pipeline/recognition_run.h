@@ -8,6 +8,7 @@
 #include <string>
 #include <vector>
 
+#include "core/io/groundtruth.h"
 #include "core/io/run_results.h"
 #include "core/recognition/model.h"
 #include "core/recognition/recogniser.h"
@@ -45,6 +46,16 @@ void keepRecordedReferences(RecognitionModel& model, const RecognitionModel& fro
 // not say which tracks the tracker observed; it keeps an unobserved track where it was, so a
 // track that has not moved since its previous row counts as unobserved.
 std::map<int, std::vector<TrackPosition>> trackPositionsByFrame(const RunResults& results);
+
+// The palm's centre of the ground-truth hand, where the hand's track centre belongs: 0.42 of
+// the way from the wrist to the fingertip.
+Eigen::Vector3d truePalm(const HandGroundTruth& truth);
+
+// `results` with the tracked hand replaced by the ground truth's, to judge stage 3 without
+// the tracking's error: in every frame with a hand estimate and a true wrist and fingertip,
+// the hand's track is moved to the true palm (truePalm) and the estimate to the true wrist;
+// the other tracks stay. Throws triact::Error when the sequence has no such ground truth.
+RunResults withTrueHand(const Sequence& sequence, RunResults results);
 
 // Stage 3 over every frame of `sequence` with the tracks of `results` (tracks.csv).
 // Throws triact::Error when stopped.

@@ -72,10 +72,8 @@ RunResult RunController::run(const Progress& progress) {
 
 RunResults toRunResults(const RunResult& result) {
   RunResults r;
-  r.tracks.reserve(result.tracks.size());
-  for (const TrackRow& t : result.tracks) r.tracks.push_back({t.frame, t.track_id, t.ellipsoid});
-  r.hand.reserve(result.hand.size());
-  for (const HandRow& h : result.hand) r.hand.push_back({h.frame, h.track_id, h.wrist, h.reinit});
+  r.tracks = result.tracks;
+  r.hand = result.hand;
   return r;
 }
 
@@ -111,17 +109,6 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
   std::error_code ec;
   std::filesystem::create_directories(dir, ec);
   if (ec) throw fileError(dir, "cannot be created: " + ec.message());
-  std::string tracks = "frame,track_id,cx,cy,cz,theta,a,b,c\n";
-  for (const auto& r : result.tracks) {
-    const Ellipsoid& e = r.ellipsoid;
-    tracks += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + num(e.center.x(), 10) + "," +
-              num(e.center.y(), 10) + "," + num(e.center.z(), 10) + "," + num(e.theta, 1e4) + "," +
-              num(e.axes.x(), 10) + "," + num(e.axes.y(), 10) + "," + num(e.axes.z(), 10) + "\n";
-  }
-  std::string hand = "frame,track_id,x,y,z,reinit\n";
-  for (const auto& r : result.hand)
-    hand += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + num(r.wrist.x(), 10) + "," +
-            num(r.wrist.y(), 10) + "," + num(r.wrist.z(), 10) + "," + (r.reinit ? "1" : "0") + "\n";
   std::ostringstream opt;
   opt << "%YAML:1.0\n---\n"
       << "sequence: \"" << sequence_path << "\"\n"
@@ -168,8 +155,8 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
     // Stage 3 of an earlier run would not fit these tracks.
     for (const char* stale : {"recognition.csv", "segments.csv"}) std::filesystem::remove(std::filesystem::path(dir) / stale, ec);
   }
-  writeFileAtomic((std::filesystem::path(dir) / "tracks.csv").string(), tracks);
-  writeFileAtomic((std::filesystem::path(dir) / "hand.csv").string(), hand);
+  writeTracksCsv((std::filesystem::path(dir) / "tracks.csv").string(), result.tracks);
+  writeHandCsv((std::filesystem::path(dir) / "hand.csv").string(), result.hand);
   writeFileAtomic((std::filesystem::path(dir) / "options.yaml").string(), opt.str());
 }
 

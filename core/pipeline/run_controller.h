@@ -41,15 +41,9 @@ struct HandSelection {
   Eigen::Vector3d point = Eigen::Vector3d::Zero();      // world, mm (kPoint)
 };
 
-struct TrackRow {
-  int frame, track_id;
-  Ellipsoid ellipsoid;
-};
-struct HandRow {
-  int frame, track_id;
-  Eigen::Vector3d wrist;
-  bool reinit;
-};
+// A run's rows are those of its files (core/io/run_results).
+using TrackRow = TrackRecord;
+using HandRow = HandRecord;
 
 struct RunResult {
   std::vector<TrackRow> tracks;

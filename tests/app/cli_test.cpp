@@ -260,6 +260,19 @@ TEST(Cli, TrainRecogniseAndEvalTheRecognition) {
   ASSERT_TRUE(json.contains("recognition"));
   // On its own training sequence the recogniser gets most frames right.
   EXPECT_GT(json["recognition"]["frame_accuracy"].get<double>(), 0.6) << e.out;
+  // From the true hand: into triact/true-hand, the run's own results kept; eval reads it with
+  // --results, and its hand is the truth.
+  const Result truth = run({"recognise", seq, "--model", model, "--true-hand"});
+  ASSERT_EQ(truth.status, 0) << truth.err;
+  EXPECT_EQ(test::readText(seq + "/triact/recognition.csv"), rec);
+  for (const char* f : {"tracks.csv", "hand.csv", "recognition.csv", "segments.csv"})
+    EXPECT_TRUE(std::filesystem::exists(seq + "/triact/true-hand/" + f)) << f;
+  const Result te = run({"eval", seq, "--results", "triact/true-hand", "--json", dir.file("true.json")});
+  ASSERT_EQ(te.status, 0) << te.err;
+  const auto tj = nlohmann::json::parse(test::readText(dir.file("true.json")));
+  EXPECT_LT(tj["tracking"][0]["mean_error_mm"].get<double>(), 0.1) << te.out;
+  EXPECT_GT(tj["recognition"]["frame_accuracy"].get<double>(), 0.6) << te.out;
+  EXPECT_EQ(run({"eval", seq, "--results", "triact/none"}).status, 1);
   // A run with the model writes stage 3 too; a broken model is refused with its file named.
   const Result full = run({"run", seq, "--model", model, "--max-frames", "20"});
   ASSERT_EQ(full.status, 0) << full.err;

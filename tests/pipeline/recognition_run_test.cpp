@@ -2,7 +2,12 @@
 
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
+#include "core/io/sequence.h"
 #include "tests/support/expect_error.h"
+#include "tests/support/temp_dir.h"
+#include "tests/support/tiny_sequence.h"
 
 namespace triact {
 namespace {
@@ -91,6 +96,45 @@ TEST(RecognitionRun, ATrackThatHasNotMovedSinceItsPreviousRowWasNotObserved) {
   ASSERT_EQ(by_frame.at(2).size(), 2u);
   EXPECT_EQ(by_frame.at(2)[1].id, 9);
   EXPECT_TRUE(by_frame.at(2)[1].observed);
+}
+
+TEST(RecognitionRun, TheTrueHandReplacesTheHandsTrackAndEstimateOnly) {
+  test::TempDir dir;
+  const std::string path = test::writeTinySequence(dir.file("seq"));  // frames 0-4, with ground truth
+  const auto seq = Sequence::open(path);
+  // The hand is track 7 in frames 0-2 and track 8 in frame 3 (re-initialised); frame 4 has none.
+  RunResults r;
+  for (int f = 0; f < 5; ++f)
+    for (int id : {3, 7, 8}) {
+      TrackRecord t;
+      t.frame = f;
+      t.track_id = id;
+      t.ellipsoid.center = Eigen::Vector3d(id, f, 2000);
+      r.tracks.push_back(t);
+    }
+  for (int f = 0; f < 4; ++f) r.hand.push_back({f, f < 3 ? 7 : 8, Eigen::Vector3d(1, 2, 3), f == 3});
+  const RunResults t = withTrueHand(*seq, r);
+  ASSERT_EQ(t.tracks.size(), r.tracks.size());
+  ASSERT_EQ(t.hand.size(), r.hand.size());
+  for (const auto& h : t.hand) {
+    const HandGroundTruth& g = seq->groundTruth().at(h.frame);
+    EXPECT_TRUE(h.wrist.isApprox(g.wrist)) << "frame " << h.frame;
+  }
+  EXPECT_TRUE(t.hand[3].reinit);
+  for (size_t i = 0; i < t.tracks.size(); ++i) {
+    const TrackRecord& a = r.tracks[i];
+    const TrackRecord& b = t.tracks[i];
+    const bool hand = a.frame < 4 && a.track_id == (a.frame < 3 ? 7 : 8);
+    const HandGroundTruth& g = seq->groundTruth().at(a.frame);
+    if (hand)
+      EXPECT_TRUE(b.ellipsoid.center.isApprox(g.wrist + 0.42 * (g.fingertip - g.wrist))) << a.frame << " " << a.track_id;
+    else
+      EXPECT_EQ(b.ellipsoid.center, a.ellipsoid.center) << a.frame << " " << a.track_id;
+  }
+  // Without ground truth there is no true hand.
+  std::filesystem::remove(path + "/groundtruth.csv");
+  const auto bare = Sequence::open(path);
+  EXPECT_ERROR_WITH(withTrueHand(*bare, r), "ground-truth", "groundtruth.csv");
 }
 
 }  // namespace
