@@ -75,6 +75,12 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    Kind::kDouble, 0, 1, recognition.unknown_threshold),
       TRIACT_FIELD("fresh-weight", "Recognition", "How much the M new particles' likelihood counts", Kind::kDouble, 0, 1,
                    recognition.fresh_weight),
+      TRIACT_FIELD("destination-tolerance", "Recognition",
+                   "A transfer may take the hand this much farther from the action it leads to, mm", Kind::kDouble, 0,
+                   1000, recognition.destination_tolerance_mm),
+      TRIACT_FIELD("destination-softness", "Recognition",
+                   "... with a soft edge this wide, mm (0: transfers are not checked for where they lead)",
+                   Kind::kDouble, 0, 1000, recognition.destination_softness_mm),
   };
   return fields;
 }

@@ -146,6 +146,8 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
     opt << "recognition:\n   particles: " << o.recognition.particles << "\n   fresh: " << o.recognition.fresh
         << "\n   epsilon_mm: " << o.recognition.epsilon_mm << "\n   phase_offsets: " << o.recognition.phase_offsets
         << "\n   phase_noise: " << o.recognition.phase_noise << "\n   sharpness: " << o.recognition.sharpness
+        << "\n   destination_tolerance_mm: " << o.recognition.destination_tolerance_mm
+        << "\n   destination_softness_mm: " << o.recognition.destination_softness_mm
         << "\n   unknown_threshold: " << o.recognition.unknown_threshold
         << "\n   min_likelihood: " << o.recognition.min_likelihood << "\n   regular_after: " << o.recognition.regular_after
         << "\n   seed: " << o.recognition.seed << "\n";

@@ -15,6 +15,8 @@ void RecognitionOptions::check() const {
   if (fresh_weight < 0.0 || fresh_weight > 1.0) throw Error("recognition option fresh_weight: expected 0 to 1");
   if (!(epsilon_mm > 0.0)) throw Error("recognition option epsilon_mm: expected a distance > 0");
   if (phase_offsets < 0) throw Error("recognition option phase_offsets: expected >= 0");
+  if (!(destination_tolerance_mm >= 0.0) || !(destination_softness_mm >= 0.0))
+    throw Error("recognition options destination_*: expected distances >= 0");
   if (regular_after < 1) throw Error("recognition option regular_after: expected >= 1");
   if (max_frame_gap < 1) throw Error("recognition option max_frame_gap: expected >= 1");
 }
@@ -30,6 +32,16 @@ Recogniser::Recogniser(const RecognitionModel& model, const Task& task, const Ei
                 std::to_string(model.task.actions.size()) + " actions); train a model for this task");
   references_.resize(model_.states.size());
   for (const auto& r : model_.references) references_[r.state].push_back(r.points);
+  // A transfer state leads to the action state after it; where that action is done.
+  const auto classes = model_.classNames();
+  const int transfer_class = static_cast<int>(std::find(classes.begin(), classes.end(), kTransfer) - classes.begin());
+  destination_.resize(model_.states.size());
+  for (size_t s = 0; s < model_.states.size(); ++s) {
+    if (model_.states[s].class_index != transfer_class) continue;
+    const std::string& to = model_.states[model_.states[s].next].name;
+    for (const auto& a : task_.actions)
+      if (a.name == to) destination_[s] = a.location;
+  }
   particles_.resize(options_.particles);
   for (auto& p : particles_) spread(p, {});
 }
@@ -58,6 +70,12 @@ int recognisedState(const std::vector<HmmState>& states, const std::vector<doubl
   for (size_t s = 0; s < states.size(); ++s)
     if (states[s].class_index == best_class && (best < 0 || weights[s] > weights[best])) best = static_cast<int>(s);
   return best;
+}
+
+double destinationFactor(const Trajectory& window, const Eigen::Vector3d& destination, const RecognitionOptions& o) {
+  if (!(o.destination_softness_mm > 0.0) || window.empty()) return 1.0;
+  const double nearer = (window.front() - destination).norm() - (window.back() - destination).norm();
+  return 1.0 / (1.0 + std::exp(-(nearer + o.destination_tolerance_mm) / o.destination_softness_mm));
 }
 
 double Recogniser::match(int track, const Trajectory& window, int state, double phase) {
@@ -184,7 +202,9 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
     }
     const double similarity = match(p.track, windows.at(p.track).points, p.state, std::min(p.phase, 1.0));
     const double d = discriminant.at(p.track)[model_.states[p.state].class_index];
-    const double likelihood = std::pow(similarity, options_.sharpness) * d;
+    const double likelihood =
+        std::pow(similarity, options_.sharpness) * d *
+        (destination_[p.state] ? destinationFactor(windows.at(p.track).points, *destination_[p.state], options_) : 1.0);
     p.weight = p.fresh ? options_.fresh_weight * likelihood : likelihood;
     likelihood_sum += p.weight;
     likelihood_max = std::max(likelihood_max, likelihood);
