@@ -6,7 +6,8 @@
 //   predict phase += dt / duration (with noise); moving on to the next state grows likely
 //           as the phase nears and passes 1;
 //   update  weight = LDT similarity of the track's window with the reference
-//           sub-trajectories at the phase, times the level-1 discriminant of the state's class.
+//           sub-trajectories at the phase, times the level-1 discriminant of the state's class
+//           ([ours] and, for a transfer, how well the window heads for the action it leads to).
 // Safety mode whenever the motion is unknown or nothing can be decided (no track with a full
 // window, a dropped frame, poor matches); regular mode only after `regular_after` steps in a
 // row with evidence for a known action.
