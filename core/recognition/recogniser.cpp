@@ -185,7 +185,7 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   // Predict and update.
   std::normal_distribution<double> noise(0.0, options_.phase_noise);
   std::uniform_real_distribution<double> coin(0.0, 1.0);
-  double likelihood_sum = 0.0, likelihood_max = 0.0;
+  double likelihood_sum = 0.0;
   for (auto& p : particles_) {
     if (!discriminant.count(p.track)) {
       // Its track is gone or has no full window yet: another one takes it over.
@@ -205,9 +205,9 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
     const double likelihood =
         std::pow(similarity, options_.sharpness) * d *
         (destination_[p.state] ? destinationFactor(windows.at(p.track).points, *destination_[p.state], options_) : 1.0);
+    p.likelihood = likelihood;
     p.weight = p.fresh ? options_.fresh_weight * likelihood : likelihood;
     likelihood_sum += p.weight;
-    likelihood_max = std::max(likelihood_max, likelihood);
   }
   if (likelihood_sum <= 0.0)
     for (auto& p : particles_) p.weight = 1.0;
@@ -231,7 +231,10 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   out.likelihood[0] += unknown;
 
   // Mode: regular only with evidence for a known action, `regular_after` steps in a row.
-  const bool evidence = !dropped && unknown <= options_.unknown_threshold && likelihood_max >= options_.min_likelihood;
+  double state_likelihood = 0.0;  // the best match of the recognised state and track
+  for (const auto& p : particles_)
+    if (p.state == best && p.track == relevant) state_likelihood = std::max(state_likelihood, p.likelihood);
+  const bool evidence = !dropped && unknown <= options_.unknown_threshold && state_likelihood >= options_.min_likelihood;
   evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
   safety_ = evidence_steps_ < options_.regular_after;
   out.safety = safety_;

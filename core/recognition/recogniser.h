@@ -41,7 +41,12 @@ struct RecognitionOptions {
   double destination_tolerance_mm = 20.0;
   double destination_softness_mm = 15.0;
   double unknown_threshold = 0.5;  // safety when the relevant track's p(unknown) is above this
-  double min_likelihood = 0.05;    // safety when no particle's likelihood reaches this (nothing matches)
+  // Safety when no particle of the recognised state and track reaches this likelihood: the
+  // state itself matches poorly. (Before, any particle of any state counted, and a fresh one
+  // that matched by chance kept the mode regular: 20 test sequences, safety on interruptions
+  // after 820 -> 663 ms on average, with the true hand 813 -> 682 ms. Higher values enter it
+  // sooner still and take more short transfers for unknown: 0.15 gives 548 ms, transfer RR 80 %.)
+  double min_likelihood = 0.05;
   int regular_after = 2;           // steps with evidence before leaving safety mode
   int max_frame_gap = 1;           // a larger jump of the frame index is a dropped frame: safety
   unsigned seed = 1;
@@ -90,6 +95,7 @@ class Recogniser {
     int track = -1;  // track id
     double weight = 0.0;
     bool fresh = false;  // spread this step
+    double likelihood = 0.0;  // this step's
   };
   struct History {
     std::vector<int> frames;

@@ -170,6 +170,28 @@ TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
   EXPECT_TRUE(f.safety);
 }
 
+TEST(Recogniser, APoorMatchOfTheRecognisedStateIsSafetyEvenWithoutTheUnknownClassifier) {
+  // With the classifiers' unknown switched off, the interruption (a wander far above the
+  // workpiece) goes to safety because the state recognised matches it poorly (without the
+  // minimum likelihood: never), while the known actions before it stay regular.
+  const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
+  const TrainingSequence s = test::scriptedSequence(3, 1, 42);
+  RecognitionOptions o;
+  o.unknown_threshold = 1.0;
+  Recogniser r(model, model.task, s.up, o);
+  const Segment& interruption = s.labels[7];
+  ASSERT_EQ(interruption.action, "unknown");
+  int safety_inside = 0, safety_before = 0;
+  for (size_t i = 0; i < s.frames.size(); ++i) {
+    const RecognitionFrame f = r.step(s.frames[i], s.times_s[i], {{7, s.points[i]}});
+    const int frame = s.frames[i];
+    if (frame >= interruption.begin_frame && frame <= interruption.end_frame) safety_inside += f.safety;
+    if (frame >= 2 * model.window && frame < interruption.begin_frame) safety_before += f.safety;
+  }
+  EXPECT_GT(safety_inside, (interruption.end_frame - interruption.begin_frame + 1) / 2);
+  EXPECT_LT(safety_before, 10);
+}
+
 TEST(Recogniser, RecognisesTheHeaviestClassEvenWhenItsWeightIsSpreadOverItsStates) {
   // Classes: 0 unknown, 1 transfer, 2 fasten, 3 wipe. Three transfer states of 0.2 each (0.6 in
   // all) against one fasten state of 0.3: transfer is recognised, in its heaviest state.
