@@ -222,14 +222,17 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   recognise->add_option("--fresh-weight", recognise_cmd.options.fresh_weight,
                         "Weight of the M new particles' likelihood (0-1)")
       ->capture_default_str();
-  recognise->add_option("--min-likelihood", recognise_cmd.options.min_likelihood,
-                        "Safety mode when the recognised state matches the relevant track with less likelihood than this")
+  recognise
+      ->add_option("--min-likelihood", recognise_cmd.options.min_likelihood,
+                   "Safety mode when the recognised state matches the relevant track with less likelihood than this")
       ->capture_default_str();
-  recognise->add_option("--destination-tolerance", recognise_cmd.options.destination_tolerance_mm,
-                        "A transfer may take the hand this much farther from the action it leads to, mm")
+  recognise
+      ->add_option("--destination-tolerance", recognise_cmd.options.destination_tolerance_mm,
+                   "A transfer may take the hand this much farther from the action it leads to, mm")
       ->capture_default_str();
-  recognise->add_option("--destination-softness", recognise_cmd.options.destination_softness_mm,
-                        "... with a soft edge this wide, mm (0: off)")
+  recognise
+      ->add_option("--destination-softness", recognise_cmd.options.destination_softness_mm,
+                   "... with a soft edge this wide, mm (0: off)")
       ->capture_default_str();
   recognise->add_flag("--true-hand", recognise_cmd.true_hand,
                       "Recognise from the ground truth's hand instead of the tracked one (stage 3 without the "

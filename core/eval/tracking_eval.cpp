@@ -7,8 +7,8 @@
 
 #include "core/io/csv.h"
 #include "core/util/error.h"
-#include "core/util/strings.h"
 #include "core/util/statistics.h"
+#include "core/util/strings.h"
 
 namespace triact {
 

@@ -147,8 +147,9 @@ RunResults withTrueHand(const Sequence& seq, RunResults results) {
     hand_track[{h.frame, h.track_id}] = &it->second;
   }
   if (hand_track.empty())
-    throw Error(seq.path() + ": has no ground-truth wrist and fingertip in the frames of the run's hand; the true hand "
-                             "needs groundtruth.csv");
+    throw Error(seq.path() +
+                ": has no ground-truth wrist and fingertip in the frames of the run's hand; the true hand "
+                "needs groundtruth.csv");
   for (auto& t : results.tracks) {
     const auto it = hand_track.find({t.frame, t.track_id});
     if (it != hand_track.end()) t.ellipsoid.center = truePalm(*it->second);

@@ -101,7 +101,8 @@ void writeRecognitionResult(const std::string& dir, const std::vector<std::strin
     rec += "\n";
   }
   writeFileAtomic((std::filesystem::path(dir) / "recognition.csv").string(), rec);
-  writeLabels((std::filesystem::path(dir) / "segments.csv").string(), segmentsFromFrames(frames, 6, window / 2, window));
+  writeLabels((std::filesystem::path(dir) / "segments.csv").string(),
+              segmentsFromFrames(frames, 6, window / 2, window));
 }
 
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& o,
@@ -149,8 +150,8 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
         << "\n   destination_tolerance_mm: " << o.recognition.destination_tolerance_mm
         << "\n   destination_softness_mm: " << o.recognition.destination_softness_mm
         << "\n   unknown_threshold: " << o.recognition.unknown_threshold
-        << "\n   min_likelihood: " << o.recognition.min_likelihood << "\n   regular_after: " << o.recognition.regular_after
-        << "\n   seed: " << o.recognition.seed << "\n";
+        << "\n   min_likelihood: " << o.recognition.min_likelihood
+        << "\n   regular_after: " << o.recognition.regular_after << "\n   seed: " << o.recognition.seed << "\n";
   if (!result.classes.empty()) {
     writeRecognitionResult(dir, result.classes, result.recognition, result.window);
   } else {

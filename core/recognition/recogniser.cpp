@@ -63,9 +63,9 @@ void Recogniser::spread(Particle& p, const std::vector<int>& candidates) {
 int recognisedState(const std::vector<HmmState>& states, const std::vector<double>& weights) {
   std::map<int, double> by_class;
   for (size_t s = 0; s < states.size(); ++s) by_class[states[s].class_index] += weights[s];
-  const int best_class =
-      std::max_element(by_class.begin(), by_class.end(), [](const auto& a, const auto& b) { return a.second < b.second; })
-          ->first;
+  const int best_class = std::max_element(by_class.begin(), by_class.end(), [](const auto& a, const auto& b) {
+                           return a.second < b.second;
+                         })->first;
   int best = -1;
   for (size_t s = 0; s < states.size(); ++s)
     if (states[s].class_index == best_class && (best < 0 || weights[s] > weights[best])) best = static_cast<int>(s);
@@ -234,7 +234,8 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   double state_likelihood = 0.0;  // the best match of the recognised state and track
   for (const auto& p : particles_)
     if (p.state == best && p.track == relevant) state_likelihood = std::max(state_likelihood, p.likelihood);
-  const bool evidence = !dropped && unknown <= options_.unknown_threshold && state_likelihood >= options_.min_likelihood;
+  const bool evidence =
+      !dropped && unknown <= options_.unknown_threshold && state_likelihood >= options_.min_likelihood;
   evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
   safety_ = evidence_steps_ < options_.regular_after;
   out.safety = safety_;

@@ -78,7 +78,8 @@ int recognisedState(const std::vector<HmmState>& states, const std::vector<doubl
 // How well a window fits a transfer to `destination` (the location of the action it leads to):
 // a logistic of how much nearer to it the window ends than it began, plus the options'
 // destination_tolerance_mm, over destination_softness_mm; 1 when the softness is 0.
-double destinationFactor(const Trajectory& window, const Eigen::Vector3d& destination, const RecognitionOptions& options);
+double destinationFactor(const Trajectory& window, const Eigen::Vector3d& destination,
+                         const RecognitionOptions& options);
 
 class Recogniser {
  public:

@@ -4,7 +4,8 @@
 
 namespace triact {
 
-std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames, int lag, int window) {
+std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames, int lag,
+                                        int window) {
   std::vector<Segment> runs;
   // The frames before the first one with a full window of some track (no relevant track) are
   // the start-up, in which nothing was recognised: they are no segment, not even unknown.
@@ -44,7 +45,8 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
     // After a start-up the first segment moves back too; else it begins at the first frame.
     const int first = frames.front().frame, last = out.back().end_frame;
     for (size_t i = 0; i < out.size(); ++i) {
-      if (i > 0 || !startup || window <= 0) out[i].begin_frame = i == 0 && !startup ? first : std::max(first, out[i].begin_frame - lag);
+      const bool at_its_window = i == 0 && startup && window > 0;  // begins where its first window began
+      if (!at_its_window) out[i].begin_frame = i == 0 && !startup ? first : std::max(first, out[i].begin_frame - lag);
       out[i].end_frame = i + 1 == out.size() ? last : std::max(first, out[i].end_frame - lag);
     }
     // A segment shorter than the lag may vanish at the start.

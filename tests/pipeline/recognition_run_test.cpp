@@ -127,7 +127,8 @@ TEST(RecognitionRun, TheTrueHandReplacesTheHandsTrackAndEstimateOnly) {
     const bool hand = a.frame < 4 && a.track_id == (a.frame < 3 ? 7 : 8);
     const HandGroundTruth& g = seq->groundTruth().at(a.frame);
     if (hand)
-      EXPECT_TRUE(b.ellipsoid.center.isApprox(g.wrist + 0.42 * (g.fingertip - g.wrist))) << a.frame << " " << a.track_id;
+      EXPECT_TRUE(b.ellipsoid.center.isApprox(g.wrist + 0.42 * (g.fingertip - g.wrist)))
+          << a.frame << " " << a.track_id;
     else
       EXPECT_EQ(b.ellipsoid.center, a.ellipsoid.center) << a.frame << " " << a.track_id;
   }

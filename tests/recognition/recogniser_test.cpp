@@ -214,10 +214,10 @@ TEST(Recogniser, ATransferHeadsForTheActionItLeadsTo) {
     for (int i = 0; i < 8; ++i) t.push_back(Eigen::Vector3d(from_x + (to_x - from_x) * i / 7.0, 0, 2500));
     return t;
   };
-  EXPECT_GT(destinationFactor(line(0, 150), to, o), 0.999);                               // 150 mm nearer
+  EXPECT_GT(destinationFactor(line(0, 150), to, o), 0.999);                                        // 150 mm nearer
   EXPECT_NEAR(destinationFactor(line(0, 0), to, o), 1.0 / (1.0 + std::exp(-20.0 / 15.0)), 1e-12);  // still
-  EXPECT_NEAR(destinationFactor(line(0, -20), to, o), 0.5, 1e-12);                        // the tolerance
-  EXPECT_LT(destinationFactor(line(0, -150), to, o), 1e-3);                               // the wrong way
+  EXPECT_NEAR(destinationFactor(line(0, -20), to, o), 0.5, 1e-12);                                 // the tolerance
+  EXPECT_LT(destinationFactor(line(0, -150), to, o), 1e-3);                                        // the wrong way
   o.destination_softness_mm = 0.0;
   EXPECT_EQ(destinationFactor(line(0, -150), to, o), 1.0);  // off
 }
