@@ -64,9 +64,7 @@ int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, 
     if (cmd.true_hand) {
       tracks = withTrueHand(*seq, std::move(tracks));
       written = results / "true-hand";
-      std::error_code ec;
-      fs::create_directories(written, ec);
-      if (ec) throw Error(written.string() + ": cannot be created: " + ec.message());
+      createDirectories(written.string());
     }
     const auto frames = recogniseTracks(*seq, tracks, model, cmd.options, p);
     if (cmd.true_hand) {

@@ -74,6 +74,14 @@ std::string joinCsv(const std::vector<std::string>& fields) {
   return out;
 }
 
+void createDirectories(const std::string& dir) {
+  std::error_code ec;
+  std::filesystem::create_directories(dir, ec);
+  if (ec) throw fileError(dir, "cannot be created: " + ec.message());
+}
+
+std::string formatRounded(double value, double scale) { return formatNumber(std::round(value * scale) / scale + 0.0); }
+
 std::string formatNumber(double value) {
   if (std::isnan(value)) return "";
   char buf[64];

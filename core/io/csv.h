@@ -24,8 +24,13 @@ void readCsv(const std::string& path, const std::vector<std::string>& header,
 // as `path`.bak.
 void writeFileAtomic(const std::string& path, const std::string& content, bool keep_backup = false);
 
+// Creates folder `dir` and its parents if missing; throws triact::Error naming it otherwise.
+void createDirectories(const std::string& dir);
+
 std::string joinCsv(const std::vector<std::string>& fields);
 // Shortest text that reads back as the same double ("" for NaN: an unknown field).
 std::string formatNumber(double value);
+// `value` rounded to 1/scale (scale 10: to 0.1), as formatNumber writes it, never "-0".
+std::string formatRounded(double value, double scale);
 
 }  // namespace triact

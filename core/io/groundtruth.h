@@ -13,6 +13,7 @@ struct HandGroundTruth {
   Eigen::Vector3d wrist = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   Eigen::Vector3d forearm = Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN());
   bool hasWrist() const { return wrist.allFinite(); }
+  bool hasWristAndFingertip() const { return hasWrist() && fingertip.allFinite(); }
 };
 
 using GroundTruth = std::map<int, HandGroundTruth>;  // frame -> points

@@ -22,15 +22,6 @@ const std::vector<std::string> kSegmentsHeader = {"begin_frame", "end_frame", "a
 
 std::string join(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
 
-// `v` rounded to 1/scale, without a negative zero.
-std::string num(double v, double scale) { return formatNumber(std::round(v * scale) / scale + 0.0); }
-
-std::string header(const std::vector<std::string>& names) {
-  std::string line;
-  for (const auto& n : names) line += (line.empty() ? "" : ",") + n;
-  return line + "\n";
-}
-
 int parseFrame(const std::string& path, int line, const std::string& field) {
   const auto v = parseInt(field);
   if (!v || *v < 0) throw lineError(path, line, "frame '" + field + "' is not a non-negative integer");
@@ -215,21 +206,22 @@ RunResults readRunResults(const std::string& dir) {
 }
 
 void writeTracksCsv(const std::string& path, const std::vector<TrackRecord>& tracks) {
-  std::string text = header(kTracksHeader);
+  std::string text = joinCsv(kTracksHeader) + "\n";
   for (const auto& r : tracks) {
     const Ellipsoid& e = r.ellipsoid;
-    text += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + num(e.center.x(), 10) + "," +
-            num(e.center.y(), 10) + "," + num(e.center.z(), 10) + "," + num(e.theta, 1e4) + "," + num(e.axes.x(), 10) +
-            "," + num(e.axes.y(), 10) + "," + num(e.axes.z(), 10) + "\n";
+    text += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + formatRounded(e.center.x(), 10) + "," +
+            formatRounded(e.center.y(), 10) + "," + formatRounded(e.center.z(), 10) + "," +
+            formatRounded(e.theta, 1e4) + "," + formatRounded(e.axes.x(), 10) + "," + formatRounded(e.axes.y(), 10) +
+            "," + formatRounded(e.axes.z(), 10) + "\n";
   }
   writeFileAtomic(path, text);
 }
 
 void writeHandCsv(const std::string& path, const std::vector<HandRecord>& hand) {
-  std::string text = header(kHandHeader);
+  std::string text = joinCsv(kHandHeader) + "\n";
   for (const auto& r : hand)
-    text += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + num(r.wrist.x(), 10) + "," +
-            num(r.wrist.y(), 10) + "," + num(r.wrist.z(), 10) + "," + (r.reinit ? "1" : "0") + "\n";
+    text += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + formatRounded(r.wrist.x(), 10) + "," +
+            formatRounded(r.wrist.y(), 10) + "," + formatRounded(r.wrist.z(), 10) + "," + (r.reinit ? "1" : "0") + "\n";
   writeFileAtomic(path, text);
 }
 

@@ -34,12 +34,8 @@ void writePng(const std::string& path, const cv::Mat& image) {
 }  // namespace
 
 SequenceWriter::SequenceWriter(const std::string& dir, const Rig& rig) : dir_(dir), rig_(rig) {
-  std::error_code ec;
   // depth/cam0 is created with the first depth map: a sequence without depth has no folder.
-  for (const char* sub : {"cam0", "cam1", "cam2"}) {
-    fs::create_directories(fs::path(dir) / sub, ec);
-    if (ec) throw fileError((fs::path(dir) / sub).string(), "cannot be created: " + ec.message());
-  }
+  for (const char* sub : {"cam0", "cam1", "cam2"}) createDirectories((fs::path(dir) / sub).string());
   writeRig((fs::path(dir) / "rig.yaml").string(), rig);
 }
 
@@ -55,9 +51,7 @@ void SequenceWriter::writeFrame(int frame, const std::array<cv::Mat, 3>& images,
   if (!depth.empty()) {
     if (depth.type() != CV_16UC1) throw Error("SequenceWriter: depth must be 16-bit (mm)");
     const fs::path folder = fs::path(dir_) / "depth" / "cam0";
-    std::error_code ec;
-    fs::create_directories(folder, ec);
-    if (ec) throw fileError(folder.string(), "cannot be created: " + ec.message());
+    createDirectories(folder.string());
     files.emplace_back((folder / stem).string(), depth);
   }
   // PNG encoding is the slow part of writing a frame: the files are encoded in parallel.

@@ -70,7 +70,7 @@ TrainingSequence truthSequence(const Sequence& seq) {
   TrainingSequence t = labelledSequence(seq, nameOf(seq.path()) + " (ground truth)");
   t.references = false;
   for (const auto& [frame, g] : seq.groundTruth()) {
-    if (!g.hasWrist() || !g.fingertip.allFinite()) continue;
+    if (!g.hasWristAndFingertip()) continue;
     t.frames.push_back(frame);
     t.times_s.push_back(seq.timeMs(frame) / 1000.0);
     t.points.push_back(truePalm(g));
@@ -142,7 +142,7 @@ RunResults withTrueHand(const Sequence& seq, RunResults results) {
   std::map<std::pair<int, int>, const HandGroundTruth*> hand_track;  // (frame, the hand's track) -> truth
   for (auto& h : results.hand) {
     const auto it = truth.find(h.frame);
-    if (it == truth.end() || !it->second.hasWrist() || !it->second.fingertip.allFinite()) continue;
+    if (it == truth.end() || !it->second.hasWristAndFingertip()) continue;
     h.wrist = it->second.wrist;
     hand_track[{h.frame, h.track_id}] = &it->second;
   }

@@ -82,13 +82,6 @@ bool modelFitsSequence(const RecognitionModel& model, const Sequence& sequence) 
          sequence.task().classNames() == model.task.classNames();
 }
 
-namespace {
-
-// `v` rounded to 1/scale, without a negative zero.
-std::string num(double v, double scale) { return formatNumber(std::round(v * scale) / scale + 0.0); }
-
-}  // namespace
-
 void writeRecognitionResult(const std::string& dir, const std::vector<std::string>& classes,
                             const std::vector<RecognitionFrame>& frames, int window) {
   std::string rec = "frame,mode,action,track_id";
@@ -97,7 +90,7 @@ void writeRecognitionResult(const std::string& dir, const std::vector<std::strin
   for (const auto& r : frames) {
     rec += std::to_string(r.frame) + "," + (r.safety ? "safety" : "regular") + "," + r.action + "," +
            std::to_string(r.track_id);
-    for (double p : r.likelihood) rec += "," + num(p, 1e4);
+    for (double p : r.likelihood) rec += "," + formatRounded(p, 1e4);
     rec += "\n";
   }
   writeFileAtomic((std::filesystem::path(dir) / "recognition.csv").string(), rec);
@@ -107,35 +100,37 @@ void writeRecognitionResult(const std::string& dir, const std::vector<std::strin
 
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& o,
                     const std::string& sequence_path) {
-  std::error_code ec;
-  std::filesystem::create_directories(dir, ec);
-  if (ec) throw fileError(dir, "cannot be created: " + ec.message());
+  createDirectories(dir);
   std::ostringstream opt;
   opt << "%YAML:1.0\n---\n"
       << "sequence: \"" << sequence_path << "\"\n"
       << "frames: " << result.frames << "\n"
-      << "seconds: " << num(result.seconds, 100) << "\n"
+      << "seconds: " << formatRounded(result.seconds, 100) << "\n"
       << "stereo:\n   downsample: " << o.sceneflow.stereo.downsample
-      << "\n   min_depth_mm: " << o.sceneflow.stereo.min_depth_mm << "\n   max_depth_mm: " << o.sceneflow.stereo.max_depth_mm
+      << "\n   min_depth_mm: " << o.sceneflow.stereo.min_depth_mm
+      << "\n   max_depth_mm: " << o.sceneflow.stereo.max_depth_mm
       << "\n   fusion_tolerance_px: " << o.sceneflow.stereo.fusion_tolerance_px
       << "\n   census_radius: " << o.sceneflow.stereo.matcher.census_radius
       << "\n   window_radius: " << o.sceneflow.stereo.matcher.window_radius
       << "\n   uniqueness: " << o.sceneflow.stereo.matcher.uniqueness << "\n"
-      << "flow:\n   method: " << flowMethodName(o.sceneflow.flow.method) << "\n   dis_preset: " << o.sceneflow.flow.dis_preset
-      << "\n"
+      << "flow:\n   method: " << flowMethodName(o.sceneflow.flow.method)
+      << "\n   dis_preset: " << o.sceneflow.flow.dis_preset << "\n"
       << "moving_speed_mm_s: " << o.sceneflow.moving_speed_mm_s << "\n"
       << "clustering:\n   max_distance_mm: " << o.sceneflow.clustering.max_distance_mm
       << "\n   max_velocity_difference_mm_s: " << o.sceneflow.clustering.max_velocity_difference_mm_s
       << "\n   min_points: " << o.sceneflow.clustering.min_points
       << "\n   max_semi_axis_mm: " << o.sceneflow.clustering.max_semi_axis_mm << "\n"
       << "tracker:\n   bins: " << o.tracker.model.bins << "\n   update_rate: " << o.tracker.model.update_rate
-      << "\n   max_static_steps: " << o.tracker.max_static_steps << "\n   static_motion_mm: " << o.tracker.static_motion_mm
-      << "\n   birth_distance_mm: " << o.tracker.birth_distance_mm << "\n   merge_distance_mm: " << o.tracker.merge_distance_mm
+      << "\n   max_static_steps: " << o.tracker.max_static_steps
+      << "\n   static_motion_mm: " << o.tracker.static_motion_mm
+      << "\n   birth_distance_mm: " << o.tracker.birth_distance_mm
+      << "\n   merge_distance_mm: " << o.tracker.merge_distance_mm
       << "\n   wrist_offset_mm: " << o.tracker.wrist_offset_mm << "\n   cluster_pull: " << o.tracker.cluster_pull
       << "\n   ratio_weights: " << (o.tracker.mean_shift.ratio_weights ? 1 : 0)
       << "\n   hand_sigma_mm: " << o.tracker.hand_sigma_mm << "\n   hand_distal_bias: " << o.tracker.hand_distal_bias
       << "\n   hand_appearance: " << (o.tracker.hand_appearance ? 1 : 0)
-      << "\n   hand_flow: " << (o.tracker.hand_flow ? 1 : 0) << "\n   hand_depth_flow: " << (o.tracker.hand_depth_flow ? 1 : 0)
+      << "\n   hand_flow: " << (o.tracker.hand_flow ? 1 : 0)
+      << "\n   hand_depth_flow: " << (o.tracker.hand_depth_flow ? 1 : 0)
       << "\n   hand_shift_gain: " << o.tracker.hand_shift_gain << "\n   hand_axis_rate: " << o.tracker.hand_axis_rate
       << "\n   hand_axis_flip_steps: " << o.tracker.hand_axis_flip_steps
       << "\n   hand_still_tolerance_mm: " << o.tracker.hand_still_tolerance_mm
@@ -156,6 +151,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
     writeRecognitionResult(dir, result.classes, result.recognition, result.window);
   } else {
     // Stage 3 of an earlier run would not fit these tracks.
+    std::error_code ec;  // a file that is not there is fine
     for (const char* stale : {"recognition.csv", "segments.csv"}) std::filesystem::remove(std::filesystem::path(dir) / stale, ec);
   }
   writeTracksCsv((std::filesystem::path(dir) / "tracks.csv").string(), result.tracks);
