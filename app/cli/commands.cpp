@@ -186,6 +186,18 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
         option->default_str(formatNumber(value));
         break;
     }
+    // The field's range, as the Options panel's spin boxes have it: a value outside is a usage error.
+    if (f.kind != PipelineOptionField::Kind::kBool) {
+      const std::string range = formatNumber(f.min) + " to " + formatNumber(f.max);
+      option->check(CLI::Validator(
+          [&f, range](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (end == text.c_str()) return std::string();  // not a number: the option's parse says so
+            return v < f.min || v > f.max ? "expected " + range + ", got " + text : std::string();
+          },
+          range));
+    }
   }
   run->add_flag("--progress", progress, "Show progress on stderr");
 
@@ -233,6 +245,11 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   recognise
       ->add_option("--destination-softness", recognise_cmd.options.destination_softness_mm,
                    "... with a soft edge this wide, mm (0: off)")
+      ->capture_default_str();
+  recognise
+      ->add_option("--seed", recognise_cmd.options.seed,
+                   "Seed of the particle filter's random numbers: one seed, one result; runs with other seeds show "
+                   "how much of a figure is chance")
       ->capture_default_str();
   recognise->add_flag("--true-hand", recognise_cmd.true_hand,
                       "Recognise from the ground truth's hand instead of the tracked one (stage 3 without the "

@@ -84,6 +84,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
       TRIACT_FIELD("destination-softness", "Recognition",
                    "... with a soft edge this wide, mm (0: transfers are not checked for where they lead)",
                    Kind::kDouble, 0, 1000, recognition.destination_softness_mm),
+      TRIACT_FIELD("seed", "Recognition",
+                   "Seed of the particle filter's random numbers: one seed, one result; runs with other seeds show how "
+                   "much of a figure is chance",
+                   Kind::kInt, 0, 2147483647.0, recognition.seed),
   };
   return fields;
 }

@@ -253,6 +253,12 @@ TEST(Cli, TrainRecogniseAndEvalTheRecognition) {
   const std::string rec = test::readText(seq + "/triact/recognition.csv");
   EXPECT_EQ(rec.substr(0, rec.find('\n')),
             "frame,mode,action,track_id,p_unknown,p_transfer,p_screw1,p_screw2,p_clean,p_plug");
+  // The particle filter's seed: the default's result again with --seed 1, another with another seed.
+  ASSERT_EQ(run({"recognise", seq, "--model", model, "--seed", "1"}).status, 0);
+  EXPECT_EQ(test::readText(seq + "/triact/recognition.csv"), rec);
+  ASSERT_EQ(run({"recognise", seq, "--model", model, "--seed", "7"}).status, 0);
+  EXPECT_NE(test::readText(seq + "/triact/recognition.csv"), rec);
+  ASSERT_EQ(run({"recognise", seq, "--model", model}).status, 0);
   const Result e = run({"eval", seq, "--json", dir.file("eval.json")});
   ASSERT_EQ(e.status, 0) << e.err;
   EXPECT_NE(e.out.find("Table 1"), std::string::npos) << e.out;
@@ -273,6 +279,14 @@ TEST(Cli, TrainRecogniseAndEvalTheRecognition) {
   EXPECT_LT(tj["tracking"][0]["mean_error_mm"].get<double>(), 0.1) << te.out;
   EXPECT_GT(tj["recognition"]["frame_accuracy"].get<double>(), 0.6) << te.out;
   EXPECT_EQ(run({"eval", seq, "--results", "triact/none"}).status, 1);
+  // A run's options outside their range (the Options panel's) are usage errors, named.
+  for (const auto& [flag, value] : std::vector<std::pair<std::string, std::string>>{
+           {"--seed", "-1"}, {"--update-rate", "2"}, {"--particles", "0"}}) {
+    const Result bad_option = run({"run", seq, "--model", model, flag, value});
+    EXPECT_EQ(bad_option.status, 1) << flag;
+    EXPECT_EQ(lines(bad_option.err), 1) << bad_option.err;
+    EXPECT_NE(bad_option.err.find(flag), std::string::npos) << bad_option.err;
+  }
   // A run with the model writes stage 3 too; a broken model is refused with its file named.
   const Result full = run({"run", seq, "--model", model, "--max-frames", "20"});
   ASSERT_EQ(full.status, 0) << full.err;
