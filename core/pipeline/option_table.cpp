@@ -52,6 +52,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
       TRIACT_FIELD("hand-axis-flip-steps", "Hand",
                    "Steps in a row a measured hand axis must point the other way before the axis turns round",
                    Kind::kInt, 1, 100, tracker.hand_axis_flip_steps),
+      TRIACT_FIELD("hand-axis-prior", "Hand",
+                   "The wrist lies up and away from cam0 of the palm: a measured hand axis pointing the other way by "
+                   "more than this cosine is turned round (negative: off)",
+                   Kind::kDouble, -1, 1, tracker.hand_axis_prior),
       TRIACT_FIELD("hand-shift-gain", "Hand", "Fraction of the hand's mean-shift correction applied per step",
                    Kind::kDouble, 0, 1, tracker.hand_shift_gain),
       TRIACT_FIELD("hand-still-tolerance", "Hand",

@@ -26,6 +26,7 @@ void TrackerOptions::check() const {
       hand_still_fraction > 1.0)
     throw Error("tracker options hand_still_*: expected tolerances > 0 and a fraction in (0, 1]");
   if (hand_axis_flip_steps < 1) throw Error("tracker option hand_axis_flip_steps: expected at least 1 step");
+  if (!(hand_axis_prior <= 1.0)) throw Error("tracker option hand_axis_prior: expected a cosine up to 1 (negative: off)");
 }
 
 Tracker::Tracker(const Rig& rig, const TrackerOptions& options) : rig_(rig), options_(options) { options_.check(); }
@@ -47,10 +48,9 @@ HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel
   // the hand reaches down and forward to the workpiece. With the ellipsoid of the cluster the
   // hand's track was born from as kernel (often hand and forearm), or without the
   // preference, it slid up the forearm, 150-400 mm off after a few transfers.
-  const Eigen::Matrix3d R0 = rig_.cam(0).R;
   const double sigma = options_.hand_sigma_mm;
   const double limit2 = std::pow(options_.hand_truncation * sigma, 2);
-  const Eigen::Vector3d distal = R0.transpose() * Eigen::Vector3d(0.0, 1.0, -0.5) * (options_.hand_distal_bias / sigma);
+  const Eigen::Vector3d distal = -upTheArm() * (options_.hand_distal_bias / sigma);
   HandShift result;
   result.palm = start;
   Eigen::Vector3d c = start;
@@ -84,7 +84,8 @@ std::optional<Eigen::Vector3d> Tracker::handAxis(const Eigen::Vector3d& palm,
                                                  const std::vector<Eigen::Vector3f>& points) const {
   // The hand's own points are elongated along the hand: their major axis, turned towards the
   // rest of the arm (the moving points around the hand are mostly forearm, as the hand is
-  // the arm's end), points from the palm to the wrist.
+  // the arm's end), points from the palm to the wrist; unless it points down the arm by more
+  // than hand_axis_prior (the torso or the other arm behind the hand also count as "arm").
   const double rh2 = options_.hand_radius_mm * options_.hand_radius_mm;
   const double ra2 = options_.arm_radius_mm * options_.arm_radius_mm;
   Eigen::Vector3d hand_mean = Eigen::Vector3d::Zero(), arm_mean = Eigen::Vector3d::Zero();
@@ -104,6 +105,7 @@ std::optional<Eigen::Vector3d> Tracker::handAxis(const Eigen::Vector3d& palm,
   Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
   Eigen::Vector3d axis = eig.eigenvectors().col(2).normalized();
   if (axis.dot(arm_mean - palm) < 0.0) axis = -axis;
+  if (options_.hand_axis_prior >= 0.0 && axis.dot(upTheArm().normalized()) < -options_.hand_axis_prior) axis = -axis;
   return axis;
 }
 

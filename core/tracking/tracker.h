@@ -58,6 +58,14 @@ struct TrackerOptions {
   // the wrist estimate by up to 150 mm. Over the 9 tracking sequences: 73.7 -> 69.2 mm.
   double hand_axis_rate = 0.3;
   int hand_axis_flip_steps = 8;
+  // [ours] The wrist lies above the palm and farther from cam0: the hand reaches down and
+  // forward to the workpiece (as hand_distal_bias assumes). A measured axis that points the
+  // other way by more than this cosine is turned round; nearer to level, the arm's points sign
+  // it (negative: they always do). The arm's points alone signed it wrongly in 14-21 % of the
+  // frames of 5 of the 9 tracking sequences, where the wrist was then 79-208 mm off, while this
+  // direction was right in 91-100 % of the frames of every sequence. Fig. 5 mean 69.2 -> 66.4 mm
+  // (track_07 79.4 -> 60.9, track_02 62.4 -> 51.0, track_08 63.4 -> 72.9; 0.1: 66.7, 0.4: 68.4).
+  double hand_axis_prior = 0.2;
   // [ours] A hand without moving points under its kernel holds still or has gone (hidden, or
   // lost when it moved away faster than the flow could follow). It holds still while the cam0
   // cells of its own points, as they were when it last moved, still see it: at least
@@ -141,6 +149,9 @@ class Tracker {
   int nearestTrack(const Eigen::Vector3d& point, double max_distance) const;
   // Turns hand_axis_ towards a measured axis (unit, palm towards wrist), see hand_axis_rate.
   void updateHandAxis(const Eigen::Vector3d& measured);
+  // From the hand up the arm, as the method assumes it (see hand_axis_prior): up in cam0's
+  // image and away from it; world axes, not normalised.
+  Eigen::Vector3d upTheArm() const { return rig_.cam(0).R.transpose() * Eigen::Vector3d(0.0, -1.0, 0.5); }
 
   Rig rig_;
   TrackerOptions options_;

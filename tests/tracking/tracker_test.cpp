@@ -195,6 +195,7 @@ TEST(Tracker, OneFrameOfAReversedAxisDoesNotTurnTheHandRound) {
     TrackerOptions o;
     o.hand_shift_gain = 0.0;  // the palm stays where it is seeded: only the axis changes
     o.hand_flow = false;
+    o.hand_axis_prior = -1.0;  // the arm's points alone sign the axis
     if (!smoothed) o.hand_axis_rate = 1.0, o.hand_axis_flip_steps = 1;
     Tracker tracker(idealRig(), o);
     const Eigen::Vector3d wrist(0, 0, 2500), palm = wrist + Eigen::Vector3d(0, 75, 0);
@@ -224,6 +225,52 @@ TEST(Tracker, OneFrameOfAReversedAxisDoesNotTurnTheHandRound) {
     }
     EXPECT_LT((*f.hand - palm).dot(wrist - palm) / 75.0, -0.9) << "a lasting reversal is taken";
   }
+}
+
+// The arm's points lie below the palm (as when the torso or the other arm moves below the
+// hand): they alone turn the axis round after hand_axis_flip_steps frames, and the wrist
+// estimate goes down below the palm. The wrist lies up the arm (hand_axis_prior), so by
+// default it stays above the palm; an arm lying level is signed by its points whatever the
+// prior.
+TEST(Tracker, TheWristStaysUpTheArmWhenTheArmsPointsLieBelowThePalm) {
+  const Eigen::Vector3d wrist(0, 0, 2500), palm = wrist + Eigen::Vector3d(0, 75, 0);
+  // How far the last wrist estimate lies towards `side` of the palm, after `frames` frames
+  // of `arm`, as a fraction of the wrist offset.
+  auto towards = [&](double prior, const std::function<void(SceneFlowFrame&)>& arm, const Eigen::Vector3d& side) {
+    TrackerOptions o;
+    o.hand_shift_gain = 0.0;  // the palm stays where it is seeded: only the axis changes
+    o.hand_flow = false;
+    o.hand_axis_prior = prior;
+    Tracker tracker(idealRig(), o);
+    tracker.setHandSeed(palm);
+    const auto images = test::uniformImages(128);
+    TrackerFrame f;
+    for (int step = 0; step < 3 * o.hand_axis_flip_steps; ++step) {
+      SceneFlowFrame sf = frameWithObjects(step, {});
+      arm(sf);
+      f = tracker.step(sf, images);
+    }
+    EXPECT_TRUE(f.hand.has_value());
+    return f.hand ? (*f.hand - palm).dot(side.normalized()) / o.wrist_offset_mm : 0.0;
+  };
+  const Eigen::Vector3d up(0, -1, 0);
+  auto below = [&](SceneFlowFrame& sf) { addArmReversed(sf, palm); };
+  EXPECT_LT(towards(-1.0, below, up), -0.9) << "without the prior, the arm's points turn the axis down";
+  EXPECT_GT(towards(0.2, below, up), 0.9) << "with it, the wrist stays up the arm";
+  // Level: the arm along x, to the right of the palm. Turned by 90 degrees about the depth
+  // axis, the upright arm's points lie to the right (+x) of the palm.
+  auto level = [&](SceneFlowFrame& sf) {
+    SceneFlowFrame upright;
+    addArm(upright, wrist);
+    for (ScenePoint p : upright.points) {
+      const Eigen::Vector3d d = p.world.cast<double>() - palm;
+      p.world = (palm + Eigen::Vector3d(-d.y(), d.x(), d.z())).cast<float>();
+      sf.points.push_back(p);
+    }
+  };
+  const Eigen::Vector3d right(1, 0, 0);
+  EXPECT_GT(towards(0.2, level, right), 0.9) << "a level arm is signed by its points";
+  EXPECT_GT(towards(-1.0, level, right), 0.9);
 }
 
 TEST(Tracker, HandHoldsStillWithoutPointsAndIsReinitialisedFromAMovingTrackNearIt) {
