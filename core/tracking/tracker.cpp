@@ -26,7 +26,8 @@ void TrackerOptions::check() const {
       hand_still_fraction > 1.0)
     throw Error("tracker options hand_still_*: expected tolerances > 0 and a fraction in (0, 1]");
   if (hand_axis_flip_steps < 1) throw Error("tracker option hand_axis_flip_steps: expected at least 1 step");
-  if (!(hand_axis_prior <= 1.0)) throw Error("tracker option hand_axis_prior: expected a cosine up to 1 (negative: off)");
+  if (!(hand_axis_prior <= 1.0))
+    throw Error("tracker option hand_axis_prior: expected a cosine up to 1 (negative: off)");
 }
 
 Tracker::Tracker(const Rig& rig, const TrackerOptions& options) : rig_(rig), options_(options) { options_.check(); }
