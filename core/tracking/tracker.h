@@ -55,8 +55,9 @@ struct TrackerOptions {
   // (1: the measurement alone), and a measurement pointing the other way counts as the same
   // line until it has done so for hand_axis_flip_steps steps in a row: the hand does not turn
   // round in 71 ms, but its points' major axis often does (8-20 % of the frames), which moved
-  // the wrist estimate by up to 150 mm. Over the 9 tracking sequences: 73.7 -> 69.2 mm.
-  double hand_axis_rate = 0.3;
+  // the wrist estimate by up to 150 mm. Over the 9 tracking sequences: 73.7 -> 69.2 mm. With
+  // hand_axis_prior, 0.3 -> 0.2: 66.4 -> 65.4 mm (0.1: 66.1, 0.15: 65.3, 0.5: 71.4).
+  double hand_axis_rate = 0.2;
   int hand_axis_flip_steps = 8;
   // [ours] The wrist lies above the palm and farther from cam0: the hand reaches down and
   // forward to the workpiece (as hand_distal_bias assumes). A measured axis that points the
