@@ -2,9 +2,9 @@
 
 #include <CLI/CLI.hpp>
 #include <atomic>
-#include <functional>
 #include <cmath>
 #include <filesystem>
+#include <functional>
 #include <iomanip>
 #include <opencv2/core.hpp>
 #include <ostream>
@@ -106,6 +106,44 @@ void addSynthOptions(CLI::App* cmd, synth::SynthOptions* o) {
   cmd->add_flag("--no-depth{false}", o->write_depth, "Do not write depth/cam0");
 }
 
+// The tunable options of the table the workbench's Options panel uses too (only `group`'s,
+// unless null), as flags of `cmd`, each within its field's range; `apply` sets a given value.
+void addTableOptions(CLI::App* cmd, const char* group,
+                     const std::function<void(const PipelineOptionField&, double)>& apply) {
+  for (const PipelineOptionField& f : pipelineOptionFields()) {
+    if (group && std::string(group) != f.group) continue;
+    const std::string flag = std::string("--") + f.flag;
+    const double value = f.get(PipelineOptions{});
+    CLI::Option* option = nullptr;
+    switch (f.kind) {
+      case PipelineOptionField::Kind::kInt:
+        option = cmd->add_option_function<int>(flag, [apply, &f](const int& v) { apply(f, v); }, f.help);
+        option->default_str(std::to_string(static_cast<int>(value)));
+        break;
+      case PipelineOptionField::Kind::kBool:
+        option = cmd->add_option_function<bool>(flag, [apply, &f](const bool& v) { apply(f, v); }, f.help);
+        option->default_str(value != 0.0 ? "1" : "0");
+        break;
+      case PipelineOptionField::Kind::kDouble:
+        option = cmd->add_option_function<double>(flag, [apply, &f](const double& v) { apply(f, v); }, f.help);
+        option->default_str(formatNumber(value));
+        break;
+    }
+    // The field's range, as the Options panel's spin boxes have it: a value outside is a usage error.
+    if (f.kind != PipelineOptionField::Kind::kBool) {
+      const std::string range = formatNumber(f.min) + " to " + formatNumber(f.max);
+      option->check(CLI::Validator(
+          [&f, range](std::string& text) -> std::string {
+            char* end = nullptr;
+            const double v = std::strtod(text.c_str(), &end);
+            if (end == text.c_str()) return std::string();  // not a number: the option's parse says so
+            return v < f.min || v > f.max ? "expected " + range + ", got " + text : std::string();
+          },
+          range));
+    }
+  }
+}
+
 }  // namespace
 
 int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std::ostream& err) {
@@ -168,37 +206,7 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
                   "Recognition model folder (stage 3; default: resources/model, trained on the benchmark set's "
                   "training sequences, when the sequence's task fits it; 'none': stages 1-2 only)");
   // The tunable options, from the table the workbench's Options panel uses too.
-  for (const PipelineOptionField& f : pipelineOptionFields()) {
-    const std::string flag = std::string("--") + f.flag;
-    const double value = f.get(PipelineOptions{});
-    CLI::Option* option = nullptr;
-    switch (f.kind) {
-      case PipelineOptionField::Kind::kInt:
-        option = run->add_option_function<int>(flag, [&run_cmd, &f](const int& v) { f.set(run_cmd.options, v); }, f.help);
-        option->default_str(std::to_string(static_cast<int>(value)));
-        break;
-      case PipelineOptionField::Kind::kBool:
-        option = run->add_option_function<bool>(flag, [&run_cmd, &f](const bool& v) { f.set(run_cmd.options, v); }, f.help);
-        option->default_str(value != 0.0 ? "1" : "0");
-        break;
-      case PipelineOptionField::Kind::kDouble:
-        option = run->add_option_function<double>(flag, [&run_cmd, &f](const double& v) { f.set(run_cmd.options, v); }, f.help);
-        option->default_str(formatNumber(value));
-        break;
-    }
-    // The field's range, as the Options panel's spin boxes have it: a value outside is a usage error.
-    if (f.kind != PipelineOptionField::Kind::kBool) {
-      const std::string range = formatNumber(f.min) + " to " + formatNumber(f.max);
-      option->check(CLI::Validator(
-          [&f, range](std::string& text) -> std::string {
-            char* end = nullptr;
-            const double v = std::strtod(text.c_str(), &end);
-            if (end == text.c_str()) return std::string();  // not a number: the option's parse says so
-            return v < f.min || v > f.max ? "expected " + range + ", got " + text : std::string();
-          },
-          range));
-    }
-  }
+  addTableOptions(run, nullptr, [&run_cmd](const PipelineOptionField& f, double v) { f.set(run_cmd.options, v); });
   run->add_flag("--progress", progress, "Show progress on stderr");
 
   EvalCommand eval_cmd;
@@ -224,33 +232,13 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
                                                     "writes recognition.csv and segments.csv");
   recognise->add_option("SEQ", recognise_cmd.sequences, "Sequence folders with results in SEQ/triact/")->required();
   recognise->add_option("--model", recognise_cmd.model, "Recognition model folder (default: resources/model)");
-  recognise->add_option("--particles", recognise_cmd.options.particles, "Particles N")->capture_default_str();
-  recognise->add_option("--fresh-particles", recognise_cmd.options.fresh, "New particles M per step")->capture_default_str();
-  recognise->add_option("--ldt-epsilon", recognise_cmd.options.epsilon_mm, "LDT: points closer than this match, mm")
-      ->capture_default_str();
-  recognise->add_option("--unknown-threshold", recognise_cmd.options.unknown_threshold,
-                        "Safety mode when the relevant track's p(unknown) is above this")
-      ->capture_default_str();
-  recognise->add_option("--fresh-weight", recognise_cmd.options.fresh_weight,
-                        "Weight of the M new particles' likelihood (0-1)")
-      ->capture_default_str();
-  recognise
-      ->add_option("--min-likelihood", recognise_cmd.options.min_likelihood,
-                   "Safety mode when the recognised state matches the relevant track with less likelihood than this")
-      ->capture_default_str();
-  recognise
-      ->add_option("--destination-tolerance", recognise_cmd.options.destination_tolerance_mm,
-                   "A transfer may take the hand this much farther from the action it leads to, mm")
-      ->capture_default_str();
-  recognise
-      ->add_option("--destination-softness", recognise_cmd.options.destination_softness_mm,
-                   "... with a soft edge this wide, mm (0: off)")
-      ->capture_default_str();
-  recognise
-      ->add_option("--seed", recognise_cmd.options.seed,
-                   "Seed of the particle filter's random numbers: one seed, one result; runs with other seeds show "
-                   "how much of a figure is chance")
-      ->capture_default_str();
+  // The recogniser's options, from the same table as run's.
+  addTableOptions(recognise, "Recognition", [&recognise_cmd](const PipelineOptionField& f, double v) {
+    PipelineOptions o;
+    o.recognition = recognise_cmd.options;
+    f.set(o, v);
+    recognise_cmd.options = o.recognition;
+  });
   recognise->add_flag("--true-hand", recognise_cmd.true_hand,
                       "Recognise from the ground truth's hand instead of the tracked one (stage 3 without the "
                       "tracking's error); writes SEQ/triact/true-hand/, keeps the run's own results");

@@ -287,6 +287,9 @@ TEST(Cli, TrainRecogniseAndEvalTheRecognition) {
     EXPECT_EQ(lines(bad_option.err), 1) << bad_option.err;
     EXPECT_NE(bad_option.err.find(flag), std::string::npos) << bad_option.err;
   }
+  const Result bad_seed = run({"recognise", seq, "--model", model, "--seed", "-1"});  // the same table's
+  EXPECT_EQ(bad_seed.status, 1);
+  EXPECT_NE(bad_seed.err.find("--seed"), std::string::npos) << bad_seed.err;
   // A run with the model writes stage 3 too; a broken model is refused with its file named.
   const Result full = run({"run", seq, "--model", model, "--max-frames", "20"});
   ASSERT_EQ(full.status, 0) << full.err;
