@@ -37,7 +37,7 @@ triact_test(sceneflow_test SOURCES sceneflow/rectification_test.cpp sceneflow/bl
 triact_test(tracking_test SOURCES tracking/target_model_test.cpp tracking/mean_shift_test.cpp tracking/tracker_test.cpp
             LIBS triact_tracking triact_synth triact_test_support)
 triact_test(recognition_test SOURCES recognition/ldt_test.cpp recognition/classifier_test.cpp
-            recognition/recogniser_test.cpp recognition/recognition_eval_test.cpp
+            recognition/recogniser_test.cpp recognition/recognition_eval_test.cpp recognition/training_test.cpp
             LIBS triact_recognition triact_eval triact_test_support)
 triact_test(pipeline_test SOURCES pipeline/project_test.cpp pipeline/recognition_run_test.cpp pipeline/option_table_test.cpp
             LIBS triact_pipeline triact_test_support)

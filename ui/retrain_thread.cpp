@@ -8,12 +8,14 @@
 namespace triact {
 
 RetrainThread::RetrainThread(const Project& project, const RecognitionModel& keep_from,
-                             std::shared_ptr<const Sequence> sequence, const std::string& results_dir, QObject* parent)
+                             std::shared_ptr<const Sequence> sequence, const std::string& results_dir,
+                             const RecognitionOptions& options, QObject* parent)
     : QThread(parent),
       project_(project),
       keep_from_(keep_from),
       sequence_(std::move(sequence)),
-      results_dir_(results_dir) {}
+      results_dir_(results_dir),
+      options_(options) {}
 
 RetrainThread::~RetrainThread() {
   stop();
@@ -34,7 +36,7 @@ void RetrainThread::run() {
       emit cancelled();
       return;
     }
-    const auto frames = recogniseTracks(*sequence_, readRunResults(results_dir_), model_, RecognitionOptions{}, progress);
+    const auto frames = recogniseTracks(*sequence_, readRunResults(results_dir_), model_, options_, progress);
     if (stop_) {
       emit cancelled();
       return;

@@ -19,9 +19,10 @@ class RetrainThread : public QThread {
   Q_OBJECT
 
  public:
-  // `results_dir`: the open sequence's results (tracks.csv), where recognition goes.
+  // `results_dir`: the open sequence's results (tracks.csv), where recognition goes, with
+  // `options` (the run options a user set, as Run pipeline uses them).
   RetrainThread(const Project& project, const RecognitionModel& keep_from, std::shared_ptr<const Sequence> sequence,
-                const std::string& results_dir, QObject* parent = nullptr);
+                const std::string& results_dir, const RecognitionOptions& options, QObject* parent = nullptr);
   ~RetrainThread() override;
   void stop() { stop_ = true; }
   // The new model, once succeeded was sent.
@@ -41,6 +42,7 @@ class RetrainThread : public QThread {
   RecognitionModel keep_from_, model_;
   std::shared_ptr<const Sequence> sequence_;
   std::string results_dir_;
+  RecognitionOptions options_;
   std::atomic<bool> stop_{false};
 };
 

@@ -226,6 +226,11 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   train->add_option("--with-truth", train_cmd.with_truth,
                     "Also learn the classifiers from the ground-truth hand where there is one (1/0)")
       ->capture_default_str();
+  train
+      ->add_option("--noisy-copies", train_cmd.options.noisy_copies,
+                   "... and from this many copies of it with a simulated tracking error")
+      ->capture_default_str()
+      ->check(CLI::Range(0, 1000));
 
   RecogniseCommand recognise_cmd;
   auto* recognise = app.add_subcommand("recognise", "Stage 3 alone over the tracks of an earlier run (SEQ/triact/tracks.csv): "

@@ -88,6 +88,12 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
       TRIACT_FIELD("destination-softness", "Recognition",
                    "... with a soft edge this wide, mm (0: transfers are not checked for where they lead)",
                    Kind::kDouble, 0, 1000, recognition.destination_softness_mm),
+      TRIACT_FIELD("reach-margin", "Recognition",
+                   "A working action may be done this much farther from its location than the training's reach, mm",
+                   Kind::kDouble, 0, 1000, recognition.reach_margin_mm),
+      TRIACT_FIELD("reach-softness", "Recognition",
+                   "... with a soft edge this wide, mm (0: actions are not checked for where they are done)",
+                   Kind::kDouble, 0, 1000, recognition.reach_softness_mm),
       TRIACT_FIELD("seed", "Recognition",
                    "Seed of the particle filter's random numbers: one seed, one result; runs with other seeds show how "
                    "much of a figure is chance",

@@ -69,6 +69,7 @@ TrainingSequence trainingSequence(const Sequence& seq, const std::string& result
 TrainingSequence truthSequence(const Sequence& seq) {
   TrainingSequence t = labelledSequence(seq, nameOf(seq.path()) + " (ground truth)");
   t.references = false;
+  t.ground_truth = true;
   for (const auto& [frame, g] : seq.groundTruth()) {
     if (!g.hasWristAndFingertip()) continue;
     t.frames.push_back(frame);
@@ -101,9 +102,15 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const 
     }
     sequences.push_back(trainingSequence(*seq, results.string(), options.window));
   }
-  if (with_truth)
-    for (const auto& seq : opened)
-      if (seq->hasGroundTruth()) sequences.push_back(truthSequence(*seq));
+  if (with_truth) {
+    unsigned seed = 1;
+    for (const auto& seq : opened) {
+      if (!seq->hasGroundTruth()) continue;
+      sequences.push_back(truthSequence(*seq));
+      const TrainingSequence truth = sequences.back();
+      for (int k = 0; k < options.noisy_copies; ++k) sequences.push_back(withTrackingError(truth, options, seed++));
+    }
+  }
   RecognitionModel model = trainModel(sequences, options);
   if (keep_from) keepRecordedReferences(model, *keep_from);
   progress.report(dirs.size(), dirs.size(), "trained");

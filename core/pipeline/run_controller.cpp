@@ -145,6 +145,8 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
         << "\n   phase_noise: " << o.recognition.phase_noise << "\n   sharpness: " << o.recognition.sharpness
         << "\n   destination_tolerance_mm: " << o.recognition.destination_tolerance_mm
         << "\n   destination_softness_mm: " << o.recognition.destination_softness_mm
+        << "\n   reach_margin_mm: " << o.recognition.reach_margin_mm
+        << "\n   reach_softness_mm: " << o.recognition.reach_softness_mm
         << "\n   unknown_threshold: " << o.recognition.unknown_threshold
         << "\n   min_likelihood: " << o.recognition.min_likelihood
         << "\n   regular_after: " << o.recognition.regular_after << "\n   seed: " << o.recognition.seed << "\n";

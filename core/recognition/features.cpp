@@ -69,12 +69,19 @@ Eigen::Vector3d workpiece(const Task& task) {
   return task.actions.empty() ? c : Eigen::Vector3d(c / static_cast<double>(task.actions.size()));
 }
 
+// The distance to the nearest action location (0 for a task without actions).
+double nearestLocationDistance(const Eigen::Vector3d& p, const Task& task) {
+  double nearest = task.actions.empty() ? 0.0 : std::numeric_limits<double>::max();
+  for (const auto& a : task.actions) nearest = std::min(nearest, (p - a.location).norm());
+  return nearest;
+}
+
 }  // namespace
 
 int featureCount(const Task& task, FeatureSet set) {
   switch (set) {
     case FeatureSet::kMotion: return 6;
-    case FeatureSet::kSpatial: return 6 + static_cast<int>(task.actions.size());
+    case FeatureSet::kSpatial: return 8 + static_cast<int>(task.actions.size());
     case FeatureSet::kDistance: return 3;
   }
   return 0;
@@ -85,16 +92,20 @@ std::vector<float> windowFeatures(const Window& window, const Task& task, const 
   const Eigen::Vector3d mean = meanOf(window.points);
   std::vector<float> f;
   if (set == FeatureSet::kDistance) {
-    double nearest = std::numeric_limits<double>::max();
-    for (const auto& a : task.actions) nearest = std::min(nearest, (mean - a.location).norm());
-    if (task.actions.empty()) nearest = 0.0;
-    f = {static_cast<float>(nearest), static_cast<float>(m.speed_mean), static_cast<float>(m.height)};
+    f = {static_cast<float>(nearestLocationDistance(mean, task)), static_cast<float>(m.speed_mean),
+         static_cast<float>(m.height)};
     return f;
   }
   f = {static_cast<float>(m.speed_mean), static_cast<float>(m.speed_std), static_cast<float>(m.path),
        static_cast<float>(m.straightness), static_cast<float>(m.turning), static_cast<float>(m.height)};
-  if (set == FeatureSet::kSpatial)
+  if (set == FeatureSet::kSpatial) {
     for (const auto& a : task.actions) f.push_back(static_cast<float>((mean - a.location).norm()));
+    // Where the window ends: the mean lags half a window behind a hand that leaves.
+    const size_t n = window.points.size();
+    const Eigen::Vector3d newest = n >= 2 ? Eigen::Vector3d(0.5 * (window.points[n - 1] + window.points[n - 2])) : mean;
+    f.push_back(static_cast<float>(nearestLocationDistance(newest, task)));
+    f.push_back(static_cast<float>((newest - workpiece(task)).dot(up)));
+  }
   return f;
 }
 

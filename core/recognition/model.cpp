@@ -41,7 +41,10 @@ void saveModel(const std::string& dir, const RecognitionModel& m) {
   j["classes"] = m.classNames();
   j["trained_from"] = m.trained_from;
   for (const auto& s : m.states)
-    j["states"].push_back({{"name", s.name}, {"class", m.classNames()[s.class_index]}, {"duration_s", s.duration_s}});
+    j["states"].push_back({{"name", s.name},
+                           {"class", m.classNames()[s.class_index]},
+                           {"duration_s", s.duration_s},
+                           {"reach_mm", std::round(s.reach_mm * 10) / 10}});
   writeFileAtomic((fs::path(dir) / "model.json").string(), j.dump(2) + "\n");
   writeTask((fs::path(dir) / "task.yaml").string(), m.task);
   nlohmann::json refs = nlohmann::json::array();
@@ -99,6 +102,8 @@ RecognitionModel loadModel(const std::string& dir) {
                                                  ", task.yaml's cycle gives " + m.states[i].name);
       m.states[i].duration_s = states[i].at("duration_s").get<double>();
       if (!(m.states[i].duration_s > 0.0)) throw keyError(model_path, "states", "expected durations > 0 s");
+      m.states[i].reach_mm = states[i].at("reach_mm").get<double>();
+      if (!(m.states[i].reach_mm >= 0.0)) throw keyError(model_path, "states", "expected reach_mm >= 0");
     }
   } catch (const nlohmann::json::exception& e) {
     throw fileError(model_path, std::string("malformed: ") + e.what());

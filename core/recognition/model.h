@@ -1,6 +1,7 @@
 #pragma once
 // A recognition model: everything stage 3 needs, in a folder of readable files.
-//   model.json      format "triact-model", version, window, states (the task's HMM), options,
+//   model.json      format "triact-model", version, window, states (the task's HMM: name, class,
+//                   mean duration, reach), options,
 //                   the sequences it was trained from
 //   task.yaml       the task it was trained for (sequence-format.md)
 //   references.json the reference trajectories of each state, with the sequence and frames
@@ -16,7 +17,8 @@
 
 namespace triact {
 
-inline constexpr int kModelVersion = 1;
+// 2: the working-action features end with where the window ends; states have reach_mm.
+inline constexpr int kModelVersion = 2;
 
 // One hidden state of the task's HMM: a working action, or the transfer from one to the next.
 struct HmmState {
@@ -24,6 +26,10 @@ struct HmmState {
   int class_index = 0; // into Task::classNames()
   int next = 0;        // the state that follows in the cycle
   double duration_s = 1.0;  // mean duration in the training sequences
+  // [ours] A working action is done at its location: how far from it the hand is while it is
+  // done, a high quantile over the training sequences (TrainingOptions::reach_quantile); 0 for
+  // a transfer, which has no location of its own.
+  double reach_mm = 0.0;
 };
 
 struct ReferenceTrajectory {

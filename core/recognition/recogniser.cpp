@@ -17,6 +17,8 @@ void RecognitionOptions::check() const {
   if (phase_offsets < 0) throw Error("recognition option phase_offsets: expected >= 0");
   if (!(destination_tolerance_mm >= 0.0) || !(destination_softness_mm >= 0.0))
     throw Error("recognition options destination_*: expected distances >= 0");
+  if (!(reach_margin_mm >= 0.0) || !(reach_softness_mm >= 0.0))
+    throw Error("recognition options reach_*: expected distances >= 0");
   if (regular_after < 1) throw Error("recognition option regular_after: expected >= 1");
   if (max_frame_gap < 1) throw Error("recognition option max_frame_gap: expected >= 1");
 }
@@ -35,12 +37,14 @@ Recogniser::Recogniser(const RecognitionModel& model, const Task& task, const Ei
   // A transfer state leads to the action state after it; where that action is done.
   const auto classes = model_.classNames();
   const int transfer_class = static_cast<int>(std::find(classes.begin(), classes.end(), kTransfer) - classes.begin());
+  // An action state is done at its action's location.
   destination_.resize(model_.states.size());
+  location_.resize(model_.states.size());
   for (size_t s = 0; s < model_.states.size(); ++s) {
-    if (model_.states[s].class_index != transfer_class) continue;
-    const std::string& to = model_.states[model_.states[s].next].name;
+    const bool transfer = model_.states[s].class_index == transfer_class;
+    const std::string& at = transfer ? model_.states[model_.states[s].next].name : model_.states[s].name;
     for (const auto& a : task_.actions)
-      if (a.name == to) destination_[s] = a.location;
+      if (a.name == at) (transfer ? destination_ : location_)[s] = a.location;
   }
   particles_.resize(options_.particles);
   for (auto& p : particles_) spread(p, {});
@@ -76,6 +80,15 @@ double destinationFactor(const Trajectory& window, const Eigen::Vector3d& destin
   if (!(o.destination_softness_mm > 0.0) || window.empty()) return 1.0;
   const double nearer = (window.front() - destination).norm() - (window.back() - destination).norm();
   return 1.0 / (1.0 + std::exp(-(nearer + o.destination_tolerance_mm) / o.destination_softness_mm));
+}
+
+double reachFactor(const Trajectory& window, const Eigen::Vector3d& location, double reach_mm,
+                   const RecognitionOptions& o) {
+  if (!(o.reach_softness_mm > 0.0) || !(reach_mm > 0.0) || window.empty()) return 1.0;
+  const size_t n = window.size();
+  const Eigen::Vector3d newest = n >= 2 ? Eigen::Vector3d(0.5 * (window[n - 1] + window[n - 2])) : window.back();
+  const double inside = reach_mm + o.reach_margin_mm - (newest - location).norm();
+  return 1.0 / (1.0 + std::exp(-inside / o.reach_softness_mm));
 }
 
 double Recogniser::match(int track, const Trajectory& window, int state, double phase) {
@@ -200,11 +213,13 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
       p.state = s.next;
       p.phase = 0.0;
     }
-    const double similarity = match(p.track, windows.at(p.track).points, p.state, std::min(p.phase, 1.0));
+    const Trajectory& window = windows.at(p.track).points;
+    const double similarity = match(p.track, window, p.state, std::min(p.phase, 1.0));
     const double d = discriminant.at(p.track)[model_.states[p.state].class_index];
-    const double likelihood =
-        std::pow(similarity, options_.sharpness) * d *
-        (destination_[p.state] ? destinationFactor(windows.at(p.track).points, *destination_[p.state], options_) : 1.0);
+    double where = 1.0;  // where the window goes (a transfer) or is (an action)
+    if (destination_[p.state]) where = destinationFactor(window, *destination_[p.state], options_);
+    if (location_[p.state]) where = reachFactor(window, *location_[p.state], model_.states[p.state].reach_mm, options_);
+    const double likelihood = std::pow(similarity, options_.sharpness) * d * where;
     p.likelihood = likelihood;
     p.weight = p.fresh ? options_.fresh_weight * likelihood : likelihood;
     likelihood_sum += p.weight;

@@ -40,6 +40,14 @@ struct RecognitionOptions {
   // frame accuracy 77.2 -> 80.8 %, transfer WER 23.4 -> 19.0 %, clean 41.7 -> 25.0 %.
   double destination_tolerance_mm = 20.0;
   double destination_softness_mm = 15.0;
+  // [ours] A working action is done at its location: an action state's likelihood is
+  // multiplied by a logistic of how far the window's newest position (the mean of its last
+  // two) lies inside the state's reach (learned, HmmState::reach_mm) plus reach_margin_mm,
+  // over reach_softness_mm (0: off). The LDT match of the whole window, and so the state,
+  // held on for half a window after the hand had left for an interruption. 20 test
+  // sequences, safety on interruptions after (true hand) 596 -> 497 ms on average.
+  double reach_margin_mm = 40.0;
+  double reach_softness_mm = 30.0;
   double unknown_threshold = 0.5;  // safety when the relevant track's p(unknown) is above this
   // Safety when no particle of the recognised state and track reaches this likelihood: the
   // state itself matches poorly. (Before, any particle of any state counted, and a fresh one
@@ -81,6 +89,12 @@ int recognisedState(const std::vector<HmmState>& states, const std::vector<doubl
 double destinationFactor(const Trajectory& window, const Eigen::Vector3d& destination,
                          const RecognitionOptions& options);
 
+// How well a window fits a working action done at `location` within `reach_mm` of it: a
+// logistic of how far inside reach_mm plus the options' reach_margin_mm the window's newest
+// position lies, over reach_softness_mm; 1 when the softness or the reach is 0.
+double reachFactor(const Trajectory& window, const Eigen::Vector3d& location, double reach_mm,
+                   const RecognitionOptions& options);
+
 class Recogniser {
  public:
   // `task` is the sequence's own (its action locations give the spatial context); its
@@ -116,6 +130,7 @@ class Recogniser {
   std::map<int, History> histories_;
   std::vector<std::vector<Trajectory>> references_;  // per state, centred
   std::vector<std::optional<Eigen::Vector3d>> destination_;  // per state: a transfer's next action's location
+  std::vector<std::optional<Eigen::Vector3d>> location_;     // per state: an action's location
   std::map<std::tuple<int, int, int>, double> match_cache_;  // (track, state, phase bin) this step
   int last_frame_ = -1;
   double last_time_ = 0.0;

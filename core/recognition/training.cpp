@@ -1,5 +1,6 @@
 #include "core/recognition/training.h"
 
+#include <algorithm>
 #include <cmath>
 #include <map>
 #include <random>
@@ -43,9 +44,55 @@ int segmentState(const std::vector<HmmState>& states, const std::vector<Segment>
   return -1;
 }
 
+TrainingSequence withTrackingError(const TrainingSequence& truth, const TrainingOptions& o, unsigned seed) {
+  TrainingSequence noisy = truth;
+  noisy.name = truth.name + " (simulated tracking error " + std::to_string(seed) + ")";
+  noisy.references = false;
+  noisy.ground_truth = false;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> gauss(0.0, 1.0);
+  auto draw = [&] { return Eigen::Vector3d(gauss(rng), gauss(rng), gauss(rng)); };
+  const double a = o.noise_correlation, innovation = std::sqrt(std::max(0.0, 1.0 - a * a)) * o.noise_mm;
+  Eigen::Vector3d offset = o.noise_mm * draw();  // stationary from the first step
+  for (auto& p : noisy.points) {
+    offset = a * offset + innovation * draw();
+    p += offset + o.jitter_mm * draw();
+  }
+  return noisy;
+}
+
+namespace {
+
+// Each action state's reach: the quantile of the hand's distance from the action's location
+// (the sequence's own task.yaml) over the frames labelled with it, from the ground-truth
+// trajectories when there are any (the tracked one also carries the tracker's excursions).
+void learnReach(const std::vector<TrainingSequence>& sequences, double quantile, RecognitionModel& m) {
+  const bool truth = std::any_of(sequences.begin(), sequences.end(), [](const auto& s) { return s.ground_truth; });
+  for (auto& state : m.states) {
+    std::vector<double> distances;
+    for (const auto& seq : sequences) {
+      if (truth ? !seq.ground_truth : !seq.references) continue;
+      const auto action = std::find_if(seq.task.actions.begin(), seq.task.actions.end(),
+                                       [&](const TaskAction& a) { return a.name == state.name; });
+      if (action == seq.task.actions.end()) break;  // a transfer
+      for (size_t i = 0; i < seq.frames.size(); ++i)
+        if (labelAt(seq.labels, seq.frames[i]) == state.name)
+          distances.push_back((seq.points[i] - action->location).norm());
+    }
+    if (distances.empty()) continue;
+    const size_t k =
+        std::min(distances.size() - 1, static_cast<size_t>(quantile * static_cast<double>(distances.size())));
+    std::nth_element(distances.begin(), distances.begin() + static_cast<long>(k), distances.end());
+    state.reach_mm = distances[k];
+  }
+}
+
+}  // namespace
+
 RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, const TrainingOptions& o) {
   if (sequences.empty()) throw Error("train: no sequences");
   if (o.window < 2) throw Error("train option window: expected at least 2 time steps");
+  if (!(o.reach_quantile > 0.0) || o.reach_quantile > 1.0) throw Error("train option reach_quantile: expected (0, 1]");
   RecognitionModel m;
   m.task = sequences[0].task;
   m.window = o.window;
@@ -130,6 +177,7 @@ RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, cons
                   " lies wholly inside the sequences; every state of the cycle needs at least one");
     m.states[s].duration_s = duration_sum[s] / duration_count[s];
   }
+  learnReach(sequences, o.reach_quantile, m);
   m.classifiers.known.train(known_x, known_y, 2, o.forest, "train: the distance classifier (unknown or known)");
   m.classifiers.transfer.train(transfer_x, transfer_y, 2, o.forest, "train: the transfer classifier");
   m.classifiers.action.train(action_x, action_y, static_cast<int>(m.task.actions.size()), o.forest,

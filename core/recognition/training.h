@@ -26,6 +26,7 @@ struct TrainingSequence {
   // find the relevant object among all tracks.
   std::vector<Window> others;
   bool references = true;  // cut reference trajectories and durations from it (false: classifier data only)
+  bool ground_truth = false;  // the true hand's trajectory (the actions' reach is learned from these when any)
 };
 
 struct TrainingOptions {
@@ -34,7 +35,22 @@ struct TrainingOptions {
   int max_frame_gap = 2;  // a window spans no gap longer than this many frames
   int far_examples = 4;   // every this many known windows, one moved far from the workpiece is an unknown example (0: none)
   double far_min_mm = 400.0, far_max_mm = 900.0;  // how far
+  double reach_quantile = 0.99;  // an action's reach: this quantile of the hand's distance from its location
+  // [ours] The classifiers also learn from copies of each ground-truth trajectory with a
+  // simulated tracking error (withTrackingError): an offset that drifts (per axis noise_mm,
+  // correlation noise_correlation from one step to the next) plus jitter_mm per step. They
+  // are applied to the tracked hand, which is 50-100 mm off on average and seldom for a
+  // single frame. 20 test sequences, frame accuracy: true hand 89.4 -> 90.5 %, tracked
+  // 77.6 -> 79.5 % (4 copies: 89.8 / 79.3; noise 50 mm: 88.5 / 79.4).
+  int noisy_copies = 8;
+  double noise_mm = 35.0;
+  double noise_correlation = 0.9;
+  double jitter_mm = 8.0;
 };
+
+// A copy of `truth` (classifier data only) whose positions carry a simulated tracking error
+// (see TrainingOptions::noisy_copies); the same seed gives the same copy.
+TrainingSequence withTrackingError(const TrainingSequence& truth, const TrainingOptions& options, unsigned seed);
 
 // Throws triact::Error when the sequences disagree on the task or a class has no example.
 RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, const TrainingOptions& options);

@@ -222,6 +222,25 @@ TEST(Recogniser, ATransferHeadsForTheActionItLeadsTo) {
   EXPECT_EQ(destinationFactor(line(0, -150), to, o), 1.0);  // off
 }
 
+TEST(Recogniser, AWorkingActionIsDoneWithinItsReach) {
+  RecognitionOptions o;  // margin 40 mm, softness 30 mm
+  const Eigen::Vector3d at(300, 0, 2500);
+  // A window that ends `d` mm from the location (its last two points 10 mm either side).
+  auto endingAt = [&](double d) {
+    Trajectory t(6, at);
+    t.push_back(at + Eigen::Vector3d(d - 10, 0, 0));
+    t.push_back(at + Eigen::Vector3d(d + 10, 0, 0));
+    return t;
+  };
+  EXPECT_GT(reachFactor(endingAt(0), at, 120, o), 0.99);
+  EXPECT_NEAR(reachFactor(endingAt(160), at, 120, o), 0.5, 1e-12);  // at reach + margin
+  EXPECT_NEAR(reachFactor(endingAt(190), at, 120, o), 1.0 / (1.0 + std::exp(1.0)), 1e-12);
+  EXPECT_LT(reachFactor(endingAt(400), at, 120, o), 1e-3);  // the hand has left: only the end counts
+  EXPECT_EQ(reachFactor(endingAt(400), at, 0, o), 1.0);     // no reach learned
+  o.reach_softness_mm = 0.0;
+  EXPECT_EQ(reachFactor(endingAt(400), at, 120, o), 1.0);  // off
+}
+
 TEST(Recogniser, RefusesASequenceWhoseTaskIsNotTheModels) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
   Task other = model.task;
@@ -238,6 +257,9 @@ TEST(RecognitionModel, SavesAndLoadsAndRejectsAnotherVersion) {
   EXPECT_EQ(loaded.states[0].name, "wipe");
   EXPECT_EQ(loaded.states[1].name, "transfer:wipe>fasten");
   EXPECT_NEAR(loaded.states[0].duration_s, model.states[0].duration_s, 1e-9);
+  EXPECT_GT(model.states[0].reach_mm, 0.0);
+  EXPECT_NEAR(loaded.states[0].reach_mm, model.states[0].reach_mm, 0.051);  // written to 0.1 mm
+  EXPECT_EQ(loaded.states[1].reach_mm, 0.0);
   EXPECT_EQ(loaded.references.size(), model.references.size());
   // The loaded classifiers give the same discriminant.
   Window w;
@@ -247,7 +269,9 @@ TEST(RecognitionModel, SavesAndLoadsAndRejectsAnotherVersion) {
   for (size_t i = 0; i < a.size(); ++i) EXPECT_NEAR(a[i], b[i], 1e-9);
   // Another version is refused with a message naming the file.
   std::string json = test::readText(dir.file("model/model.json"));
-  json.replace(json.find("\"version\": 1"), 12, "\"version\": 7");
+  const std::string version = "\"version\": " + std::to_string(kModelVersion);
+  ASSERT_NE(json.find(version), std::string::npos);
+  json.replace(json.find(version), version.size(), "\"version\": 7");
   test::writeText(dir.file("model/model.json"), json);
   try {
     loadModel(dir.file("model"));

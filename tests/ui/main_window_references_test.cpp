@@ -96,6 +96,14 @@ TEST(MainWindowReferencesTest, ARecordedReferenceIsKeptByRetrainingAndTheScoresA
   MainWindow window;
   window.setErrorDialogsEnabled(false);
   window.resize(1200, 800);
+  // The reference recorded below is another track's: with the actions' reach on, the states
+  // it could win for are those where the hand is away from the action's location, and there
+  // they weigh too little to change the output (so this test could not see the reference).
+  // Retrain recognises with the window's options, as Run pipeline does (it used the defaults,
+  // and then this test fails).
+  PipelineOptions options = window.pipelineOptions();
+  options.recognition.reach_softness_mm = 0.0;
+  window.setPipelineOptions(options);
   ASSERT_TRUE(window.openSequence(QString::fromStdString(seq)));
   Project project;
   project.sequences = {seq};

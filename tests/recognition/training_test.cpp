@@ -1,0 +1,102 @@
+#include "core/recognition/training.h"
+
+#include <gtest/gtest.h>
+
+#include "core/util/error.h"
+#include "tests/recognition/scripted_task.h"
+
+namespace triact {
+namespace {
+
+int stateNamed(const RecognitionModel& m, const std::string& name) {
+  for (size_t s = 0; s < m.states.size(); ++s)
+    if (m.states[s].name == name) return static_cast<int>(s);
+  return -1;
+}
+
+TEST(Training, AnActionsReachIsAHighQuantileOfTheHandsDistanceFromItsLocation) {
+  // The script wipes 70 mm either side of its location and fastens on a 25 mm circle, with
+  // 4 mm of noise per axis.
+  const RecognitionModel m = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
+  const double wipe = m.states[stateNamed(m, "wipe")].reach_mm;
+  const double fasten = m.states[stateNamed(m, "fasten")].reach_mm;
+  EXPECT_GT(wipe, 65.0);
+  EXPECT_LT(wipe, 85.0);
+  EXPECT_GT(fasten, 24.0);
+  EXPECT_LT(fasten, 40.0);
+  EXPECT_EQ(m.states[stateNamed(m, "transfer:wipe>fasten")].reach_mm, 0.0);  // no location of its own
+
+  // With a ground-truth trajectory among the sequences, the reach comes from it alone: here
+  // a tracked one that fastens 100 mm off its location does not widen it.
+  TrainingSequence tracked = test::scriptedSequence(4, 1, 1);
+  for (size_t i = 0; i < tracked.points.size(); ++i)
+    if (labelAt(tracked.labels, tracked.frames[i]) == "fasten") tracked.points[i].x() += 100.0;
+  TrainingSequence truth = test::scriptedSequence(4, 1, 2);
+  truth.references = false;
+  truth.ground_truth = true;
+  const RecognitionModel both = trainModel({tracked, truth}, TrainingOptions{});
+  EXPECT_LT(both.states[stateNamed(both, "fasten")].reach_mm, 40.0);
+  const RecognitionModel tracked_only = trainModel({tracked}, TrainingOptions{});
+  EXPECT_GT(tracked_only.states[stateNamed(tracked_only, "fasten")].reach_mm, 100.0);
+
+  TrainingOptions bad;
+  bad.reach_quantile = 0.0;
+  EXPECT_THROW(trainModel({tracked}, bad), Error);
+}
+
+TEST(Training, ASimulatedTrackingErrorDriftsWithTheGivenSpreadAndIsReproducible) {
+  TrainingSequence truth = test::scriptedSequence(20, -1, 1);  // 2,480 frames
+  truth.ground_truth = true;
+  TrainingOptions o;  // 35 mm per axis, correlation 0.9, jitter 8 mm
+  const TrainingSequence a = withTrackingError(truth, o, 3), b = withTrackingError(truth, o, 3),
+                         c = withTrackingError(truth, o, 4);
+  ASSERT_EQ(a.points.size(), truth.points.size());
+  EXPECT_EQ(a.frames, truth.frames);
+  EXPECT_EQ(a.labels.size(), truth.labels.size());
+  EXPECT_FALSE(a.references);
+  EXPECT_FALSE(a.ground_truth);
+  double sq = 0.0, step_sq = 0.0, differs = 0.0;
+  for (size_t i = 0; i < a.points.size(); ++i) {
+    EXPECT_EQ(a.points[i], b.points[i]);
+    differs += (a.points[i] - c.points[i]).norm();
+    const Eigen::Vector3d e = a.points[i] - truth.points[i];
+    sq += e.squaredNorm();
+    if (i > 0) step_sq += (e - (a.points[i - 1] - truth.points[i - 1])).squaredNorm();
+  }
+  const double n = static_cast<double>(a.points.size());
+  // Per axis: sqrt(35^2 + 8^2) = 35.9 mm in all ...
+  EXPECT_NEAR(std::sqrt(sq / n / 3.0), 35.9, 4.0);
+  // ... but from one frame to the next it changes by the innovation and the jitter only:
+  // sqrt(2 (1 - 0.9) 35^2 + 2 * 8^2) = 18.9 mm per axis, not the 50 mm of independent errors.
+  EXPECT_NEAR(std::sqrt(step_sq / (n - 1) / 3.0), 18.9, 2.0);
+  EXPECT_GT(differs / n, 20.0);  // another seed, another error
+}
+
+TEST(Features, TheSpatialFeaturesEndWithWhereTheWindowEnds) {
+  const Task task = test::scriptedTask();
+  // Two windows with the same mean: one stays at the wipe's location, one leaves it upwards
+  // in its last steps after starting below it.
+  Window stay, leave;
+  const Eigen::Vector3d at = task.actions[1].location;
+  for (int i = 0; i < 8; ++i) {
+    stay.points.push_back(at);
+    leave.points.push_back(at + Eigen::Vector3d(0, i < 6 ? 100.0 : -300.0, 0));
+    stay.times.push_back(i / 14.0);
+    leave.times.push_back(i / 14.0);
+  }
+  const Eigen::Vector3d up(0, -1, 0);
+  const auto fs = windowFeatures(stay, task, up, FeatureSet::kSpatial);
+  const auto fl = windowFeatures(leave, task, up, FeatureSet::kSpatial);
+  ASSERT_EQ(static_cast<int>(fs.size()), featureCount(task, FeatureSet::kSpatial));
+  ASSERT_EQ(fs.size(), 6 + task.actions.size() + 2);
+  // The distance to the wipe's location from the mean is the same for both ...
+  EXPECT_NEAR(fs[6 + 1], 0.0f, 1e-3);
+  EXPECT_NEAR(fl[6 + 1], 0.0f, 1e-3);
+  // ... but the newest position (the mean of the last two) is 300 mm above it.
+  EXPECT_NEAR(fs[fs.size() - 2], 0.0f, 1e-3);
+  EXPECT_NEAR(fl[fl.size() - 2], 300.0f, 1e-3);
+  EXPECT_NEAR(fl.back() - fs.back(), 300.0f, 1e-3);  // its height
+}
+
+}  // namespace
+}  // namespace triact
