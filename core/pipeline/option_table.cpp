@@ -56,6 +56,11 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    "The wrist lies up and away from cam0 of the palm: a measured hand axis pointing the other way by "
                    "more than this cosine is turned round (negative: off)",
                    Kind::kDouble, -1, 1, tracker.hand_axis_prior),
+      TRIACT_FIELD("hand-tip", "Hand",
+                   "The palm lies at most this far up the hand's axis from the hand's distal end, mm (0: off)",
+                   Kind::kDouble, 0, 500, tracker.hand_tip_mm),
+      TRIACT_FIELD("hand-tip-gain", "Hand", "Fraction of the way a palm farther up moves back down per step",
+                   Kind::kDouble, 0, 1, tracker.hand_tip_gain),
       TRIACT_FIELD("hand-shift-gain", "Hand", "Fraction of the hand's mean-shift correction applied per step",
                    Kind::kDouble, 0, 1, tracker.hand_shift_gain),
       TRIACT_FIELD("hand-still-tolerance", "Hand",

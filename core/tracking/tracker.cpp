@@ -26,6 +26,9 @@ void TrackerOptions::check() const {
       hand_still_fraction > 1.0)
     throw Error("tracker options hand_still_*: expected tolerances > 0 and a fraction in (0, 1]");
   if (hand_axis_flip_steps < 1) throw Error("tracker option hand_axis_flip_steps: expected at least 1 step");
+  if (!(hand_tip_mm >= 0.0) || !(hand_tip_radius_mm > 0.0) || !(hand_tip_quantile >= 0.0) || hand_tip_quantile > 1.0 ||
+      !(hand_tip_gain >= 0.0) || hand_tip_gain > 1.0)
+    throw Error("tracker options hand_tip_*: expected distances >= 0 (radius > 0) and fractions in [0, 1]");
   if (!(hand_axis_prior <= 1.0))
     throw Error("tracker option hand_axis_prior: expected a cosine up to 1 (negative: off)");
 }
@@ -108,6 +111,22 @@ std::optional<Eigen::Vector3d> Tracker::handAxis(const Eigen::Vector3d& palm,
   if (axis.dot(arm_mean - palm) < 0.0) axis = -axis;
   if (options_.hand_axis_prior >= 0.0 && axis.dot(upTheArm().normalized()) < -options_.hand_axis_prior) axis = -axis;
   return axis;
+}
+
+double Tracker::palmBeyondTip(const std::vector<Eigen::Vector3f>& points) const {
+  constexpr double kAlongAxisMm = 250.0;  // the points considered, either way along the axis
+  constexpr size_t kMinPoints = 10;
+  std::vector<double> along;
+  for (const auto& p : points) {
+    const Eigen::Vector3d d = p.cast<double>() - palm_;
+    const double t = d.dot(hand_axis_);  // > 0: up the arm
+    if (std::abs(t) > kAlongAxisMm || (d - t * hand_axis_).norm() > options_.hand_tip_radius_mm) continue;
+    along.push_back(t);
+  }
+  if (along.size() < kMinPoints) return 0.0;
+  const auto k = along.begin() + static_cast<long>(options_.hand_tip_quantile * static_cast<double>(along.size() - 1));
+  std::nth_element(along.begin(), k, along.end());
+  return std::min(0.0, *k + options_.hand_tip_mm);
 }
 
 void Tracker::movePiece(Ellipsoid& e, const TargetModel& model, const SceneFlowFrame& sf,
@@ -241,6 +260,7 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
     palm_ += options_.hand_shift_gain * (shift.palm - palm_);
     hidden_steps_ = 0;
     if (const auto axis = handAxis(palm_, moving.points)) updateHandAxis(*axis);
+    if (options_.hand_tip_mm > 0.0) palm_ += options_.hand_tip_gain * palmBeyondTip(moving.points) * hand_axis_;
     rememberHandCells(sf, image);
   } else if (const auto change = stillHandDepthChange(sf, image)) {
     palm_ += (*change - still_change_) * rig_.cam(0).opticalAxis();

@@ -67,6 +67,17 @@ struct TrackerOptions {
   // direction was right in 91-100 % of the frames of every sequence. Fig. 5 mean 69.2 -> 66.4 mm
   // (track_07 79.4 -> 60.9, track_02 62.4 -> 51.0, track_08 63.4 -> 72.9; 0.1: 66.7, 0.4: 68.4).
   double hand_axis_prior = 0.2;
+  // [ours] The palm lies at most hand_tip_mm up the hand's axis from the hand's distal end:
+  // the hand_tip_quantile of the moving points within hand_tip_radius_mm of the axis, by
+  // their position along it (within 250 mm of the palm). A palm farther up moves
+  // hand_tip_gain of the way back down each step. The mean shift slid up the forearm when
+  // its points were denser than the hand's (a textured sleeve, untextured skin), 100-190 mm
+  // during cleaning and screwing. Fig. 5 mean 65.4 -> 63.7 mm (track_03 71.0 -> 52.1), the 20
+  // test sequences 82.3 -> 75.4 mm (70 mm: 65.2, 120 mm: 64.7; quantile 0.15: 64.2).
+  double hand_tip_mm = 90.0;  // 0: off
+  double hand_tip_quantile = 0.05;
+  double hand_tip_radius_mm = 50.0;
+  double hand_tip_gain = 0.3;
   // [ours] A hand without moving points under its kernel holds still or has gone (hidden, or
   // lost when it moved away faster than the flow could follow). It holds still while the cam0
   // cells of its own points, as they were when it last moved, still see it: at least
@@ -148,6 +159,9 @@ class Tracker {
   Track& startTrack(const Ellipsoid& e, const std::array<cv::Mat, 3>& images, int frame, TrackerFrame& out);
   void adoptHand(Track& t, bool reinitialised, TrackerFrame& out);
   int nearestTrack(const Eigen::Vector3d& point, double max_distance) const;
+  // How far the palm lies down the hand's axis beyond where hand_tip_mm puts it (see there):
+  // negative when the palm is too far up, else 0 (also with too few points).
+  double palmBeyondTip(const std::vector<Eigen::Vector3f>& points) const;
   // Turns hand_axis_ towards a measured axis (unit, palm towards wrist), see hand_axis_rate.
   void updateHandAxis(const Eigen::Vector3d& measured);
   // From the hand up the arm, as the method assumes it (see hand_axis_prior): up in cam0's

@@ -194,6 +194,7 @@ TEST(Tracker, OneFrameOfAReversedAxisDoesNotTurnTheHandRound) {
   for (const bool smoothed : {true, false}) {
     TrackerOptions o;
     o.hand_shift_gain = 0.0;  // the palm stays where it is seeded: only the axis changes
+    o.hand_tip_mm = 0.0;      // (the hand's distal end would move it too)
     o.hand_flow = false;
     o.hand_axis_prior = -1.0;  // the arm's points alone sign the axis
     if (!smoothed) o.hand_axis_rate = 1.0, o.hand_axis_flip_steps = 1;
@@ -239,6 +240,7 @@ TEST(Tracker, TheWristStaysUpTheArmWhenTheArmsPointsLieBelowThePalm) {
   auto towards = [&](double prior, const std::function<void(SceneFlowFrame&)>& arm, const Eigen::Vector3d& side) {
     TrackerOptions o;
     o.hand_shift_gain = 0.0;  // the palm stays where it is seeded: only the axis changes
+    o.hand_tip_mm = 0.0;      // (the hand's distal end would move it too)
     o.hand_flow = false;
     o.hand_axis_prior = prior;
     Tracker tracker(idealRig(), o);
@@ -310,6 +312,59 @@ const Track& handTrack(const TrackerFrame& f) {
   for (const auto& t : f.tracks)
     if (t.id == f.hand_track) return t;
   throw std::runtime_error("no hand track");
+}
+
+// A textured sleeve and untextured skin: the forearm's points are dense, the hand has points
+// only at its outlines (150 mm down from the wrist; its middle, the palm, is 80 mm down).
+// Seeded on the forearm, 60 mm up from the wrist, the hand's track centre (the palm) is held
+// there by its mean shift; the hand's distal end brings it back down.
+TEST(Tracker, ThePalmComesBackDownFromADenseForearmTowardsTheHandsEnd) {
+  const Rig rig = idealRig();
+  const Eigen::Vector3d wrist(0, 0, 2500);
+  auto palmAfter = [&](const TrackerOptions& o, const Eigen::Vector3d& seed) {
+    Tracker tracker(rig, o);
+    tracker.setHandSeed(seed);
+    const auto images = test::uniformImages(128);
+    TrackerFrame f;
+    for (int step = 0; step < 30; ++step) {
+      SceneFlowFrame sf = frameWithObjects(step, {});
+      auto add = [&](const Eigen::Vector3d& p) {
+        ScenePoint s;
+        s.world = p.cast<float>();
+        const Eigen::Vector2d pixel = rig.cam(0).project(p);
+        s.pixel = cv::Point2f(static_cast<float>(pixel.x()), static_cast<float>(pixel.y()));
+        s.depth = static_cast<float>(p.z());
+        s.depth_step = 0.0f;
+        s.moving = true;
+        sf.points.push_back(s);
+      };
+      for (int i = 0; i < 60; ++i)  // forearm: 260 mm up from the wrist, 3 points across
+        for (int k = 0; k < 3; ++k) add(wrist + Eigen::Vector3d(-20.0 + 20.0 * k, -260.0 + 4.33 * i, 0.0));
+      for (int i = 0; i < 15; ++i)  // hand: its two outlines
+        for (double x : {-30.0, 30.0}) add(wrist + Eigen::Vector3d(x, 10.0 * (i + 1), 0.0));
+      f = tracker.step(sf, images);
+    }
+    return handTrack(f).ellipsoid.center;
+  };
+  const Eigen::Vector3d on_forearm = wrist + Eigen::Vector3d(0, -60, 0), on_hand = wrist + Eigen::Vector3d(0, 80, 0);
+  // The rule alone (no mean-shift correction, and the arm does not move): the palm comes down
+  // to 90 mm above the 5 % quantile of the points along the axis (the 10th from the end of the
+  // 192 within 250 mm of it there: the outline points 110 mm below the wrist), so 20 mm below
+  // the wrist; a palm already lower is not moved up.
+  TrackerOptions alone;
+  alone.hand_shift_gain = 0.0;
+  EXPECT_NEAR(palmAfter(alone, on_forearm).y(), 20.0, 1.0);
+  EXPECT_NEAR(palmAfter(alone, on_hand).y(), 80.0, 1e-6);
+  TrackerOptions off = alone;
+  off.hand_tip_mm = 0.0;
+  EXPECT_NEAR(palmAfter(off, on_forearm).y(), -60.0, 1e-6);
+  // With the mean shift (drawn to the forearm, where it stays without the rule) it comes down
+  // more than half of the way to the wrist.
+  TrackerOptions shift_only;
+  shift_only.hand_tip_mm = 0.0;
+  const double up = palmAfter(shift_only, on_forearm).y(), down = palmAfter(TrackerOptions{}, on_forearm).y();
+  EXPECT_LT(up, -60.0);
+  EXPECT_GT(down, up + 40.0);
 }
 
 // A hand that stops moving holds still, observed, while its cells still see it at its depth and
