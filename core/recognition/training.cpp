@@ -45,6 +45,8 @@ int segmentState(const std::vector<HmmState>& states, const std::vector<Segment>
 }
 
 TrainingSequence withTrackingError(const TrainingSequence& truth, const TrainingOptions& o, unsigned seed) {
+  if (!(o.noise_mm >= 0.0) || !(o.jitter_mm >= 0.0) || !(o.noise_correlation >= 0.0) || !(o.noise_correlation < 1.0))
+    throw Error("train options noise_mm, jitter_mm, noise_correlation: expected >= 0 mm and a correlation in [0, 1)");
   TrainingSequence noisy = truth;
   noisy.name = truth.name + " (simulated tracking error " + std::to_string(seed) + ")";
   noisy.references = false;

@@ -49,7 +49,8 @@ struct TrainingOptions {
 };
 
 // A copy of `truth` (classifier data only) whose positions carry a simulated tracking error
-// (see TrainingOptions::noisy_copies); the same seed gives the same copy.
+// (see TrainingOptions::noisy_copies); the same seed gives the same copy. Throws
+// triact::Error for a negative spread or a correlation outside [0, 1).
 TrainingSequence withTrackingError(const TrainingSequence& truth, const TrainingOptions& options, unsigned seed);
 
 // Throws triact::Error when the sequences disagree on the task or a class has no example.

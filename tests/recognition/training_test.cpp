@@ -70,6 +70,12 @@ TEST(Training, ASimulatedTrackingErrorDriftsWithTheGivenSpreadAndIsReproducible)
   // sqrt(2 (1 - 0.9) 35^2 + 2 * 8^2) = 18.9 mm per axis, not the 50 mm of independent errors.
   EXPECT_NEAR(std::sqrt(step_sq / (n - 1) / 3.0), 18.9, 2.0);
   EXPECT_GT(differs / n, 20.0);  // another seed, another error
+  TrainingOptions bad = o;
+  bad.noise_correlation = 1.0;  // would never forget its start, and 1.1 would grow without bound
+  EXPECT_THROW(withTrackingError(truth, bad, 3), Error);
+  bad = o;
+  bad.noise_mm = -1.0;
+  EXPECT_THROW(withTrackingError(truth, bad, 3), Error);
 }
 
 TEST(Features, TheSpatialFeaturesEndWithWhereTheWindowEnds) {
