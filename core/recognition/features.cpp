@@ -78,6 +78,12 @@ double nearestLocationDistance(const Eigen::Vector3d& p, const Task& task) {
 
 }  // namespace
 
+Eigen::Vector3d newestPosition(const Trajectory& t) {
+  const size_t n = t.size();
+  if (n == 0) return Eigen::Vector3d::Zero();
+  return n == 1 ? t[0] : Eigen::Vector3d(0.5 * (t[n - 1] + t[n - 2]));
+}
+
 int featureCount(const Task& task, FeatureSet set) {
   switch (set) {
     case FeatureSet::kMotion: return 6;
@@ -101,8 +107,7 @@ std::vector<float> windowFeatures(const Window& window, const Task& task, const 
   if (set == FeatureSet::kSpatial) {
     for (const auto& a : task.actions) f.push_back(static_cast<float>((mean - a.location).norm()));
     // Where the window ends: the mean lags half a window behind a hand that leaves.
-    const size_t n = window.points.size();
-    const Eigen::Vector3d newest = n >= 2 ? Eigen::Vector3d(0.5 * (window.points[n - 1] + window.points[n - 2])) : mean;
+    const Eigen::Vector3d newest = newestPosition(window.points);
     f.push_back(static_cast<float>(nearestLocationDistance(newest, task)));
     f.push_back(static_cast<float>((newest - workpiece(task)).dot(up)));
   }

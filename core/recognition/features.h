@@ -27,6 +27,10 @@ enum class FeatureSet {
   kDistance,  // the distance to the nearest action location, its mean speed there, the height
 };
 
+// Where a trajectory ends: the mean of its last two positions (the tracker's jitter halved),
+// its only one, or zero when it is empty.
+Eigen::Vector3d newestPosition(const Trajectory& trajectory);
+
 // The features as one row (CV_32F-ready). `up` is the world direction of height (unit).
 std::vector<float> windowFeatures(const Window& window, const Task& task, const Eigen::Vector3d& up, FeatureSet set);
 int featureCount(const Task& task, FeatureSet set);

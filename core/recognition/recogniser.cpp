@@ -85,9 +85,7 @@ double destinationFactor(const Trajectory& window, const Eigen::Vector3d& destin
 double reachFactor(const Trajectory& window, const Eigen::Vector3d& location, double reach_mm,
                    const RecognitionOptions& o) {
   if (!(o.reach_softness_mm > 0.0) || !(reach_mm > 0.0) || window.empty()) return 1.0;
-  const size_t n = window.size();
-  const Eigen::Vector3d newest = n >= 2 ? Eigen::Vector3d(0.5 * (window[n - 1] + window[n - 2])) : window.back();
-  const double inside = reach_mm + o.reach_margin_mm - (newest - location).norm();
+  const double inside = reach_mm + o.reach_margin_mm - (newestPosition(window) - location).norm();
   return 1.0 / (1.0 + std::exp(-inside / o.reach_softness_mm));
 }
 
