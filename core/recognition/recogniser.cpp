@@ -9,6 +9,14 @@
 
 namespace triact {
 
+namespace {
+
+// The soft step from 0 to 1 that the recogniser's factors share: 0.5 at x = 0, `width` its
+// scale.
+double logistic(double x, double width) { return 1.0 / (1.0 + std::exp(-x / width)); }
+
+}  // namespace
+
 void RecognitionOptions::check() const {
   if (particles < 1 || fresh < 0 || fresh > particles)
     throw Error("recognition options: expected particles >= 1 and 0 <= fresh <= particles");
@@ -79,14 +87,14 @@ int recognisedState(const std::vector<HmmState>& states, const std::vector<doubl
 double destinationFactor(const Trajectory& window, const Eigen::Vector3d& destination, const RecognitionOptions& o) {
   if (!(o.destination_softness_mm > 0.0) || window.empty()) return 1.0;
   const double nearer = (window.front() - destination).norm() - (window.back() - destination).norm();
-  return 1.0 / (1.0 + std::exp(-(nearer + o.destination_tolerance_mm) / o.destination_softness_mm));
+  return logistic(nearer + o.destination_tolerance_mm, o.destination_softness_mm);
 }
 
 double reachFactor(const Trajectory& window, const Eigen::Vector3d& location, double reach_mm,
                    const RecognitionOptions& o) {
   if (!(o.reach_softness_mm > 0.0) || !(reach_mm > 0.0) || window.empty()) return 1.0;
   const double inside = reach_mm + o.reach_margin_mm - (newestPosition(window) - location).norm();
-  return 1.0 / (1.0 + std::exp(-inside / o.reach_softness_mm));
+  return logistic(inside, o.reach_softness_mm);
 }
 
 double Recogniser::match(int track, const Trajectory& window, int state, double phase) {
@@ -206,7 +214,7 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
     const HmmState& s = model_.states[p.state];
     p.phase += dt / s.duration_s * std::max(0.0, 1.0 + noise(rng_));
     // Non-stationary transitions: moving on grows likely near the end of the state.
-    const double leave = 1.0 / (1.0 + std::exp(-(p.phase - 1.0) / 0.08));
+    const double leave = logistic(p.phase - 1.0, 0.08);
     if (coin(rng_) < leave) {
       p.state = s.next;
       p.phase = 0.0;
