@@ -61,6 +61,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    Kind::kDouble, 0, 500, tracker.hand_tip_mm),
       TRIACT_FIELD("hand-tip-gain", "Hand", "Fraction of the way a palm farther up moves back down per step",
                    Kind::kDouble, 0, 1, tracker.hand_tip_gain),
+      TRIACT_FIELD("hand-halo-change", "Hand",
+                   "A moving point whose cam0 image changed less than this (times the noise) lies on a still surface "
+                   "the flow bled onto: it does not pull the hand (0: off)",
+                   Kind::kDouble, 0, 100, tracker.hand_halo_change),
       TRIACT_FIELD("hand-shift-gain", "Hand", "Fraction of the hand's mean-shift correction applied per step",
                    Kind::kDouble, 0, 1, tracker.hand_shift_gain),
       TRIACT_FIELD("hand-still-tolerance", "Hand",

@@ -135,6 +135,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   hand_axis_flip_steps: " << o.tracker.hand_axis_flip_steps
       << "\n   hand_axis_prior: " << o.tracker.hand_axis_prior
       << "\n   hand_tip_mm: " << o.tracker.hand_tip_mm << "\n   hand_tip_gain: " << o.tracker.hand_tip_gain
+      << "\n   hand_halo_change: " << o.tracker.hand_halo_change
       << "\n   hand_still_tolerance_mm: " << o.tracker.hand_still_tolerance_mm
       << "\n   hand_still_grey_tolerance: " << o.tracker.hand_still_grey_tolerance
       << "\n   hand_still_fraction: " << o.tracker.hand_still_fraction

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <opencv2/imgproc.hpp>
 
 #include "core/util/error.h"
 #include "core/util/statistics.h"
@@ -90,6 +91,21 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
       }
     }
     out.has_velocity = true;
+    // The image change at every point (see ScenePoint::image_change): the mean absolute grey
+    // difference to the previous frame over 5 x 5 px, over the frame's median.
+    cv::Mat difference, change;
+    cv::absdiff(images[0], previous_, difference);
+    cv::boxFilter(difference, change, CV_32F, cv::Size(5, 5));
+    std::vector<float> at(out.points.size());
+    for (size_t i = 0; i < out.points.size(); ++i) {
+      const cv::Point c(std::clamp(cvRound(out.points[i].pixel.x), 0, change.cols - 1),
+                        std::clamp(cvRound(out.points[i].pixel.y), 0, change.rows - 1));
+      at[i] = change.at<float>(c);
+    }
+    if (!at.empty()) {
+      const float noise = std::max(0.5f, upperMedian(at));  // grey levels (a noise-free image: 0)
+      for (size_t i = 0; i < out.points.size(); ++i) out.points[i].image_change = at[i] / noise;
+    }
 
     start = std::chrono::steady_clock::now();
     std::vector<Eigen::Vector3f> positions, velocities;

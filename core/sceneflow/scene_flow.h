@@ -41,6 +41,11 @@ struct ScenePoint {
   // noisy per point for the velocity, which stays lateral as in the paper; robust as the
   // median over an object's points (the hand's flow step).
   float depth_step = std::numeric_limits<float>::quiet_NaN();
+  // [ours] How much cam0's image changed around the point since the previous frame: the mean
+  // absolute grey difference over 5 x 5 px at its pixel, relative to the frame's median over
+  // all points (the sensor noise, as most of a scene holds still). Near 1 or below: the
+  // surface there did not move, whatever the flow says (flow bleeds past a moving outline).
+  float image_change = std::numeric_limits<float>::quiet_NaN();
   int cluster = -1;                                     // index into SceneFlowFrame::objects, -1: none
   bool moving = false;
 };

@@ -29,6 +29,7 @@ void TrackerOptions::check() const {
   if (!(hand_tip_mm >= 0.0) || !(hand_tip_radius_mm > 0.0) || !(hand_tip_quantile >= 0.0) || hand_tip_quantile > 1.0 ||
       !(hand_tip_gain >= 0.0) || hand_tip_gain > 1.0)
     throw Error("tracker options hand_tip_*: expected distances >= 0 (radius > 0) and fractions in [0, 1]");
+  if (!(hand_halo_change >= 0.0)) throw Error("tracker option hand_halo_change: expected a ratio >= 0 (0: off)");
   if (!(hand_axis_prior <= 1.0))
     throw Error("tracker option hand_axis_prior: expected a cosine up to 1 (negative: off)");
 }
@@ -46,7 +47,7 @@ int Tracker::nearestTrack(const Eigen::Vector3d& point, double max_distance) con
 }
 
 HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel& model,
-                                  const std::vector<Eigen::Vector3f>& points, const std::vector<float>& greys) const {
+                                 const MovingPoints& moving) const {
   // [ours] Equation (1) at the scale of a hand, from the hand's last palm position, with a
   // mild preference for the distal end of the arm: lower in cam0's image and nearer to it, as
   // the hand reaches down and forward to the workpiece. With the ellipsoid of the cluster the
@@ -59,19 +60,27 @@ HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel
   result.palm = start;
   Eigen::Vector3d c = start;
   for (int it = 0; it < options_.mean_shift.max_iterations; ++it) {
+    // Halo points (hand_halo_change) have no weight, unless fewer than hand_min_points others
+    // lie under the kernel: an untextured hand has few points of its own, and then the points
+    // its flow bled onto are what tells where it moves.
+    int own = 0;
+    for (size_t n = 0; n < moving.points.size(); ++n)
+      own += !moving.halo[n] && (moving.points[n].cast<double>() - c).squaredNorm() <= limit2;
+    const bool with_halo = own < options_.hand_min_points;
     Eigen::Vector3d sum = Eigen::Vector3d::Zero();
     double mass = 0.0;
     int count = 0;
-    for (size_t n = 0; n < points.size(); ++n) {
-      const Eigen::Vector3d q = points[n].cast<double>();
+    for (size_t n = 0; n < moving.points.size(); ++n) {
+      const Eigen::Vector3d q = moving.points[n].cast<double>();
       const Eigen::Vector3d d = q - c;
       const double d2 = d.squaredNorm();
       if (d2 > limit2) continue;
+      ++count;
+      if (moving.halo[n] && !with_halo) continue;
       double w = std::exp(-0.5 * d2 / (sigma * sigma) + distal.dot(d));
-      if (options_.hand_appearance && !model.empty()) w *= model.probability(greys[n]);
+      if (options_.hand_appearance && !model.empty()) w *= model.probability(moving.greys[n]);
       sum += w * q;
       mass += w;
-      ++count;
     }
     if (count < options_.hand_min_points || mass <= 0.0) return result;
     const Eigen::Vector3d next = sum / mass;
@@ -254,7 +263,7 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
   // where the hand's own point-cloud mean shift converges. Without moving points under the
   // kernel the hand holds still, and its depth is re-measured, or it has gone: it stays.
   if (options_.hand_flow && dt_s > 0.0) palm_ += flowDisplacement(moving, dt_s);
-  const HandShift shift = handMeanShift(palm_, model, moving.points, moving.greys);
+  const HandShift shift = handMeanShift(palm_, model, moving);
   bool observed = shift.found;
   if (shift.found) {
     palm_ += options_.hand_shift_gain * (shift.palm - palm_);
@@ -321,6 +330,7 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
     moving.points.push_back(p.world);
     moving.velocities.push_back(p.velocity);
     moving.depth_steps.push_back(p.depth_step);
+    moving.halo.push_back(p.image_change < options_.hand_halo_change);
     const int u = std::clamp(cvRound(p.pixel.x), 0, images[0].cols - 1);
     const int v = std::clamp(cvRound(p.pixel.y), 0, images[0].rows - 1);
     moving.greys.push_back(images[0].at<uint8_t>(v, u));

@@ -111,6 +111,39 @@ TEST(SceneFlow, PointsKnowHowFarTheirDepthChangedAlongTheFlow) {
   for (const auto& p : first.points) ASSERT_FALSE(std::isfinite(p.depth_step));
 }
 
+// The image change tells a surface that moves from a still one, whatever the flow says
+// there: with the sensor's noise (2.5 grey levels), the wall's points see about the noise,
+// the moving box's far more. The first frame has nothing to compare with.
+TEST(SceneFlow, ImageChangeTellsAMovingSurfaceFromAStillOne) {
+  const Rig rig = idealRig();
+  SceneFlow flow(rig, SceneFlowOptions{});
+  const auto wall = texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1);
+  const Eigen::Vector3d speed(250.0, -100.0, 0.0);  // mm/s: about 6 px per frame
+  cv::RNG rng(5);
+  for (int f = 0; f < 3; ++f) {
+    const Eigen::Vector3d centre = Eigen::Vector3d(-150.0, 40.0, 2600.0) + speed * (f * 71.0 / 1000.0);
+    std::array<cv::Mat, 3> images = render(rig, {wall, texturedBox(centre, {100, 80, 40}, 2)});
+    for (auto& image : images) test::addNoise(image, rng, 2.5);
+    const SceneFlowFrame sf = flow.process(f, f * 71.0, images);
+    std::vector<float> box, still;
+    for (const auto& p : sf.points) {
+      if (f == 0) {
+        ASSERT_FALSE(std::isfinite(p.image_change));
+        continue;
+      }
+      (p.depth < 3000.0f ? box : still).push_back(p.image_change);
+    }
+    if (f == 0) continue;
+    ASSERT_GT(box.size(), 200u);
+    ASSERT_GT(still.size(), 1000u);
+    auto share_below = [](const std::vector<float>& v, float t) {
+      return static_cast<double>(std::count_if(v.begin(), v.end(), [t](float x) { return x < t; })) / v.size();
+    };
+    EXPECT_GT(share_below(still, 1.4f), 0.85) << "frame " << f;
+    EXPECT_LT(share_below(box, 1.4f), 0.1) << "frame " << f;
+  }
+}
+
 TEST(SceneFlow, StaticSceneGivesNoObjects) {
   const Rig rig = idealRig();
   SceneFlow flow(rig, SceneFlowOptions{});

@@ -56,12 +56,7 @@ std::string writePatternSequence(const std::string& dir, const std::vector<int>&
       cv::putText(im, "cam" + std::to_string(c) + " f" + std::to_string(f), cv::Point(4, h - 6),
                   cv::FONT_HERSHEY_SIMPLEX, 0.4, cv::Scalar(255), 1, cv::LINE_AA);
       // A little seeded noise so the images look like images, not drawings.
-      cv::Mat noise(im.size(), CV_16SC1);
-      rng.fill(noise, cv::RNG::NORMAL, 0, 3);
-      cv::Mat noisy;
-      im.convertTo(noisy, CV_16SC1);
-      noisy += noise;
-      noisy.convertTo(im, CV_8UC1);
+      addNoise(im, rng, 3);
     }
     const bool depth =
         std::find(frames_without_depth.begin(), frames_without_depth.end(), f) == frames_without_depth.end();

@@ -24,6 +24,14 @@ std::array<cv::Mat, 3> uniformImages(uint8_t grey) {
           cv::Mat(480, 640, CV_8UC1, cv::Scalar(grey))};
 }
 
+void addNoise(cv::Mat& image, cv::RNG& rng, double sigma) {
+  cv::Mat noise(image.size(), CV_16SC1), noisy;
+  rng.fill(noise, cv::RNG::NORMAL, 0, sigma);
+  image.convertTo(noisy, CV_16SC1);
+  noisy += noise;
+  noisy.convertTo(image, CV_8UC1);
+}
+
 std::string writeTinySequence(const std::string& dir, const std::vector<int>& frames, unsigned seed) {
   const Rig rig = tinyRig();
   SequenceWriter writer(dir, rig);

@@ -16,6 +16,8 @@ Rig tinyRig(int width = 64, int height = 48, double focal = 80.0);
 inline Rig idealRig() { return tinyRig(640, 480, 800.0); }
 // Three 640x480 images of one grey.
 std::array<cv::Mat, 3> uniformImages(uint8_t grey);
+// Adds seeded Gaussian noise of `sigma` grey levels to an 8-bit image (saturating).
+void addNoise(cv::Mat& image, cv::RNG& rng, double sigma);
 
 // Writes frames `frames` with rig.yaml, task.yaml, labels.csv, groundtruth.csv, frames.csv
 // and depth maps; returns the folder.

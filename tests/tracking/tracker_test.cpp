@@ -134,6 +134,37 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> followArm(
   return {first, last};
 }
 
+// Flow bleeds past a moving outline onto the still surface beside it (a workpiece the hand
+// works at): stage 1 marks those points moving, but cam0's image did not change there. A
+// dense patch of them next to the hand says that the hand moves, not where it is: the hand
+// stays on its own points. Taken for the hand's (halo_change 0), they pull it off.
+TEST(Tracker, PointsOfAStillSurfaceNextToTheHandDoNotPullIt) {
+  const Eigen::Vector3d motion(6.0, 2.0, 0.0);
+  auto halo = [](SceneFlowFrame& sf, const Eigen::Vector3d& w) {
+    for (int i = 0; i < 16; ++i)
+      for (int k = 0; k < 10; ++k) {  // 95-131 mm beside the palm, 30 mm nearer to cam0
+        ScenePoint s;
+        s.world = (w + Eigen::Vector3d(95.0 + 4.0 * k, 45.0 + 4.0 * i, -30.0)).cast<float>();
+        s.depth = s.world.z();
+        s.velocity = Eigen::Vector3f(80.0f, 30.0f, 0.0f);
+        s.depth_step = 0.0f;
+        s.image_change = 0.6f;
+        s.moving = true;
+        sf.points.push_back(s);
+      }
+  };
+  double error[2];
+  for (const bool discount : {true, false}) {
+    TrackerOptions o;
+    if (!discount) o.hand_halo_change = 0.0;
+    const auto [first, last] = followArm(o, motion, 12, halo);
+    (void)first;
+    error[discount] = (last - 12 * motion - Eigen::Vector3d(0, 0, 2500)).norm();
+  }
+  EXPECT_LT(error[true], 20.0) << "the hand left its own points";
+  EXPECT_GT(error[false], 60.0) << "the still surface's points do not pull (is the test still one?)";
+}
+
 // With no mean-shift correction at all, the hand follows its points' scene flow alone, and
 // without the flow it stays where it was.
 TEST(Tracker, HandMovesWithTheSceneFlowOfItsPoints) {
