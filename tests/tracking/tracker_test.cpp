@@ -1,10 +1,12 @@
-#include "tests/support/tiny_sequence.h"
 #include "core/tracking/tracker.h"
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <functional>
 #include <stdexcept>
+
+#include "tests/support/tiny_sequence.h"
 
 namespace triact {
 namespace {
@@ -163,6 +165,37 @@ TEST(Tracker, PointsOfAStillSurfaceNextToTheHandDoNotPullIt) {
   }
   EXPECT_LT(error[true], 20.0) << "the hand left its own points";
   EXPECT_GT(error[false], 60.0) << "the still surface's points do not pull (is the test still one?)";
+}
+
+// An untextured hand has no points of its own, only those its flow bled onto around it: then
+// they count, and the hand is seen and moves with them (not hidden, later re-initialised).
+TEST(Tracker, AHandWithOnlyHaloPointsAroundItIsStillSeen) {
+  Tracker tracker(idealRig(), TrackerOptions{});
+  const Eigen::Vector3d start(0, 0, 2500), motion(8.0, 0.0, 0.0);
+  tracker.setHandSeed(start);
+  const auto images = test::uniformImages(128);
+  TrackerFrame f;
+  for (int step = 0; step < 6; ++step) {
+    SceneFlowFrame sf = frameWithObjects(step, {});
+    for (int i = 0; i < 10; ++i)
+      for (int k = 0; k < 10; ++k) {
+        ScenePoint s;
+        s.world = (start + step * motion + Eigen::Vector3d(-20.0 + 4.0 * k, -20.0 + 4.0 * i, 0.0)).cast<float>();
+        s.depth = s.world.z();
+        s.velocity = (motion * (1000.0 / kFrameMs)).cast<float>();
+        s.depth_step = 0.0f;
+        s.image_change = 0.5f;
+        s.moving = true;
+        sf.points.push_back(s);
+      }
+    f = tracker.step(sf, images);
+  }
+  ASSERT_GE(f.hand_track, 0);
+  const auto hand =
+      std::find_if(f.tracks.begin(), f.tracks.end(), [&](const Track& t) { return t.id == f.hand_track; });
+  ASSERT_NE(hand, f.tracks.end());
+  EXPECT_TRUE(hand->observed) << "the hand counts as hidden";
+  EXPECT_NEAR(hand->ellipsoid.center.x(), 5 * motion.x(), 10.0);
 }
 
 // With no mean-shift correction at all, the hand follows its points' scene flow alone, and
