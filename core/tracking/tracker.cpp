@@ -62,26 +62,28 @@ HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel
   for (int it = 0; it < options_.mean_shift.max_iterations; ++it) {
     // Halo points (hand_halo_change) have no weight, unless fewer than hand_min_points others
     // lie under the kernel: an untextured hand has few points of its own, and then the points
-    // its flow bled onto are what tells where it moves.
-    int own = 0;
-    for (size_t n = 0; n < moving.points.size(); ++n)
-      own += !moving.halo[n] && (moving.points[n].cast<double>() - c).squaredNorm() <= limit2;
-    const bool with_halo = own < options_.hand_min_points;
-    Eigen::Vector3d sum = Eigen::Vector3d::Zero();
-    double mass = 0.0;
-    int count = 0;
+    // its flow bled onto are what tells where it moves. One pass sums both ways.
+    Eigen::Vector3d sum_all = Eigen::Vector3d::Zero(), sum_own = Eigen::Vector3d::Zero();
+    double mass_all = 0.0, mass_own = 0.0;
+    int count = 0, own = 0;
     for (size_t n = 0; n < moving.points.size(); ++n) {
       const Eigen::Vector3d q = moving.points[n].cast<double>();
       const Eigen::Vector3d d = q - c;
       const double d2 = d.squaredNorm();
       if (d2 > limit2) continue;
-      ++count;
-      if (moving.halo[n] && !with_halo) continue;
       double w = std::exp(-0.5 * d2 / (sigma * sigma) + distal.dot(d));
       if (options_.hand_appearance && !model.empty()) w *= model.probability(moving.greys[n]);
-      sum += w * q;
-      mass += w;
+      ++count;
+      sum_all += w * q;
+      mass_all += w;
+      if (moving.halo[n]) continue;
+      ++own;
+      sum_own += w * q;
+      mass_own += w;
     }
+    const bool with_halo = own < options_.hand_min_points;
+    const Eigen::Vector3d& sum = with_halo ? sum_all : sum_own;
+    const double mass = with_halo ? mass_all : mass_own;
     if (count < options_.hand_min_points || mass <= 0.0) return result;
     const Eigen::Vector3d next = sum / mass;
     const double moved = (next - c).norm();
