@@ -21,8 +21,9 @@ double msSince(Clock::time_point start) {
 
 }  // namespace
 
-int runBench(int frames, std::ostream& out, std::ostream& err) {
+int runBench(int frames, const PipelineOptions& options, std::ostream& out, std::ostream& err) {
   if (frames < 4) throw Error("bench: --frames expects at least 4");
+  options.check();
   synth::SynthOptions o;
   o.frames = frames;
   const synth::SyntheticSequence seq(o);
@@ -33,18 +34,18 @@ int runBench(int frames, std::ostream& out, std::ostream& err) {
   for (int f = 0; f < frames; ++f) triples.push_back(seq.render(f));
   const double render_ms = msSince(start) / frames;
 
-  const TrinocularStereo stereo(seq.rig(), StereoOptions{});
+  const TrinocularStereo stereo(seq.rig(), options.sceneflow.stereo);
   start = Clock::now();
   for (const auto& t : triples) stereo.compute(t.images);
   const double stereo_ms = msSince(start) / frames;
 
-  OpticalFlow flow(OpticalFlowOptions{});
+  OpticalFlow flow(options.sceneflow.flow);
   start = Clock::now();
   for (int f = 1; f < frames; ++f) flow.compute(triples[f].images[0], triples[f - 1].images[0]);
   const double flow_ms = msSince(start) / (frames - 1);
 
-  SceneFlow sceneflow(seq.rig(), SceneFlowOptions{});
-  Tracker tracker(seq.rig(), TrackerOptions{});
+  SceneFlow sceneflow(seq.rig(), options.sceneflow);
+  Tracker tracker(seq.rig(), options.tracker);
   double stage1_ms = 0.0, stage2_ms = 0.0, tracks = 0.0;
   for (const auto& t : triples) {
     start = Clock::now();

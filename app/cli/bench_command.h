@@ -4,8 +4,11 @@
 
 #include <iosfwd>
 
+#include "core/pipeline/run_controller.h"
+
 namespace triact::cli {
 
-int runBench(int frames, std::ostream& out, std::ostream& err);
+// Stages 1 and 2 run with `options` (its scene flow and tracker parts).
+int runBench(int frames, const PipelineOptions& options, std::ostream& out, std::ostream& err);
 
 }  // namespace triact::cli

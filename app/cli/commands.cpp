@@ -185,6 +185,9 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   sceneflow->add_option("--flow", sceneflow_cmd.flow, "Optical flow: dis or tvl1")->capture_default_str();
   sceneflow->add_option("--moving-speed", sceneflow_cmd.options.moving_speed_mm_s, "Moving points: faster than this, mm/s")
       ->capture_default_str();
+  sceneflow->add_option("--cluster-min-change", sceneflow_cmd.options.cluster_min_change,
+                        "Moving points whose image changed less than this (times the noise) form no objects (0: off)")
+      ->capture_default_str();
   sceneflow->add_option("--max-semi-axis", sceneflow_cmd.options.clustering.max_semi_axis_mm,
                         "Objects longer than twice this are split, mm")->capture_default_str();
   sceneflow->add_option("--min-points", sceneflow_cmd.options.clustering.min_points, "Smallest object, points")
@@ -251,6 +254,10 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   int bench_frames = 40;
   auto* bench = app.add_subcommand("bench", "Speed of each stage on the built-in synthetic scene (ms per frame triple)");
   bench->add_option("--frames", bench_frames, "Frame triples to time")->capture_default_str();
+  // What an option of stages 1-2 costs: the same flags as run's.
+  PipelineOptions bench_options;
+  for (const char* group : {"Scene flow", "Tracking", "Hand"})
+    addTableOptions(bench, group, [&bench_options](const PipelineOptionField& f, double v) { f.set(bench_options, v); });
 
   StereoPairCommand pair_cmd;
   auto* pair = app.add_subcommand("stereo-pair", "Disparity of a rectified pair with the project's matcher, as a "
@@ -291,7 +298,7 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
     if (*eval) return runEval(eval_cmd, out, err);
     if (*train) return runTrain(train_cmd, show_progress, out, err);
     if (*recognise) return runRecognise(recognise_cmd, show_progress, out, err);
-    if (*bench) return runBench(bench_frames, out, err);
+    if (*bench) return runBench(bench_frames, bench_options, out, err);
     if (*pair) return runStereoPair(pair_cmd, out, err);
     if (*set) {
       withProgress([&](const Progress& p) { synth::generateBenchmarkSet(set_dir, set_scale, p); });

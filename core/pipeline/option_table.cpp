@@ -22,6 +22,10 @@ using Kind = PipelineOptionField::Kind;
 const std::vector<PipelineOptionField>& pipelineOptionFields() {
   static const std::vector<PipelineOptionField> fields = {
       TRIACT_FIELD("max-frames", "Run", "Process at most this many frames (0: all)", Kind::kInt, 0, 1e6, max_frames),
+      TRIACT_FIELD("cluster-min-change", "Scene flow",
+                   "Moving points whose cam0 image changed less than this (times the noise) lie on a still surface "
+                   "the flow bled onto: they form no objects (0: off)",
+                   Kind::kDouble, 0, 100, sceneflow.cluster_min_change),
       TRIACT_FIELD("ratio-weights", "Tracking",
                    "Image mean shift weights q(bin) by the bin's rarity in the search region (1/0)", Kind::kBool, 0, 1,
                    tracker.mean_shift.ratio_weights),

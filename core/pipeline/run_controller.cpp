@@ -116,6 +116,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "flow:\n   method: " << flowMethodName(o.sceneflow.flow.method)
       << "\n   dis_preset: " << o.sceneflow.flow.dis_preset << "\n"
       << "moving_speed_mm_s: " << o.sceneflow.moving_speed_mm_s << "\n"
+      << "cluster_min_change: " << o.sceneflow.cluster_min_change << "\n"
       << "clustering:\n   max_distance_mm: " << o.sceneflow.clustering.max_distance_mm
       << "\n   max_velocity_difference_mm_s: " << o.sceneflow.clustering.max_velocity_difference_mm_s
       << "\n   min_points: " << o.sceneflow.clustering.min_points

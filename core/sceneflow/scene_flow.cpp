@@ -24,6 +24,8 @@ void SceneFlowOptions::check() const {
   clustering.check();
   if (!(moving_speed_mm_s >= 0.0)) throw Error("scene flow option moving_speed_mm_s: expected a speed >= 0");
   if (!(max_frame_gap >= 1.0)) throw Error("scene flow option max_frame_gap: expected at least 1 interval");
+  if (!(cluster_min_change >= 0.0))
+    throw Error("scene flow option cluster_min_change: expected an image change >= 0 (0: off)");
 }
 
 SceneFlow::SceneFlow(const Rig& rig, const SceneFlowOptions& options)
@@ -110,8 +112,9 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
     start = std::chrono::steady_clock::now();
     std::vector<Eigen::Vector3f> positions, velocities;
     std::vector<int> index;
+    const float min_change = static_cast<float>(options_.cluster_min_change);
     for (int i = 0; i < static_cast<int>(out.points.size()); ++i)
-      if (out.points[i].moving) {
+      if (out.points[i].moving && !(out.points[i].image_change < min_change)) {
         positions.push_back(out.points[i].world);
         velocities.push_back(out.points[i].velocity);
         index.push_back(i);

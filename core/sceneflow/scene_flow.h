@@ -28,6 +28,10 @@ struct SceneFlowOptions {
   ClusteringOptions clustering;
   double moving_speed_mm_s = 50.0;  // points faster than this (laterally) are moving
   double max_frame_gap = 3.0;       // no velocities across a gap of more than this many frame intervals
+  // [ours] Moving points whose image change (ScenePoint::image_change) is under this lie on a
+  // still surface the flow bled onto: they stay moving (the hand's tracker reads them as a
+  // sign of motion nearby) but form no objects. 0: every moving point is clustered.
+  double cluster_min_change = 1.4;
   void check() const;               // throws triact::Error naming the option
 };
 

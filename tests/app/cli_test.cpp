@@ -147,6 +147,25 @@ TEST(Cli, BenchTimesEveryStage) {
   EXPECT_EQ(run({"bench", "--frames", "1"}).status, 1);
 }
 
+// bench takes run's stage 1-2 flags: with every moving point clustered (the halo points too)
+// there are more objects, so more tracks; a value out of the flag's range is a usage error.
+TEST(Cli, BenchRunsWithRunsStageOneAndTwoOptions) {
+  auto tracksPerFrame = [](const Result& r) {
+    const auto end = r.out.find(" tracks per frame)");
+    const auto at = end == std::string::npos ? end : r.out.rfind('(', end);
+    return at == std::string::npos ? -1.0 : std::stod(r.out.substr(at + 1));
+  };
+  const Result filtered = run({"bench", "--frames", "8"});
+  const Result all = run({"bench", "--frames", "8", "--cluster-min-change", "0"});
+  ASSERT_EQ(filtered.status, 0) << filtered.err;
+  ASSERT_EQ(all.status, 0) << all.err;
+  EXPECT_GT(tracksPerFrame(all), tracksPerFrame(filtered) + 1.0) << all.out << "\n" << filtered.out;
+  EXPECT_GT(tracksPerFrame(filtered), 0.0) << filtered.out;
+  const Result bad = run({"bench", "--frames", "4", "--cluster-min-change", "-1"});
+  EXPECT_EQ(bad.status, 1);
+  EXPECT_NE(bad.err.find("cluster-min-change"), std::string::npos) << bad.err;
+}
+
 TEST(Cli, StereoPairWritesAMiddleburyPfm) {
   test::TempDir dir;
   // A textured image and its copy shifted by 7 px: every matched pixel has disparity 7.
