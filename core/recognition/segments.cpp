@@ -2,6 +2,8 @@
 
 #include <algorithm>
 
+#include "core/io/task.h"
+
 namespace triact {
 
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames, int lag,
@@ -29,8 +31,17 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
   if (startup && window > 0 && !runs.empty())
     runs.front().begin_frame = std::max(frames.front().frame, runs.front().begin_frame - (window - 1));
   std::vector<Segment> out;
-  for (const auto& r : runs) {
-    const bool short_run = r.end_frame - r.begin_frame + 1 < min_frames;
+  auto length = [](const Segment& r) { return r.end_frame - r.begin_frame + 1; };
+  for (size_t k = 0; k < runs.size(); ++k) {
+    const Segment& r = runs[k];
+    // [ours] A short transfer from an interruption (an unknown segment) to a known action is no
+    // flicker: the hand comes back to the task that way, in 0.4-0.6 s, and the recogniser,
+    // whose window still holds the interruption, sees it for only a few frames.
+    const bool returning = r.action == kTransfer && !out.empty() && out.back().action == kUnknown &&
+                           length(out.back()) >= min_frames && k + 1 < runs.size() &&
+                           runs[k + 1].action != kTransfer && runs[k + 1].action != kUnknown &&
+                           length(runs[k + 1]) >= min_frames;
+    const bool short_run = length(r) < min_frames && !returning;
     if (!out.empty() && (short_run || out.back().action == r.action)) {
       out.back().end_frame = r.end_frame;
     } else if (out.size() == 1 && out.back().end_frame - out.back().begin_frame + 1 < min_frames) {

@@ -136,6 +136,31 @@ TEST(Segments, TheFirstDecisionAfterTheStartUpCoversTheWindowItWasMadeOn) {
   EXPECT_EQ(interrupted[2].begin_frame, 14 - 4);
 }
 
+// A short run is flicker and joins the run before it, except a transfer from an interruption
+// back to a known action: the hand returning to the task, seen for a few frames only.
+TEST(Segments, AShortTransferBackFromAnInterruptionIsASegment) {
+  auto segmentsOf = [](std::initializer_list<std::vector<std::string>> parts) {
+    std::vector<std::string> a;
+    for (const auto& part : parts) a.insert(a.end(), part.begin(), part.end());
+    return segmentsFromFrames(framesOf(a), 6, 4);
+  };
+  const auto back = segmentsOf({repeat("screw", 10), repeat("unknown", 10), repeat("transfer", 4), repeat("clean", 10)});
+  ASSERT_EQ(back.size(), 4u);
+  EXPECT_EQ(back[2].action, "transfer");
+  EXPECT_EQ(back[2].begin_frame, 20 - 4);  // moved back by the lag, as every segment
+  EXPECT_EQ(back[2].end_frame, 23 - 4);
+  EXPECT_EQ(back[3].action, "clean");
+  // Flicker stays flicker: inside an action, inside an interruption, into one that is short itself.
+  for (const auto& flicker : {segmentsOf({repeat("screw", 10), repeat("transfer", 4), repeat("screw", 10)}),
+                              segmentsOf({repeat("unknown", 10), repeat("transfer", 4), repeat("unknown", 10)}),
+                              segmentsOf({repeat("unknown", 10), repeat("transfer", 4), repeat("clean", 3),
+                                          repeat("unknown", 10)})})
+    EXPECT_EQ(flicker.size(), 1u);
+  const auto plug = segmentsOf({repeat("unknown", 10), repeat("plug", 4), repeat("clean", 10)});
+  ASSERT_EQ(plug.size(), 2u);  // only a transfer is the way back
+  EXPECT_EQ(plug[0].action, "unknown");
+}
+
 TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
   const TrainingSequence s = test::scriptedSequence(1, -1, 5);
