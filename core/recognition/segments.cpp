@@ -38,13 +38,12 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
     // flicker: the hand comes back to the task that way, in 0.4-0.6 s, and the recogniser,
     // whose window still holds the interruption, sees it for only a few frames.
     const bool returning = r.action == kTransfer && !out.empty() && out.back().action == kUnknown &&
-                           length(out.back()) >= min_frames && k + 1 < runs.size() &&
-                           runs[k + 1].action != kTransfer && runs[k + 1].action != kUnknown &&
-                           length(runs[k + 1]) >= min_frames;
+                           length(out.back()) >= min_frames && k + 1 < runs.size() && runs[k + 1].action != kTransfer &&
+                           runs[k + 1].action != kUnknown && length(runs[k + 1]) >= min_frames;
     const bool short_run = length(r) < min_frames && !returning;
     if (!out.empty() && (short_run || out.back().action == r.action)) {
       out.back().end_frame = r.end_frame;
-    } else if (out.size() == 1 && out.back().end_frame - out.back().begin_frame + 1 < min_frames) {
+    } else if (out.size() == 1 && length(out.back()) < min_frames) {
       // A short first run has no run before it to join: the run after it takes it over.
       out.back().end_frame = r.end_frame;
       out.back().action = r.action;

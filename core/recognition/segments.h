@@ -11,13 +11,14 @@ namespace triact {
 // Runs of one action over consecutive frames; a run shorter than min_frames joins the run
 // before it (the recogniser's flicker is no segment of its own), the first such run the one
 // after it; except a transfer from an unknown segment to a known action, the hand coming back
-// from an interruption (both at least min_frames long). The start-up, the first frames before any track has a full window (no relevant
-// track), is no segment: nothing was recognised there. A frame's action is that of
-// the window ending there, whose middle lies `lag` frames earlier: the segments are moved back
-// by that much (the first begins at the first frame, the last ends at the last). With the
-// recogniser's `window` (> 0), the safety mode at the start-up before the first regular frame,
-// while evidence builds up, belongs to the start-up as well, and the first segment after a
-// start-up begins where the window of its first decision began, window - 1 frames earlier.
+// from an interruption (both at least min_frames long). The start-up, the first frames before
+// any track has a full window (no relevant track), is no segment: nothing was recognised
+// there. A frame's action is that of the window ending there, whose middle lies `lag` frames
+// earlier: the segments are moved back by that much (the first begins at the first frame, the
+// last ends at the last). With the recogniser's `window` (> 0), the safety mode at the start-up
+// before the first regular frame, while evidence builds up, belongs to the start-up as well,
+// and the first segment after a start-up begins where the window of its first decision began,
+// window - 1 frames earlier.
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames = 3, int lag = 0,
                                         int window = 0);
 

@@ -25,7 +25,10 @@ synth::Primitive texturedBox(const Eigen::Vector3d& centre, const Eigen::Vector3
   return p;
 }
 
-// A textured wall at 3.5 m and, optionally, a box in front of it.
+// The textured wall at 3.5 m that every scene here has behind it.
+synth::Primitive wall() { return texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1); }
+
+// The three cameras' images of a scene (no noise).
 std::array<cv::Mat, 3> render(const Rig& rig, const std::vector<synth::Primitive>& scene) {
   std::array<cv::Mat, 3> images;
   for (int c = 0; c < 3; ++c) {
@@ -41,13 +44,12 @@ std::array<cv::Mat, 3> render(const Rig& rig, const std::vector<synth::Primitive
 TEST(SceneFlow, ObjectMovingAtAKnownSpeedHasThatVelocity) {
   const Rig rig = idealRig();
   SceneFlow flow(rig, SceneFlowOptions{});
-  const auto wall = texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1);
   const Eigen::Vector3d speed(250.0, -100.0, 0.0);  // mm/s, lateral: about 6 px per frame
   const double dt = 71.0;
   SceneFlowFrame last;
   for (int f = 0; f < 3; ++f) {
     const Eigen::Vector3d centre = Eigen::Vector3d(-150.0, 40.0, 2600.0) + speed * (f * dt / 1000.0);
-    last = flow.process(f, f * dt, render(rig, {wall, texturedBox(centre, {100, 80, 40}, 2)}));
+    last = flow.process(f, f * dt, render(rig, {wall(), texturedBox(centre, {100, 80, 40}, 2)}));
   }
   ASSERT_TRUE(last.has_velocity);
   ASSERT_GE(last.objects.size(), 1u);
@@ -78,7 +80,6 @@ TEST(SceneFlow, ObjectMovingAtAKnownSpeedHasThatVelocity) {
 TEST(SceneFlow, PointsKnowHowFarTheirDepthChangedAlongTheFlow) {
   const Rig rig = idealRig();
   SceneFlow flow(rig, SceneFlowOptions{});
-  const auto wall = texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1);
   const Eigen::Vector3d step(15.0, 0.0, -30.0);  // mm per frame
   auto median = [](std::vector<float> v) {
     std::nth_element(v.begin(), v.begin() + v.size() / 2, v.end());
@@ -87,8 +88,8 @@ TEST(SceneFlow, PointsKnowHowFarTheirDepthChangedAlongTheFlow) {
   double sum = 0.0;
   const int frames = 7;
   for (int f = 0; f < frames; ++f) {
-    const SceneFlowFrame sf =
-        flow.process(f, f * 71.0, render(rig, {wall, texturedBox(Eigen::Vector3d(0, 0, 2600) + f * step, {120, 100, 40}, 2)}));
+    const SceneFlowFrame sf = flow.process(
+        f, f * 71.0, render(rig, {wall(), texturedBox(Eigen::Vector3d(0, 0, 2600) + f * step, {120, 100, 40}, 2)}));
     std::vector<float> box, still;
     for (const auto& p : sf.points) {
       if (!std::isfinite(p.depth_step)) continue;
@@ -107,7 +108,7 @@ TEST(SceneFlow, PointsKnowHowFarTheirDepthChangedAlongTheFlow) {
   EXPECT_NEAR(sum, (frames - 1) * step.z(), 15.0);
   // After reset() there are no previous depths.
   flow.reset();
-  const SceneFlowFrame first = flow.process(frames, frames * 71.0, render(rig, {wall}));
+  const SceneFlowFrame first = flow.process(frames, frames * 71.0, render(rig, {wall()}));
   for (const auto& p : first.points) ASSERT_FALSE(std::isfinite(p.depth_step));
 }
 
@@ -117,12 +118,11 @@ TEST(SceneFlow, PointsKnowHowFarTheirDepthChangedAlongTheFlow) {
 TEST(SceneFlow, ImageChangeTellsAMovingSurfaceFromAStillOne) {
   const Rig rig = idealRig();
   SceneFlow flow(rig, SceneFlowOptions{});
-  const auto wall = texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1);
   const Eigen::Vector3d speed(250.0, -100.0, 0.0);  // mm/s: about 6 px per frame
   cv::RNG rng(5);
   for (int f = 0; f < 3; ++f) {
     const Eigen::Vector3d centre = Eigen::Vector3d(-150.0, 40.0, 2600.0) + speed * (f * 71.0 / 1000.0);
-    std::array<cv::Mat, 3> images = render(rig, {wall, texturedBox(centre, {100, 80, 40}, 2)});
+    std::array<cv::Mat, 3> images = render(rig, {wall(), texturedBox(centre, {100, 80, 40}, 2)});
     for (auto& image : images) test::addNoise(image, rng, 2.5);
     const SceneFlowFrame sf = flow.process(f, f * 71.0, images);
     std::vector<float> box, still;
@@ -154,13 +154,12 @@ TEST(SceneFlow, PointsTheFlowBledOntoAStillWallFormNoObjects) {
     SceneFlowOptions options;
     options.cluster_min_change = min_change;
     SceneFlow flow(rig, options);
-    const auto wall = texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1);
     const Eigen::Vector3d speed(300.0, -120.0, 0.0);  // mm/s
     cv::RNG rng(7);
     std::pair<int, int> box_wall{0, 0};
     for (int f = 0; f < 4; ++f) {
       const Eigen::Vector3d centre = Eigen::Vector3d(-150.0, 40.0, 3300.0) + speed * (f * 71.0 / 1000.0);
-      std::array<cv::Mat, 3> images = render(rig, {wall, texturedBox(centre, {160, 120, 40}, 2)});
+      std::array<cv::Mat, 3> images = render(rig, {wall(), texturedBox(centre, {160, 120, 40}, 2)});
       for (auto& image : images) test::addNoise(image, rng, 2.5);
       const SceneFlowFrame sf = flow.process(f, f * 71.0, images);
       for (const auto& p : sf.points)
@@ -179,19 +178,11 @@ TEST(SceneFlow, PointsTheFlowBledOntoAStillWallFormNoObjects) {
 TEST(SceneFlow, StaticSceneGivesNoObjects) {
   const Rig rig = idealRig();
   SceneFlow flow(rig, SceneFlowOptions{});
-  const auto scene = render(rig, {texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1),
-                                  texturedBox({200, 100, 2500}, {150, 150, 50}, 3)});
+  const auto scene = render(rig, {wall(), texturedBox({200, 100, 2500}, {150, 150, 50}, 3)});
   cv::RNG rng(9);
   for (int f = 0; f < 4; ++f) {
-    std::array<cv::Mat, 3> noisy;
-    for (int c = 0; c < 3; ++c) {
-      cv::Mat n(scene[c].size(), CV_16S);
-      rng.fill(n, cv::RNG::NORMAL, 0, 2.5);  // sensor noise changes every frame
-      cv::Mat s16;
-      scene[c].convertTo(s16, CV_16S);
-      cv::Mat sum = s16 + n;
-      sum.convertTo(noisy[c], CV_8U);
-    }
+    std::array<cv::Mat, 3> noisy = {scene[0].clone(), scene[1].clone(), scene[2].clone()};
+    for (auto& image : noisy) test::addNoise(image, rng, 2.5);  // sensor noise changes every frame
     const SceneFlowFrame r = flow.process(f, f * 71.0, noisy);
     EXPECT_EQ(r.has_velocity, f > 0);
     EXPECT_TRUE(r.objects.empty()) << "frame " << f << ": " << r.objects.size() << " objects";
@@ -201,7 +192,7 @@ TEST(SceneFlow, StaticSceneGivesNoObjects) {
 TEST(SceneFlow, NoVelocitiesAcrossALongGap) {
   const Rig rig = idealRig();
   SceneFlow flow(rig, SceneFlowOptions{});
-  const auto scene = render(rig, {texturedBox({0, 0, 3500}, {3000, 3000, 10}, 1)});
+  const auto scene = render(rig, {wall()});
   flow.process(0, 0.0, scene);
   EXPECT_TRUE(flow.process(1, 71.0, scene).has_velocity);
   EXPECT_FALSE(flow.process(9, 9 * 71.0, scene).has_velocity);  // 8 frames dropped
