@@ -79,7 +79,12 @@ int alignSegments(const std::vector<Segment>& truth, const std::vector<Segment>&
         break;
       }
       case Op::kSub: ++per_class[truth[ti].action].substitutions; break;
-      case Op::kDel: ++per_class[truth[ti].action].deletions; break;
+      case Op::kDel: {
+        ClassScore& c = per_class[truth[ti].action];
+        ++c.deletions;
+        if (ti + 1 == static_cast<int>(n)) ++c.last_segment_deletions;
+        break;
+      }
       case Op::kIns: {
         // A duplicate: next to a recognised segment of the same action that was matched to a
         // true segment this one overlaps too. Counted, not an error.
@@ -136,12 +141,16 @@ RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, c
     for (const auto& t : in.truth) {
       if (t.action != "unknown") continue;
       ++s.unknown_segments;
+      UnknownSegmentScore u{in.name, t.begin_frame, t.end_frame};
       for (auto it = in.safety.lower_bound(t.begin_frame); it != in.safety.end() && it->first <= t.end_frame; ++it) {
         if (!it->second) continue;
+        u.safety = true;
+        u.latency_ms = std::max(0.0, timeOf(in.time_ms, it->first) - timeOf(in.time_ms, t.begin_frame));
         ++s.unknown_safety;
-        s.safety_latency_ms.push_back(std::max(0.0, timeOf(in.time_ms, it->first) - timeOf(in.time_ms, t.begin_frame)));
+        s.safety_latency_ms.push_back(u.latency_ms);
         break;
       }
+      s.unknowns.push_back(u);
     }
   }
   if (!inputs.empty()) s.edit_score /= inputs.size();
@@ -157,17 +166,19 @@ nlohmann::json RecognitionScore::toJson() const {
   nlohmann::json j;
   for (const auto& name : classes) {
     const ClassScore& c = per_class.at(name);
-    j["classes"].push_back({{"class", name},
-                            {"total", c.total},
-                            {"correct", c.correct},
-                            {"duplicates", c.duplicates},
-                            {"deletions", c.deletions},
-                            {"substitutions", c.substitutions},
-                            {"insertions", c.insertions},
-                            {"rr", c.rr()},
-                            {"wer", c.wer()},
-                            {"begin_offset_ms", {{"mean", meanOf(c.begin_offsets_ms)}, {"std", stdOf(c.begin_offsets_ms)}}},
-                            {"end_offset_ms", {{"mean", meanOf(c.end_offsets_ms)}, {"std", stdOf(c.end_offsets_ms)}}}});
+    j["classes"].push_back(
+        {{"class", name},
+         {"total", c.total},
+         {"correct", c.correct},
+         {"duplicates", c.duplicates},
+         {"deletions", c.deletions},
+         {"last_segment_deletions", c.last_segment_deletions},
+         {"substitutions", c.substitutions},
+         {"insertions", c.insertions},
+         {"rr", c.rr()},
+         {"wer", c.wer()},
+         {"begin_offset_ms", {{"mean", meanOf(c.begin_offsets_ms)}, {"std", stdOf(c.begin_offsets_ms)}}},
+         {"end_offset_ms", {{"mean", meanOf(c.end_offsets_ms)}, {"std", stdOf(c.end_offsets_ms)}}}});
   }
   j["frame_accuracy"] = frameAccuracy();
   j["edit_score"] = edit_score;
@@ -176,6 +187,13 @@ nlohmann::json RecognitionScore::toJson() const {
   j["unknown_in_safety"] = unknown_safety;
   j["safety_latency_ms"] = {{"mean", meanOf(safety_latency_ms)},
                             {"max", safety_latency_ms.empty() ? 0.0 : *std::max_element(safety_latency_ms.begin(), safety_latency_ms.end())}};
+  j["unknown"] = nlohmann::json::array();
+  for (const auto& u : unknowns)
+    j["unknown"].push_back({{"sequence", u.sequence},
+                            {"begin_frame", u.begin_frame},
+                            {"end_frame", u.end_frame},
+                            {"safety", u.safety},
+                            {"latency_ms", u.safety ? nlohmann::json(u.latency_ms) : nlohmann::json()}});
   return j;
 }
 
@@ -207,6 +225,32 @@ std::string formatRecognitionScore(const RecognitionScore& s) {
   std::snprintf(line, sizeof line, "safety mode on unknown segments: %d of %d, latency mean %.0f ms, max %.0f ms\n",
                 s.unknown_safety, s.unknown_segments, meanOf(s.safety_latency_ms), max_latency);
   o << line;
+  // Where to look first: the unknown segments never put into safety mode, then the slowest.
+  std::vector<const UnknownSegmentScore*> worst;
+  for (const auto& u : s.unknowns) worst.push_back(&u);
+  std::stable_sort(worst.begin(), worst.end(), [](const auto* a, const auto* b) {
+    return a->safety != b->safety ? !a->safety : a->latency_ms > b->latency_ms;
+  });
+  if (worst.size() > 3) worst.resize(3);
+  std::string slowest;
+  for (const auto* u : worst) {
+    if (!slowest.empty()) slowest += ", ";
+    slowest += u->sequence + " frames " + std::to_string(u->begin_frame) + "-" + std::to_string(u->end_frame) + " ";
+    if (!u->safety) {
+      slowest += "never";
+    } else {
+      std::snprintf(line, sizeof line, "%.0f ms", u->latency_ms);
+      slowest += line;
+    }
+  }
+  if (!slowest.empty()) o << "  slowest: " << slowest << "\n";
+  std::string cut;
+  for (const auto& name : s.classes) {
+    const int k = s.per_class.at(name).last_segment_deletions;
+    if (k > 0) cut += (cut.empty() ? "" : ", ") + name + " " + std::to_string(k);
+  }
+  if (!cut.empty())
+    o << "deletions of a sequence's last segment (the recording may end before a window of it): " << cut << "\n";
   return o.str();
 }
 

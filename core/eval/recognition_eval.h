@@ -4,7 +4,7 @@
 // NIST's sclite do): total N, correct H, deletions D, substitutions S, insertions I,
 // duplicates, RR = H / N, WER = (S + D + I) / N, and the begin/end offsets of the matched
 // segments; plus frame accuracy, segmental edit score, F1@{10,25,50}, and how often and how
-// fast safety mode was entered on `unknown` segments.
+// fast safety mode was entered on `unknown` segments, each listed.
 
 #include <map>
 #include <nlohmann/json.hpp>
@@ -25,9 +25,20 @@ struct RecognitionInput {
 
 struct ClassScore {
   int total = 0, correct = 0, deletions = 0, substitutions = 0, insertions = 0, duplicates = 0;
+  // Of the deletions, those of a sequence's last true segment: the recording may have ended
+  // before the recogniser saw a window of its action (counted in `deletions` as well).
+  int last_segment_deletions = 0;
   std::vector<double> begin_offsets_ms, end_offsets_ms;
   double rr() const { return total ? double(correct) / total : 0.0; }
   double wer() const { return total ? double(substitutions + deletions + insertions) / total : 0.0; }
+};
+
+// One true `unknown` segment: whether and how soon safety mode was entered in it.
+struct UnknownSegmentScore {
+  std::string sequence;
+  int begin_frame = 0, end_frame = 0;
+  bool safety = false;
+  double latency_ms = 0.0;  // from its first frame to the first in safety mode (if safety)
 };
 
 struct RecognitionScore {
@@ -37,7 +48,8 @@ struct RecognitionScore {
   double edit_score = 0.0;          // mean over sequences, 0-100
   double f1[3] = {0, 0, 0};         // @10, @25, @50, 0-100
   int unknown_segments = 0, unknown_safety = 0;
-  std::vector<double> safety_latency_ms;
+  std::vector<double> safety_latency_ms;      // of those entered
+  std::vector<UnknownSegmentScore> unknowns;  // every true unknown segment, in input order
   double frameAccuracy() const { return frames ? double(frames_correct) / frames : 0.0; }
   nlohmann::json toJson() const;
 };

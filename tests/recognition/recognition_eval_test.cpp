@@ -74,5 +74,43 @@ TEST(RecognitionScoring, FrameAccuracyEditScoreF1AndSafety) {
   EXPECT_EQ(s.toJson()["classes"].size(), 3u);
 }
 
+TEST(RecognitionScoring, ListsEveryUnknownSegmentAndTheDeletedLastSegments) {
+  // Two sequences: in "a" safety comes 300 ms into the interruption, in "b" never; b's last
+  // true segment (a plug cut short by the recording's end) is not recognised.
+  RecognitionInput a, b;
+  a.name = "a", b.name = "b";
+  a.time_ms = b.time_ms = times(100);
+  a.truth = {{0, 49, "screw"}, {50, 69, "unknown"}, {70, 99, "plug"}};
+  a.recognised = {{0, 52, "screw"}, {53, 69, "unknown"}, {70, 99, "plug"}};
+  b.truth = {{0, 39, "screw"}, {40, 59, "unknown"}, {60, 94, "screw"}, {95, 99, "plug"}};
+  b.recognised = {{0, 99, "screw"}};
+  for (int f = 0; f < 100; ++f) a.safety[f] = f >= 53 && f <= 69, b.safety[f] = false;
+  const RecognitionScore s = scoreRecognition({a, b}, {"unknown", "screw", "plug"});
+  ASSERT_EQ(s.unknowns.size(), 2u);
+  EXPECT_EQ(s.unknowns[0].sequence, "a");
+  EXPECT_EQ(s.unknowns[0].begin_frame, 50);
+  EXPECT_TRUE(s.unknowns[0].safety);
+  EXPECT_DOUBLE_EQ(s.unknowns[0].latency_ms, 300.0);
+  EXPECT_EQ(s.unknowns[1].sequence, "b");
+  EXPECT_FALSE(s.unknowns[1].safety);
+  // b: screw matched, the unknown and the second screw deleted (or one substituted), the last
+  // plug deleted: a last-segment deletion of plug, none of screw.
+  EXPECT_EQ(s.per_class.at("plug").deletions, 1);
+  EXPECT_EQ(s.per_class.at("plug").last_segment_deletions, 1);
+  EXPECT_EQ(s.per_class.at("screw").last_segment_deletions, 0);
+  EXPECT_EQ(s.per_class.at("unknown").last_segment_deletions, 0);
+  const auto j = s.toJson();
+  ASSERT_EQ(j["unknown"].size(), 2u);
+  EXPECT_EQ(j["unknown"][0]["latency_ms"].get<double>(), 300.0);
+  EXPECT_TRUE(j["unknown"][1]["latency_ms"].is_null());
+  EXPECT_EQ(j["classes"][2]["last_segment_deletions"].get<int>(), 1);
+  // The text names the one never put into safety mode first, then the slowest.
+  const std::string text = formatRecognitionScore(s);
+  EXPECT_NE(text.find("slowest: b frames 40-59 never, a frames 50-69 300 ms"), std::string::npos) << text;
+  EXPECT_NE(text.find("deletions of a sequence's last segment (the recording may end before a window of it): plug 1"),
+            std::string::npos)
+      << text;
+}
+
 }  // namespace
 }  // namespace triact
