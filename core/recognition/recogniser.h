@@ -38,7 +38,11 @@ struct RecognitionOptions {
   // the window ends than it began, plus destination_tolerance_mm, over destination_softness_mm
   // (0: off). Before, an interruption's way out and a wipe read as transfers: 20 test sequences,
   // frame accuracy 77.2 -> 80.8 %, transfer WER 23.4 -> 19.0 %, clean 41.7 -> 25.0 %.
-  double destination_tolerance_mm = 20.0;
+  // Tolerance 20 -> 0 mm (a window that comes no nearer is no longer evidence for a transfer;
+  // `triact recognise`, 20 test sequences, mean of seeds 1-3): true hand, S + D + I over all
+  // classes 24.3 -> 20.0, edit score 93.1 -> 94.4, safety after 518 -> 480 ms; tracked hand,
+  // 44.0 -> 42.3, frame accuracy 84.0 -> 84.4 %, 580 -> 572 ms.
+  double destination_tolerance_mm = 0.0;
   double destination_softness_mm = 15.0;
   // [ours] A working action is done at its location: an action state's likelihood is
   // multiplied by a logistic of how far the window's newest position (the mean of its last

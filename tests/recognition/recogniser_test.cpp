@@ -232,13 +232,16 @@ TEST(Recogniser, RecognisesTheHeaviestClassEvenWhenItsWeightIsSpreadOverItsState
 }
 
 TEST(Recogniser, ATransferHeadsForTheActionItLeadsTo) {
-  RecognitionOptions o;  // tolerance 20 mm, softness 15 mm
+  RecognitionOptions o;  // tolerance 0 mm, softness 15 mm
   const Eigen::Vector3d to(300, 0, 2500);
   auto line = [](double from_x, double to_x) {
     Trajectory t;
     for (int i = 0; i < 8; ++i) t.push_back(Eigen::Vector3d(from_x + (to_x - from_x) * i / 7.0, 0, 2500));
     return t;
   };
+  EXPECT_NEAR(destinationFactor(line(0, 0), to, o), 0.5, 1e-12);  // still: no evidence either way
+  EXPECT_NEAR(destinationFactor(line(0, 15), to, o), 1.0 / (1.0 + std::exp(-1.0)), 1e-12);
+  o.destination_tolerance_mm = 20.0;
   EXPECT_GT(destinationFactor(line(0, 150), to, o), 0.999);                                        // 150 mm nearer
   EXPECT_NEAR(destinationFactor(line(0, 0), to, o), 1.0 / (1.0 + std::exp(-20.0 / 15.0)), 1e-12);  // still
   EXPECT_NEAR(destinationFactor(line(0, -20), to, o), 0.5, 1e-12);                                 // the tolerance
