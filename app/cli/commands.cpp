@@ -183,6 +183,11 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   sceneflow->add_option("--every", sceneflow_cmd.every, "Score every k-th frame (faster)")->capture_default_str();
   sceneflow->add_option("--json", sceneflow_cmd.json, "Write the figures as JSON");
   sceneflow->add_option("--flow", sceneflow_cmd.flow, "Optical flow: dis or tvl1")->capture_default_str();
+  sceneflow
+      ->add_option("--flow-finest-scale", sceneflow_cmd.options.flow.dis_finest_scale,
+                   "DIS optical flow's finest pyramid level (-1: the preset's, 2; 1 is finer)")
+      ->check(CLI::Range(-1, 4))
+      ->capture_default_str();
   sceneflow->add_option("--moving-speed", sceneflow_cmd.options.moving_speed_mm_s, "Moving points: faster than this, mm/s")
       ->capture_default_str();
   sceneflow->add_option("--cluster-min-change", sceneflow_cmd.options.cluster_min_change,

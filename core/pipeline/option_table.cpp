@@ -26,6 +26,9 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    "Moving points whose cam0 image changed less than this (times the noise) lie on a still surface "
                    "the flow bled onto: they form no objects (0: off)",
                    Kind::kDouble, 0, 100, sceneflow.cluster_min_change),
+      TRIACT_FIELD("flow-finest-scale", "Scene flow",
+                   "DIS optical flow's finest pyramid level (-1: the preset's, 2; 1 is finer and 5 ms slower)",
+                   Kind::kInt, -1, 4, sceneflow.flow.dis_finest_scale),
       TRIACT_FIELD("ratio-weights", "Tracking",
                    "Image mean shift weights q(bin) by the bin's rarity in the search region (1/0)", Kind::kBool, 0, 1,
                    tracker.mean_shift.ratio_weights),

@@ -114,7 +114,8 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   window_radius: " << o.sceneflow.stereo.matcher.window_radius
       << "\n   uniqueness: " << o.sceneflow.stereo.matcher.uniqueness << "\n"
       << "flow:\n   method: " << flowMethodName(o.sceneflow.flow.method)
-      << "\n   dis_preset: " << o.sceneflow.flow.dis_preset << "\n"
+      << "\n   dis_preset: " << o.sceneflow.flow.dis_preset
+      << "\n   dis_finest_scale: " << o.sceneflow.flow.dis_finest_scale << "\n"
       << "moving_speed_mm_s: " << o.sceneflow.moving_speed_mm_s << "\n"
       << "cluster_min_change: " << o.sceneflow.cluster_min_change << "\n"
       << "clustering:\n   max_distance_mm: " << o.sceneflow.clustering.max_distance_mm

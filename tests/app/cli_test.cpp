@@ -164,6 +164,10 @@ TEST(Cli, BenchRunsWithRunsStageOneAndTwoOptions) {
   const Result bad = run({"bench", "--frames", "4", "--cluster-min-change", "-1"});
   EXPECT_EQ(bad.status, 1);
   EXPECT_NE(bad.err.find("cluster-min-change"), std::string::npos) << bad.err;
+  EXPECT_EQ(run({"bench", "--frames", "4", "--flow-finest-scale", "1"}).status, 0);
+  const Result bad_scale = run({"bench", "--frames", "4", "--flow-finest-scale", "9"});
+  EXPECT_EQ(bad_scale.status, 1);
+  EXPECT_NE(bad_scale.err.find("flow-finest-scale"), std::string::npos) << bad_scale.err;
 }
 
 TEST(Cli, StereoPairWritesAMiddleburyPfm) {
@@ -235,7 +239,7 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   EXPECT_EQ(tracks.substr(0, tracks.find('\n')), "frame,track_id,cx,cy,cz,theta,a,b,c");
   const auto hand = readHandCsv(seq + "/triact/hand.csv");
   EXPECT_GE(hand.size(), 36u);  // a hand estimate in (almost) every frame
-  EXPECT_TRUE(std::filesystem::exists(seq + "/triact/options.yaml"));
+  EXPECT_NE(test::readText(seq + "/triact/options.yaml").find("dis_finest_scale: -1"), std::string::npos);
   const auto sequence = Sequence::open(seq);
   const TrackingScore score = scoreTracking("seq", hand, sequence->groundTruth());
   // A bound that holds for this first version of the tracker (issue 4's goal is 45 mm).

@@ -33,6 +33,29 @@ TEST(OpticalFlow, KnownShiftIsRecovered) {
   }
 }
 
+// A small object moving fast over a still background, as a hand on the benchmark's scenes:
+// DIS from pyramid level 1 (dis_finest_scale) follows it, from the preset's level 2 it lags
+// (flow from the later frame back, at the object, as stage 1 computes it).
+TEST(OpticalFlow, AFinerLevelFollowsASmallFastObject) {
+  const cv::Mat background = texture(8), object = texture(9)(cv::Rect(100, 60, 36, 36));
+  cv::Mat a = background.clone(), b = background.clone();
+  const int shift = 10;  // px per frame
+  object.copyTo(a(cv::Rect(120, 80, 36, 36)));
+  object.copyTo(b(cv::Rect(120 + shift, 80, 36, 36)));
+  auto motionOfObject = [&](int finest_scale) {
+    OpticalFlowOptions o;
+    o.dis_finest_scale = finest_scale;
+    OpticalFlow flow(o);
+    return -cv::mean(flow.compute(b, a)(cv::Rect(120 + shift + 9, 89, 18, 18)))[0];
+  };
+  const double preset = motionOfObject(-1), finer = motionOfObject(1);
+  EXPECT_NEAR(finer, shift, 1.0);
+  EXPECT_LT(preset, shift - 3.0);  // 4 px measured
+  OpticalFlowOptions bad;
+  bad.dis_finest_scale = 7;
+  EXPECT_ANY_THROW(bad.check());
+}
+
 TEST(OpticalFlow, MethodNames) {
   EXPECT_EQ(parseFlowMethod("tvl1"), FlowMethod::kTvl1);
   EXPECT_EQ(flowMethodName(parseFlowMethod("dis")), "dis");
