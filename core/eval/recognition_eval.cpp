@@ -28,6 +28,7 @@ double meanOf(const std::vector<double>& v) {
   for (double x : v) s += x;
   return v.empty() ? 0.0 : s / v.size();
 }
+double maxOf(const std::vector<double>& v) { return v.empty() ? 0.0 : *std::max_element(v.begin(), v.end()); }
 double stdOf(const std::vector<double>& v) {
   const double m = meanOf(v);
   double s = 0;
@@ -140,14 +141,11 @@ RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, c
     // Safety mode on unknown segments.
     for (const auto& t : in.truth) {
       if (t.action != "unknown") continue;
-      ++s.unknown_segments;
       UnknownSegmentScore u{in.name, t.begin_frame, t.end_frame};
       for (auto it = in.safety.lower_bound(t.begin_frame); it != in.safety.end() && it->first <= t.end_frame; ++it) {
         if (!it->second) continue;
         u.safety = true;
         u.latency_ms = std::max(0.0, timeOf(in.time_ms, it->first) - timeOf(in.time_ms, t.begin_frame));
-        ++s.unknown_safety;
-        s.safety_latency_ms.push_back(u.latency_ms);
         break;
       }
       s.unknowns.push_back(u);
@@ -160,6 +158,17 @@ RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, c
     s.f1[k] = p + r > 0 ? 100.0 * 2 * p * r / (p + r) : 0.0;
   }
   return s;
+}
+
+int RecognitionScore::unknownInSafety() const {
+  return static_cast<int>(std::count_if(unknowns.begin(), unknowns.end(), [](const auto& u) { return u.safety; }));
+}
+
+std::vector<double> RecognitionScore::safetyLatenciesMs() const {
+  std::vector<double> ms;
+  for (const auto& u : unknowns)
+    if (u.safety) ms.push_back(u.latency_ms);
+  return ms;
 }
 
 nlohmann::json RecognitionScore::toJson() const {
@@ -183,10 +192,10 @@ nlohmann::json RecognitionScore::toJson() const {
   j["frame_accuracy"] = frameAccuracy();
   j["edit_score"] = edit_score;
   j["f1"] = {{"10", f1[0]}, {"25", f1[1]}, {"50", f1[2]}};
-  j["unknown_segments"] = unknown_segments;
-  j["unknown_in_safety"] = unknown_safety;
-  j["safety_latency_ms"] = {{"mean", meanOf(safety_latency_ms)},
-                            {"max", safety_latency_ms.empty() ? 0.0 : *std::max_element(safety_latency_ms.begin(), safety_latency_ms.end())}};
+  const std::vector<double> latencies = safetyLatenciesMs();
+  j["unknown_segments"] = unknowns.size();
+  j["unknown_in_safety"] = unknownInSafety();
+  j["safety_latency_ms"] = {{"mean", meanOf(latencies)}, {"max", maxOf(latencies)}};
   j["unknown"] = nlohmann::json::array();
   for (const auto& u : unknowns)
     j["unknown"].push_back({{"sequence", u.sequence},
@@ -220,10 +229,9 @@ std::string formatRecognitionScore(const RecognitionScore& s) {
   std::snprintf(line, sizeof line, "frame accuracy %.1f%%, edit score %.1f, F1@{10,25,50} %.1f %.1f %.1f\n",
                 100.0 * s.frameAccuracy(), s.edit_score, s.f1[0], s.f1[1], s.f1[2]);
   o << line;
-  const double max_latency =
-      s.safety_latency_ms.empty() ? 0.0 : *std::max_element(s.safety_latency_ms.begin(), s.safety_latency_ms.end());
-  std::snprintf(line, sizeof line, "safety mode on unknown segments: %d of %d, latency mean %.0f ms, max %.0f ms\n",
-                s.unknown_safety, s.unknown_segments, meanOf(s.safety_latency_ms), max_latency);
+  const std::vector<double> latencies = s.safetyLatenciesMs();
+  std::snprintf(line, sizeof line, "safety mode on unknown segments: %d of %zu, latency mean %.0f ms, max %.0f ms\n",
+                s.unknownInSafety(), s.unknowns.size(), meanOf(latencies), maxOf(latencies));
   o << line;
   // Where to look first: the unknown segments never put into safety mode, then the slowest.
   std::vector<const UnknownSegmentScore*> worst;

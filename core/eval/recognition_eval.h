@@ -47,10 +47,10 @@ struct RecognitionScore {
   int frames = 0, frames_correct = 0;
   double edit_score = 0.0;          // mean over sequences, 0-100
   double f1[3] = {0, 0, 0};         // @10, @25, @50, 0-100
-  int unknown_segments = 0, unknown_safety = 0;
-  std::vector<double> safety_latency_ms;      // of those entered
   std::vector<UnknownSegmentScore> unknowns;  // every true unknown segment, in input order
   double frameAccuracy() const { return frames ? double(frames_correct) / frames : 0.0; }
+  int unknownInSafety() const;                    // of `unknowns`, those put into safety mode
+  std::vector<double> safetyLatenciesMs() const;  // theirs, in order
   nlohmann::json toJson() const;
 };
 

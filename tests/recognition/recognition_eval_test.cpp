@@ -66,10 +66,10 @@ TEST(RecognitionScoring, FrameAccuracyEditScoreF1AndSafety) {
   // IoU: screw 1, unknown 5/10, plug 40/45: all three at 10% and 25% and 50%.
   EXPECT_DOUBLE_EQ(s.f1[0], 100.0);
   EXPECT_DOUBLE_EQ(s.f1[2], 100.0);
-  EXPECT_EQ(s.unknown_segments, 1);
-  EXPECT_EQ(s.unknown_safety, 1);
-  ASSERT_EQ(s.safety_latency_ms.size(), 1u);
-  EXPECT_DOUBLE_EQ(s.safety_latency_ms[0], 200.0);
+  EXPECT_EQ(s.unknowns.size(), 1u);
+  EXPECT_EQ(s.unknownInSafety(), 1);
+  ASSERT_EQ(s.safetyLatenciesMs().size(), 1u);
+  EXPECT_DOUBLE_EQ(s.safetyLatenciesMs()[0], 200.0);
   EXPECT_NE(formatRecognitionScore(s).find("screw"), std::string::npos);
   EXPECT_EQ(s.toJson()["classes"].size(), 3u);
 }
