@@ -1120,9 +1120,8 @@ bool MainWindow::recordReference() {
     return false;
   }
   try {
-    const std::string name = std::filesystem::path(sequence_->path()).filename().string();
-    model_doc_->addReference(triact::recordReference(model_doc_->model(), name, *results_, track, labels_->segments(),
-                                                     static_cast<size_t>(segment)));
+    model_doc_->addReference(triact::recordReference(model_doc_->model(), sequence_->name(), *results_, track,
+                                                     labels_->segments(), static_cast<size_t>(segment)));
   } catch (const std::exception& e) {
     reportError(tr("Cannot record a reference"), QString::fromStdString(e.what()));
     return false;
@@ -1154,7 +1153,7 @@ void MainWindow::previewReference(int index) {
   previewed_reference_ = index;
   if (index >= 0 && sequence_) {
     const auto& r = model_doc_->model().references[index];
-    if (r.sequence == std::filesystem::path(sequence_->path()).filename().string()) showFrameNumber(r.begin_frame);
+    if (r.sequence == sequence_->name()) showFrameNumber(r.begin_frame);
   }
   if (sequence_) updatePolylines(sequence_->frames()[navigator_->index()]);
 }

@@ -90,8 +90,7 @@ bool scoreRecognitionOf(const std::vector<std::string>& sequences, const std::st
     const auto seq = Sequence::open(dir);
     if (!seq->hasLabels()) throw Error(dir + ": has no labels.csv to score the recognition against");
     RecognitionInput in;
-    const fs::path folder = fs::path(dir).filename().empty() ? fs::path(dir).parent_path() : fs::path(dir);
-    in.name = folder.filename().string();  // "SEQ/" too
+    in.name = seq->name();
     in.truth = seq->labels();
     const RunResults run = readRunResults(res.string());
     in.recognised = run.segments;

@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
-#include <filesystem>
 #include <memory>
 #include <ostream>
 
@@ -104,8 +103,7 @@ int runSceneFlow(const SceneFlowCommand& cmd_in, bool progress, std::ostream& ou
       printer.update(i, frames.size() - 1, "scene flow " + dir);
     }
     printer.finish();
-    const std::string name = std::filesystem::path(dir).filename().string();
-    reports.push_back(eval.report(name.empty() ? dir : name));
+    reports.push_back(eval.report(seq->name()));
     if (!total) total = std::make_unique<SceneFlowEvaluator>(seq->rig());
     total->merge(eval);
   }

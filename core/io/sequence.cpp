@@ -95,6 +95,13 @@ cv::Mat readDepthImage(const std::string& path, int width, int height) {
   return raw;
 }
 
+std::string Sequence::name() const {
+  fs::path p(dir_);
+  if (p.filename().empty()) p = p.parent_path();
+  const std::string name = p.filename().string();
+  return name.empty() ? dir_ : name;
+}
+
 std::shared_ptr<Sequence> Sequence::open(const std::string& dir, const SequenceOpenOptions& options) {
   std::error_code ec;
   if (!fs::is_directory(dir, ec)) throw fileError(dir, "is not a sequence folder (no such directory)");

@@ -32,6 +32,9 @@ class Sequence {
   static std::shared_ptr<Sequence> open(const std::string& dir, const SequenceOpenOptions& options = {});
 
   const std::string& path() const { return dir_; }
+  // The sequence's folder name (a trailing '/' of path() ignored; path() itself if it has
+  // none): how results, scores and reference trajectories name it.
+  std::string name() const;
   const Rig& rig() const { return rig_; }
   // Frame numbers with images, increasing (gaps are dropped frames).
   const std::vector<int>& frames() const { return frames_; }

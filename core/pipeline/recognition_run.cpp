@@ -13,11 +13,6 @@ namespace fs = std::filesystem;
 namespace triact {
 namespace {
 
-std::string nameOf(const std::string& dir) {
-  const std::string name = fs::path(dir).filename().string();
-  return name.empty() ? dir : name;
-}
-
 // What every training sequence takes from its labelled sequence.
 TrainingSequence labelledSequence(const Sequence& seq, const std::string& name) {
   if (!seq.hasTask()) throw Error(seq.path() + ": has no task.yaml; training needs the task's actions");
@@ -33,7 +28,7 @@ TrainingSequence labelledSequence(const Sequence& seq, const std::string& name) 
 }  // namespace
 
 TrainingSequence trainingSequence(const Sequence& seq, const std::string& results_dir, int window) {
-  TrainingSequence t = labelledSequence(seq, nameOf(seq.path()));
+  TrainingSequence t = labelledSequence(seq, seq.name());
   const RunResults results = readRunResults(results_dir);
   std::map<std::pair<int, int>, Eigen::Vector3d> centres;  // frame, track id -> centre
   for (const auto& r : results.tracks) centres[{r.frame, r.track_id}] = r.ellipsoid.center;
@@ -67,7 +62,7 @@ TrainingSequence trainingSequence(const Sequence& seq, const std::string& result
 }
 
 TrainingSequence truthSequence(const Sequence& seq) {
-  TrainingSequence t = labelledSequence(seq, nameOf(seq.path()) + " (ground truth)");
+  TrainingSequence t = labelledSequence(seq, seq.name() + " (ground truth)");
   t.references = false;
   t.ground_truth = true;
   for (const auto& [frame, g] : seq.groundTruth()) {

@@ -40,6 +40,11 @@ TEST(Sequence, OpensAValidSequence) {
   ASSERT_EQ(d.type(), CV_16UC1);
   EXPECT_EQ(d.at<uint16_t>(10, 10), 2500);
   EXPECT_TRUE(seq->checkImages().empty());
+  // Its name is the folder's, with or without a trailing '/'.
+  const std::string folder = std::filesystem::path(dir.path()).filename().string();
+  EXPECT_FALSE(folder.empty());
+  EXPECT_EQ(seq->name(), folder);
+  EXPECT_EQ(Sequence::open(dir.path() + "/")->name(), folder);
 }
 
 TEST(Sequence, DefaultTimesAndTaskWhenFilesAreAbsent) {
