@@ -396,7 +396,9 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
   }
 
   // 5. The hand: chosen in the first frame by the seed point, the track nearest it, or a
-  // track of its own at the point when none is near (the first frame has no motion yet).
+  // track of its own when none is near (the first frame has no motion yet), its palm placed
+  // so that the wrist estimate is the seed (at the seed itself it was 75 mm off the wrist in
+  // the first frames: Fig. 5 mean 53.6 -> 53.0 mm, all 9 sequences 0.2-0.9 mm better).
   // Hidden for more than max_hand_hidden_steps, it is re-initialised from the moving track
   // nearest its last position, within reinit_distance_mm; until then it stays where it was.
   if (hand_id_ < 0 && hand_seed_) {
@@ -405,7 +407,7 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
       adoptHand(tracks_[nearest], false, out);
     } else {
       Ellipsoid e;
-      e.center = *hand_seed_;
+      e.center = *hand_seed_ - options_.wrist_offset_mm * hand_axis_;
       e.axes = options_.hand_axes_mm;
       adoptHand(startTrack(e, images, sf.frame, out), false, out);
     }

@@ -145,7 +145,8 @@ class Tracker {
  public:
   Tracker(const Rig& rig, const TrackerOptions& options);
 
-  // The hand is the track nearest this point in the first frame that has a track near it.
+  // The hand is the track nearest this point (the wrist, as `TrackerFrame::hand`) in the first
+  // frame that has a track near it.
   void setHandSeed(const Eigen::Vector3d& point) { hand_seed_ = point; }
   // One time step with the frame's images and stage-1 result.
   TrackerFrame step(const SceneFlowFrame& sceneflow, const std::array<cv::Mat, 3>& images);

@@ -78,14 +78,19 @@ void addArm(SceneFlowFrame& f, const Eigen::Vector3d& wrist, const Eigen::Vector
     for (int k = 0; k < 5; ++k) add(wrist + Eigen::Vector3d(-30.0 + 15.0 * k, 5.0 + 5.0 * i, 0.0));
 }
 
+// The seed is the wrist (the point hand.csv reports): the first frame's estimate is the seed,
+// and the hand's track (its palm) lies wrist_offset_mm below it, down the arm as assumed.
 TEST(Tracker, HandHasATrackFromTheFirstFrameAtTheSeedPoint) {
-  Tracker tracker(idealRig(), TrackerOptions{});
-  tracker.setHandSeed(Eigen::Vector3d(100, 0, 2500));
+  const TrackerOptions o;
+  Tracker tracker(idealRig(), o);
+  const Eigen::Vector3d seed(100, 0, 2500);
+  tracker.setHandSeed(seed);
   const TrackerFrame f = tracker.step(frameWithObjects(0, {}), test::uniformImages(128));
   ASSERT_GE(f.hand_track, 0);
   ASSERT_EQ(f.tracks.size(), 1u);
-  EXPECT_NEAR((f.tracks[0].ellipsoid.center - Eigen::Vector3d(100, 0, 2500)).norm(), 0.0, 1e-9);
   ASSERT_TRUE(f.hand.has_value());
+  EXPECT_NEAR((*f.hand - seed).norm(), 0.0, 1e-9);
+  EXPECT_NEAR((f.tracks[0].ellipsoid.center - (seed + Eigen::Vector3d(0, o.wrist_offset_mm, 0))).norm(), 0.0, 1e-9);
 }
 
 TEST(Tracker, HandFollowsTheEndOfTheArmAndNotTheForearm) {
@@ -112,14 +117,14 @@ TEST(Tracker, HandFollowsTheEndOfTheArmAndNotTheForearm) {
 }
 
 // A tracker with options `o` over steps + 1 frames of the synthetic arm moving by `motion` per
-// frame, seeded at its palm; `extra(frame, wrist)` may add points to each frame. Returns the
+// frame, seeded at its wrist; `extra(frame, wrist)` may add points to each frame. Returns the
 // wrist estimates of the first and of the last frame.
 std::pair<Eigen::Vector3d, Eigen::Vector3d> followArm(
     const TrackerOptions& o, const Eigen::Vector3d& motion, int steps,
     const std::function<void(SceneFlowFrame&, const Eigen::Vector3d&)>& extra = nullptr) {
   Tracker tracker(idealRig(), o);
   const Eigen::Vector3d wrist(0, 0, 2500);
-  tracker.setHandSeed(wrist + Eigen::Vector3d(0, 75, 0));
+  tracker.setHandSeed(wrist);
   const auto images = test::uniformImages(128);
   Eigen::Vector3d w = wrist, first = Eigen::Vector3d::Zero(), last = Eigen::Vector3d::Zero();
   for (int step = 0; step <= steps; ++step) {
@@ -264,7 +269,7 @@ TEST(Tracker, OneFrameOfAReversedAxisDoesNotTurnTheHandRound) {
     if (!smoothed) o.hand_axis_rate = 1.0, o.hand_axis_flip_steps = 1;
     Tracker tracker(idealRig(), o);
     const Eigen::Vector3d wrist(0, 0, 2500), palm = wrist + Eigen::Vector3d(0, 75, 0);
-    tracker.setHandSeed(palm);
+    tracker.setHandSeed(wrist);
     const auto images = test::uniformImages(128);
     TrackerFrame f;
     for (int step = 0; step < 4; ++step) {
@@ -308,7 +313,7 @@ TEST(Tracker, TheWristStaysUpTheArmWhenTheArmsPointsLieBelowThePalm) {
     o.hand_flow = false;
     o.hand_axis_prior = prior;
     Tracker tracker(idealRig(), o);
-    tracker.setHandSeed(palm);
+    tracker.setHandSeed(wrist);
     const auto images = test::uniformImages(128);
     TrackerFrame f;
     for (int step = 0; step < 3 * o.hand_axis_flip_steps; ++step) {
@@ -385,9 +390,9 @@ const Track& handTrack(const TrackerFrame& f) {
 TEST(Tracker, ThePalmComesBackDownFromADenseForearmTowardsTheHandsEnd) {
   const Rig rig = idealRig();
   const Eigen::Vector3d wrist(0, 0, 2500);
-  auto palmAfter = [&](const TrackerOptions& o, const Eigen::Vector3d& seed) {
+  auto palmAfter = [&](const TrackerOptions& o, const Eigen::Vector3d& palm) {
     Tracker tracker(rig, o);
-    tracker.setHandSeed(seed);
+    tracker.setHandSeed(palm - Eigen::Vector3d(0, o.wrist_offset_mm, 0));  // its wrist
     const auto images = test::uniformImages(128);
     TrackerFrame f;
     for (int step = 0; step < 30; ++step) {
@@ -440,7 +445,7 @@ TEST(Tracker, AHandHoldingStillIsObservedAndOneThatHasGoneIsNot) {
   Tracker tracker(idealRig(), o);
   const Eigen::Vector3d motion(10.0, 0.0, 0.0), none = Eigen::Vector3d::Zero();
   Eigen::Vector3d w(0, 0, 2500);
-  tracker.setHandSeed(w + Eigen::Vector3d(0, 75, 0));
+  tracker.setHandSeed(w);
   const auto images = test::uniformImages(128);
   TrackerFrame f;
   int frame = 0;
