@@ -24,7 +24,7 @@ triact_test(synth_test SOURCES synth/texture_test.cpp synth/primitive_test.cpp s
             LIBS triact_synth triact_test_support)
 triact_test(cli_test SOURCES app/cli_test.cpp LIBS triact_cli triact_test_support)
 triact_test(util_test SOURCES util/statistics_test.cpp LIBS triact_util)
-triact_test(eval_test SOURCES eval/tracking_events_test.cpp LIBS triact_eval)
+triact_test(eval_test SOURCES eval/tracking_events_test.cpp eval/tracking_eval_test.cpp LIBS triact_eval)
 
 
 if(TRIACT_BUILD_GUI)

@@ -84,7 +84,7 @@ int runEval(const EvalCommand& cmd, std::ostream& out, std::ostream& err) {
     if (!seq->hasGroundTruth()) throw Error(dir + ": has no groundtruth.csv to score against");
     const std::string hand = (fs::path(dir) / (cmd.results.empty() ? "triact" : cmd.results) / "hand.csv").string();
     if (!fs::exists(hand)) throw Error(hand + ": is missing; run 'triact run " + dir + "' first");
-    scores.push_back(scoreTracking(seq->name(), readHandCsv(hand), seq->groundTruth()));
+    scores.push_back(scoreTracking(seq->name(), readHandCsv(hand), seq->groundTruth(), seq->labels()));
   }
   out << "Tracking of the working hand (the paper's Fig. 5): distance of the estimated wrist to the ground truth\n";
   out << formatTrackingScores(scores);

@@ -29,7 +29,8 @@ std::vector<HandEstimate> readHandCsv(const std::string& path) {
   return out;
 }
 
-TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstimate>& hand, const GroundTruth& gt) {
+TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstimate>& hand, const GroundTruth& gt,
+                            const std::vector<Segment>& labels) {
   TrackingScore s;
   s.name = name;
   std::map<int, const HandEstimate*> by_frame;
@@ -37,15 +38,36 @@ TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstim
     by_frame[h.frame] = &h;
     s.reinitialisations += h.reinit;
   }
+  for (const auto& segment : labels) {
+    const bool known = std::any_of(s.by_action.begin(), s.by_action.end(),
+                                   [&](const ActionError& a) { return a.action == segment.action; });
+    if (!known) s.by_action.push_back({segment.action, 0, 0.0});
+  }
   std::vector<double> errors;
+  int run_begin = -1;  // first frame of the current run of far frames, -1: none
   for (const auto& [frame, g] : gt) {
     if (!g.hasWrist()) continue;
     ++s.frames;
     auto it = by_frame.find(frame);
+    const double error = it == by_frame.end() ? 0.0 : (it->second->wrist - g.wrist).norm();
+    const bool far = it != by_frame.end() && error > s.far_error_mm;
+    if (!far) {
+      run_begin = -1;
+    } else {
+      ++s.far_frames;
+      if (run_begin < 0) run_begin = frame;
+      if (s.longest_far_begin < 0 || frame - run_begin > s.longest_far_end - s.longest_far_begin)
+        s.longest_far_begin = run_begin, s.longest_far_end = frame;
+    }
     if (it == by_frame.end()) continue;
     ++s.estimated;
-    errors.push_back((it->second->wrist - g.wrist).norm());
+    errors.push_back(error);
+    const std::string action = labelAt(labels, frame);
+    for (auto& a : s.by_action)
+      if (a.action == action) ++a.frames, a.mean_error_mm += error;
   }
+  for (auto& a : s.by_action)
+    if (a.frames > 0) a.mean_error_mm /= a.frames;
   if (!errors.empty()) {
     double sum = 0.0, sum2 = 0.0;
     for (double e : errors) sum += e, sum2 += e * e;
@@ -58,21 +80,70 @@ TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstim
 }
 
 nlohmann::json TrackingScore::toJson() const {
-  return {{"name", name},           {"frames", frames},
-          {"estimated", estimated}, {"coverage", coverage()},
-          {"mean_error_mm", mean_error_mm}, {"std_error_mm", std_error_mm},
-          {"median_error_mm", median_error_mm}, {"max_error_mm", max_error_mm},
-          {"reinitialisations", reinitialisations}};
+  nlohmann::json longest = nullptr, actions = nlohmann::json::array();
+  if (far_frames > 0)
+    longest = {{"begin_frame", longest_far_begin}, {"end_frame", longest_far_end}, {"frames", longestFarFrames()}};
+  for (const auto& a : by_action) {
+    nlohmann::json mean = nullptr;
+    if (a.frames > 0) mean = a.mean_error_mm;
+    actions.push_back({{"action", a.action}, {"frames", a.frames}, {"mean_error_mm", mean}});
+  }
+  return {{"name", name},
+          {"frames", frames},
+          {"estimated", estimated},
+          {"coverage", coverage()},
+          {"mean_error_mm", mean_error_mm},
+          {"std_error_mm", std_error_mm},
+          {"median_error_mm", median_error_mm},
+          {"max_error_mm", max_error_mm},
+          {"reinitialisations", reinitialisations},
+          {"far_error_mm", far_error_mm},
+          {"far_frames", far_frames},
+          {"longest_far", longest},
+          {"by_action", actions}};
 }
 
 std::string formatTrackingScores(const std::vector<TrackingScore>& scores) {
-  std::string out = "sequence      frames  hand est.  mean err  std err  median  max     reinit\n";
+  std::string out =
+      "sequence      frames  hand est.  mean err  std err  median  max     reinit  >100 mm  longest run >100 mm\n";
   char line[256];
   for (const auto& s : scores) {
-    std::snprintf(line, sizeof(line), "%-12s %7d  %7.1f%%  %6.1f mm  %5.1f mm  %5.1f  %6.1f  %5d\n", s.name.c_str(),
-                  s.frames, 100.0 * s.coverage(), s.mean_error_mm, s.std_error_mm, s.median_error_mm, s.max_error_mm,
-                  s.reinitialisations);
+    std::snprintf(line, sizeof(line), "%-12s %7d  %7.1f%%  %6.1f mm  %5.1f mm  %5.1f  %6.1f  %5d  %6.1f%%",
+                  s.name.c_str(), s.frames, 100.0 * s.coverage(), s.mean_error_mm, s.std_error_mm, s.median_error_mm,
+                  s.max_error_mm, s.reinitialisations, s.frames ? 100.0 * s.far_frames / s.frames : 0.0);
     out += line;
+    if (s.far_frames > 0) {
+      std::snprintf(line, sizeof(line), "  %d frames (%d-%d)", s.longestFarFrames(), s.longest_far_begin,
+                    s.longest_far_end);
+      out += line;
+    }
+    out += "\n";
+  }
+  // The actions of all labels, in the order they first occur.
+  std::vector<std::string> actions;
+  for (const auto& s : scores)
+    for (const auto& a : s.by_action)
+      if (std::find(actions.begin(), actions.end(), a.action) == actions.end()) actions.push_back(a.action);
+  if (actions.empty()) return out;
+  out += "\nmean error (mm) while each labelled action is done\nsequence    ";
+  for (const auto& action : actions) {
+    std::snprintf(line, sizeof(line), " %9s", action.c_str());
+    out += line;
+  }
+  out += "\n";
+  for (const auto& s : scores) {
+    std::snprintf(line, sizeof(line), "%-12s", s.name.c_str());
+    out += line;
+    for (const auto& action : actions) {
+      const auto a = std::find_if(s.by_action.begin(), s.by_action.end(),
+                                  [&](const ActionError& e) { return e.action == action; });
+      if (a != s.by_action.end() && a->frames > 0)
+        std::snprintf(line, sizeof(line), " %9.1f", a->mean_error_mm);
+      else
+        std::snprintf(line, sizeof(line), " %9s", "-");
+      out += line;
+    }
+    out += "\n";
   }
   return out;
 }

@@ -1,13 +1,16 @@
 #pragma once
 // Tracking scores (method.md, "Scoring"; the paper's Fig. 5): per sequence, the mean and
 // standard deviation of the distance between the hand estimate and the ground-truth wrist,
-// the fraction of frames with a hand estimate, and the re-initialisations.
+// the fraction of frames with a hand estimate, and the re-initialisations. [ours] Where it
+// went wrong: the frames farther off than far_error_mm, the longest run of them, and the
+// mean error while each labelled action was done.
 
 #include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
 
 #include "core/io/groundtruth.h"
+#include "core/io/labels.h"
 
 namespace triact {
 
@@ -21,17 +24,34 @@ struct HandEstimate {
 // Reads a hand.csv (sequence-format.md); throws triact::Error naming the file and line.
 std::vector<HandEstimate> readHandCsv(const std::string& path);
 
+// The error while one labelled action was done.
+struct ActionError {
+  std::string action;
+  int frames = 0;  // frames of it with a ground-truth wrist and a hand estimate
+  double mean_error_mm = 0.0;
+};
+
 struct TrackingScore {
   std::string name;
   int frames = 0;              // frames with a ground-truth wrist
   int estimated = 0;           // of those, frames with a hand estimate
   double mean_error_mm = 0.0, std_error_mm = 0.0, median_error_mm = 0.0, max_error_mm = 0.0;
   int reinitialisations = 0;
+  double far_error_mm = 100.0;  // the GUI's event list's threshold (TrackingEventOptions)
+  int far_frames = 0;           // frames with an estimate farther than far_error_mm from the wrist
+  // The longest run of such frames in a row (frames of the ground truth; one without an
+  // estimate ends a run); none when far_frames is 0.
+  int longest_far_begin = -1, longest_far_end = -1;
+  std::vector<ActionError> by_action;  // the labels' actions in the order they first occur
   double coverage() const { return frames ? double(estimated) / frames : 0.0; }
+  int longestFarFrames() const { return far_frames ? longest_far_end - longest_far_begin + 1 : 0; }
   nlohmann::json toJson() const;
 };
 
-TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstimate>& hand, const GroundTruth& gt);
+// `labels` (labels.csv, may be empty) gives by_action.
+TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstimate>& hand, const GroundTruth& gt,
+                            const std::vector<Segment>& labels = {});
+// The Fig. 5 table; below it, when a score has labels, the mean error per action and sequence.
 std::string formatTrackingScores(const std::vector<TrackingScore>& scores);
 
 }  // namespace triact

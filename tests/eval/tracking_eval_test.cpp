@@ -1,0 +1,68 @@
+// scoreTracking on a hand-made run: the Fig. 5 figures, the frames far off and their longest
+// run, and the error per labelled action.
+
+#include "core/eval/tracking_eval.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace triact {
+namespace {
+
+TEST(TrackingScore, CountsTheFramesFarOffTheirLongestRunAndTheErrorPerAction) {
+  // Ten frames, the wrist at the origin; the estimate `error` mm off along x, none in frame 8.
+  const double errors[] = {10, 150, 150, 20, 120, 130, 140, 150, NAN, 200};
+  GroundTruth gt;
+  std::vector<HandEstimate> hand;
+  for (int f = 0; f < 10; ++f) {
+    gt[f].wrist = Eigen::Vector3d::Zero();
+    if (std::isnan(errors[f])) continue;
+    HandEstimate h;
+    h.frame = f;
+    h.track_id = 1;
+    h.wrist = Eigen::Vector3d(errors[f], 0, 0);
+    hand.push_back(h);
+  }
+  const std::vector<Segment> labels = {{0, 4, "screw1"}, {5, 7, "transfer"}, {8, 8, "plug"}, {9, 9, "transfer"}};
+  const TrackingScore s = scoreTracking("seq", hand, gt, labels);
+  EXPECT_EQ(s.frames, 10);
+  EXPECT_EQ(s.estimated, 9);
+  EXPECT_NEAR(s.mean_error_mm, 1070.0 / 9.0, 1e-9);
+  // Over 100 mm: frames 1-2, 4-7 and 9. Frame 8 has no estimate and ends the run 4-7.
+  EXPECT_EQ(s.far_frames, 7);
+  EXPECT_EQ(s.longest_far_begin, 4);
+  EXPECT_EQ(s.longest_far_end, 7);
+  EXPECT_EQ(s.longestFarFrames(), 4);
+  // Per action, in the order the labels first name them; plug's one frame has no estimate.
+  ASSERT_EQ(s.by_action.size(), 3u);
+  EXPECT_EQ(s.by_action[0].action, "screw1");
+  EXPECT_EQ(s.by_action[0].frames, 5);
+  EXPECT_NEAR(s.by_action[0].mean_error_mm, 90.0, 1e-9);
+  EXPECT_EQ(s.by_action[1].action, "transfer");
+  EXPECT_EQ(s.by_action[1].frames, 4);
+  EXPECT_NEAR(s.by_action[1].mean_error_mm, 155.0, 1e-9);
+  EXPECT_EQ(s.by_action[2].action, "plug");
+  EXPECT_EQ(s.by_action[2].frames, 0);
+
+  const std::string text = formatTrackingScores({s});
+  EXPECT_NE(text.find("70.0%  4 frames (4-7)"), std::string::npos) << text;
+  EXPECT_NE(text.find("     screw1  transfer      plug"), std::string::npos) << text;
+  EXPECT_NE(text.find("      90.0     155.0         -"), std::string::npos) << text;
+  const nlohmann::json j = s.toJson();
+  EXPECT_EQ(j["far_frames"], 7);
+  EXPECT_EQ(j["longest_far"]["begin_frame"], 4);
+  EXPECT_EQ(j["longest_far"]["frames"], 4);
+  EXPECT_TRUE(j["by_action"][2]["mean_error_mm"].is_null());
+
+  // Without labels there is no per-action table; without a far frame no longest run.
+  for (auto& h : hand) h.wrist = Eigen::Vector3d(5, 0, 0);
+  const TrackingScore close = scoreTracking("seq", hand, gt);
+  EXPECT_EQ(close.far_frames, 0);
+  EXPECT_EQ(close.longestFarFrames(), 0);
+  EXPECT_TRUE(close.toJson()["longest_far"].is_null());
+  EXPECT_EQ(formatTrackingScores({close}).find("labelled action"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace triact
