@@ -104,9 +104,12 @@ nlohmann::json TrackingScore::toJson() const {
 }
 
 std::string formatTrackingScores(const std::vector<TrackingScore>& scores) {
-  std::string out =
-      "sequence      frames  hand est.  mean err  std err  median  max     reinit  >100 mm  longest run >100 mm\n";
   char line[256];
+  const std::string far = ">" + formatNumber(TrackingScore{}.far_error_mm) + " mm";
+  std::snprintf(line, sizeof(line),
+                "sequence      frames  hand est.  mean err  std err  median  max     reinit  %7s  longest run %s\n",
+                far.c_str(), far.c_str());
+  std::string out = line;
   for (const auto& s : scores) {
     std::snprintf(line, sizeof(line), "%-12s %7d  %7.1f%%  %6.1f mm  %5.1f mm  %5.1f  %6.1f  %5d  %6.1f%%",
                   s.name.c_str(), s.frames, 100.0 * s.coverage(), s.mean_error_mm, s.std_error_mm, s.median_error_mm,

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/eval/tracking_events.h"
 #include "core/io/groundtruth.h"
 #include "core/io/labels.h"
 
@@ -37,7 +38,7 @@ struct TrackingScore {
   int estimated = 0;           // of those, frames with a hand estimate
   double mean_error_mm = 0.0, std_error_mm = 0.0, median_error_mm = 0.0, max_error_mm = 0.0;
   int reinitialisations = 0;
-  double far_error_mm = 100.0;  // the GUI's event list's threshold (TrackingEventOptions)
+  double far_error_mm = TrackingEventOptions{}.error_threshold_mm;  // the GUI event list's threshold
   int far_frames = 0;           // frames with an estimate farther than far_error_mm from the wrist
   // The longest run of such frames in a row (frames of the ground truth; one without an
   // estimate ends a run); none when far_frames is 0.
