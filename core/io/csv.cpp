@@ -80,7 +80,9 @@ void createDirectories(const std::string& dir) {
   if (ec) throw fileError(dir, "cannot be created: " + ec.message());
 }
 
-std::string formatRounded(double value, double scale) { return formatNumber(std::round(value * scale) / scale + 0.0); }
+double roundedTo(double value, double scale) { return std::round(value * scale) / scale + 0.0; }
+
+std::string formatRounded(double value, double scale) { return formatNumber(roundedTo(value, scale)); }
 
 std::string formatNumber(double value) {
   if (std::isnan(value)) return "";

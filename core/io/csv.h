@@ -32,5 +32,7 @@ std::string joinCsv(const std::vector<std::string>& fields);
 std::string formatNumber(double value);
 // `value` rounded to 1/scale (scale 10: to 0.1), as formatNumber writes it, never "-0".
 std::string formatRounded(double value, double scale);
+// The number formatRounded writes, exactly as strtod reads it back.
+double roundedTo(double value, double scale);
 
 }  // namespace triact

@@ -205,14 +205,38 @@ RunResults readRunResults(const std::string& dir) {
   return r;
 }
 
+namespace {
+
+constexpr double kPerMm = 10.0;     // positions and axes: to 0.1 mm
+constexpr double kPerRadian = 1e4;  // theta
+
+Eigen::Vector3d roundedMm(const Eigen::Vector3d& v) {
+  return {roundedTo(v.x(), kPerMm), roundedTo(v.y(), kPerMm), roundedTo(v.z(), kPerMm)};
+}
+
+}  // namespace
+
+TrackRecord roundedAsWritten(TrackRecord record) {
+  Ellipsoid& e = record.ellipsoid;
+  e.center = roundedMm(e.center);
+  e.axes = roundedMm(e.axes);
+  e.theta = roundedTo(e.theta, kPerRadian);
+  return record;
+}
+
+HandRecord roundedAsWritten(HandRecord record) {
+  record.wrist = roundedMm(record.wrist);
+  return record;
+}
+
 void writeTracksCsv(const std::string& path, const std::vector<TrackRecord>& tracks) {
   std::string text = joinCsv(kTracksHeader) + "\n";
   for (const auto& r : tracks) {
     const Ellipsoid& e = r.ellipsoid;
-    text += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + formatRounded(e.center.x(), 10) + "," +
-            formatRounded(e.center.y(), 10) + "," + formatRounded(e.center.z(), 10) + "," +
-            formatRounded(e.theta, 1e4) + "," + formatRounded(e.axes.x(), 10) + "," + formatRounded(e.axes.y(), 10) +
-            "," + formatRounded(e.axes.z(), 10) + "\n";
+    text += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + formatRounded(e.center.x(), kPerMm) +
+            "," + formatRounded(e.center.y(), kPerMm) + "," + formatRounded(e.center.z(), kPerMm) + "," +
+            formatRounded(e.theta, kPerRadian) + "," + formatRounded(e.axes.x(), kPerMm) + "," +
+            formatRounded(e.axes.y(), kPerMm) + "," + formatRounded(e.axes.z(), kPerMm) + "\n";
   }
   writeFileAtomic(path, text);
 }
@@ -220,8 +244,9 @@ void writeTracksCsv(const std::string& path, const std::vector<TrackRecord>& tra
 void writeHandCsv(const std::string& path, const std::vector<HandRecord>& hand) {
   std::string text = joinCsv(kHandHeader) + "\n";
   for (const auto& r : hand)
-    text += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + formatRounded(r.wrist.x(), 10) + "," +
-            formatRounded(r.wrist.y(), 10) + "," + formatRounded(r.wrist.z(), 10) + "," + (r.reinit ? "1" : "0") + "\n";
+    text += std::to_string(r.frame) + "," + std::to_string(r.track_id) + "," + formatRounded(r.wrist.x(), kPerMm) +
+            "," + formatRounded(r.wrist.y(), kPerMm) + "," + formatRounded(r.wrist.z(), kPerMm) + "," +
+            (r.reinit ? "1" : "0") + "\n";
   writeFileAtomic(path, text);
 }
 

@@ -63,9 +63,15 @@ bool hasRunResults(const std::string& dir);
 // segments.csv optional. Throws triact::Error naming the file and line at fault.
 RunResults readRunResults(const std::string& dir);
 
-// Write tracks.csv and hand.csv, as sequence-format.md defines them, atomically (positions in
-// mm to 0.1, theta in radians to 1e-4).
+// Write tracks.csv and hand.csv, as sequence-format.md defines them, atomically (positions and
+// axes in mm to 0.1, theta in radians to 1e-4).
 void writeTracksCsv(const std::string& path, const std::vector<TrackRecord>& tracks);
 void writeHandCsv(const std::string& path, const std::vector<HandRecord>& hand);
+
+// A record as the file holds it, to the bit what readRunResults gives back: a run keeps its
+// records this way, so that what it shows and recognises is what a later reader of its
+// files gets (`triact recognise` over a run's tracks gives the run's recognition).
+TrackRecord roundedAsWritten(TrackRecord record);
+HandRecord roundedAsWritten(HandRecord record);
 
 }  // namespace triact

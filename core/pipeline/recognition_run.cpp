@@ -125,14 +125,25 @@ void keepRecordedReferences(RecognitionModel& model, const RecognitionModel& fro
   }
 }
 
+std::vector<TrackPosition> TrackPositionFeed::next(const TrackRecord* begin, const TrackRecord* end) {
+  std::vector<TrackPosition> positions;
+  for (const TrackRecord* r = begin; r != end; ++r) {
+    const auto [it, first] = last_.emplace(r->track_id, r->ellipsoid.center);
+    positions.push_back({r->track_id, r->ellipsoid.center, first || it->second != r->ellipsoid.center});
+    it->second = r->ellipsoid.center;
+  }
+  return positions;
+}
+
 std::map<int, std::vector<TrackPosition>> trackPositionsByFrame(const RunResults& results) {
   std::map<int, std::vector<TrackPosition>> by_frame;
-  std::map<int, Eigen::Vector3d> last;  // by track id
-  for (const auto& r : results.tracks) {
-    const auto it = last.find(r.track_id);
-    const bool observed = it == last.end() || it->second != r.ellipsoid.center;
-    last[r.track_id] = r.ellipsoid.center;
-    by_frame[r.frame].push_back({r.track_id, r.ellipsoid.center, observed});
+  TrackPositionFeed feed;
+  const TrackRecord* rows = results.tracks.data();
+  for (size_t i = 0, n = results.tracks.size(); i < n;) {
+    size_t j = i;
+    while (j < n && rows[j].frame == rows[i].frame) ++j;
+    by_frame[rows[i].frame] = feed.next(rows + i, rows + j);
+    i = j;
   }
   return by_frame;
 }

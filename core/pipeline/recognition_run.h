@@ -43,9 +43,21 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& sequence_dir
 // of states `model` lacks are dropped).
 void keepRecordedReferences(RecognitionModel& model, const RecognitionModel& from);
 
-// The tracks of `results` (tracks.csv) by frame, as the recogniser takes them. The file does
-// not say which tracks the tracker observed; it keeps an unobserved track where it was, so a
-// track that has not moved since its previous row counts as unobserved.
+// Stage 3's input from the rows of tracks.csv, a frame at a time: what `triact run` gives the
+// recogniser as it tracks, and `triact recognise` as it reads a run's tracks back, so that both
+// recognise the same (with the same model, options and seed). The file does not say which
+// tracks the tracker observed; it keeps an unobserved track where it was, so a track that has
+// not moved since its previous row counts as unobserved.
+class TrackPositionFeed {
+ public:
+  // The rows of the next frame, [begin, end).
+  std::vector<TrackPosition> next(const TrackRecord* begin, const TrackRecord* end);
+
+ private:
+  std::map<int, Eigen::Vector3d> last_;  // by track id
+};
+
+// The tracks of `results` (tracks.csv) by frame, as the recogniser takes them (TrackPositionFeed).
 std::map<int, std::vector<TrackPosition>> trackPositionsByFrame(const RunResults& results);
 
 // The palm's centre of the ground-truth hand, where the hand's track centre belongs: 0.42 of

@@ -7,6 +7,7 @@
 
 #include "core/io/csv.h"
 #include "core/io/labels.h"
+#include "core/pipeline/recognition_run.h"
 #include "core/recognition/segments.h"
 #include "core/util/error.h"
 
@@ -34,6 +35,7 @@ RunResult RunController::run(const Progress& progress) {
   }
   RunResult result;
   std::unique_ptr<Recogniser> recogniser;
+  TrackPositionFeed feed;
   if (model_) {
     if (!seq.hasTask()) throw Error(seq.path() + ": recognition needs task.yaml (the task's actions and their locations)");
     const Eigen::Vector3d up = -seq.rig().cam(0).R.row(1).transpose();  // cam0's image up, world
@@ -55,11 +57,15 @@ RunResult RunController::run(const Progress& progress) {
     if (i + 1 < frames.size()) next = load(frames[i + 1]);
     const SceneFlowFrame sf = sceneflow.process(frame, seq.timeMs(frame), images);
     const TrackerFrame tf = tracker.step(sf, images);
-    for (const auto& t : tf.tracks) result.tracks.push_back({frame, t.id, t.ellipsoid});
-    if (tf.hand) result.hand.push_back({frame, tf.hand_track, *tf.hand, tf.hand_reinitialised});
+    // The records as their files will hold them, and stage 3 from those: `triact recognise`
+    // over the files gives this run's recognition again.
+    const size_t first_row = result.tracks.size();
+    for (const auto& t : tf.tracks) result.tracks.push_back(roundedAsWritten(TrackRecord{frame, t.id, t.ellipsoid}));
+    if (tf.hand)
+      result.hand.push_back(roundedAsWritten(HandRecord{frame, tf.hand_track, *tf.hand, tf.hand_reinitialised}));
     if (recogniser) {
-      std::vector<TrackPosition> positions;
-      for (const auto& t : tf.tracks) positions.push_back({t.id, t.ellipsoid.center, t.observed});
+      const TrackRecord* rows = result.tracks.data();
+      const std::vector<TrackPosition> positions = feed.next(rows + first_row, rows + result.tracks.size());
       result.recognition.push_back(recogniser->step(frame, seq.timeMs(frame) / 1000.0, positions));
     }
     ++result.frames;

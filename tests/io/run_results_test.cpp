@@ -126,5 +126,37 @@ TEST(RunResults, MissingStageOneTwoFilesAreErrors) {
   EXPECT_ERROR_WITH(readRunResults(dir.path()), "segments.csv", "without recognition.csv");
 }
 
+TEST(RunResults, ARecordRoundedAsWrittenIsWhatTheFileReadsBackToTheBit) {
+  TempDir dir;
+  std::vector<TrackRecord> tracks;
+  std::vector<HandRecord> hand;
+  for (int i = 0; i < 200; ++i) {
+    const double x = -987.654321 + 13.37 * i, y = 0.049999 * i - 4.95, z = 2500.0 + 1.0 / (i + 3);
+    TrackRecord t;
+    t.frame = i;
+    t.track_id = 1 + i % 3;
+    t.ellipsoid.center = Eigen::Vector3d(x, y, z);
+    t.ellipsoid.axes = Eigen::Vector3d(60.04 + 0.01 * i, 40.05, 49.95);
+    t.ellipsoid.theta = -1.23456789 + 0.0123 * i;
+    tracks.push_back(t);
+    hand.push_back({i, t.track_id, Eigen::Vector3d(y, z, x), i % 7 == 0});
+  }
+  writeTracksCsv(dir.file("tracks.csv"), tracks);
+  writeHandCsv(dir.file("hand.csv"), hand);
+  const RunResults r = readRunResults(dir.path());
+  ASSERT_EQ(r.tracks.size(), tracks.size());
+  ASSERT_EQ(r.hand.size(), hand.size());
+  for (size_t i = 0; i < tracks.size(); ++i) {
+    const TrackRecord t = roundedAsWritten(tracks[i]);
+    EXPECT_EQ(t.ellipsoid.center, r.tracks[i].ellipsoid.center) << i;  // exactly, not nearly
+    EXPECT_EQ(t.ellipsoid.axes, r.tracks[i].ellipsoid.axes) << i;
+    EXPECT_EQ(t.ellipsoid.theta, r.tracks[i].ellipsoid.theta) << i;
+    EXPECT_NE(t.ellipsoid.center, tracks[i].ellipsoid.center) << i;  // it was rounded
+    EXPECT_EQ(roundedAsWritten(hand[i]).wrist, r.hand[i].wrist) << i;
+    EXPECT_EQ(roundedAsWritten(t).ellipsoid.center, t.ellipsoid.center) << i;  // once is enough
+  }
+  EXPECT_EQ(roundedAsWritten(tracks[0]).ellipsoid.center.x(), -987.7);
+}
+
 }  // namespace
 }  // namespace triact
