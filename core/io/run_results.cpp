@@ -6,6 +6,7 @@
 #include <fstream>
 
 #include "core/io/csv.h"
+#include "core/io/yaml.h"
 #include "core/util/error.h"
 #include "core/util/strings.h"
 
@@ -201,6 +202,16 @@ RunResults readRunResults(const std::string& dir) {
     // A run without stage 3 removes both; segments alone are left over from something else.
     if (!r.hasRecognition()) throw fileError(segments, "without recognition.csv, whose classes it names");
     r.segments = readSegments(segments, r.classes);
+  }
+  const std::string options = join(dir, "options.yaml");
+  if (fs::exists(options, ec)) {
+    const cv::FileStorage yaml = openYaml(options);
+    const cv::FileNode frames = yaml["frames"];
+    if (!frames.empty()) {
+      if (!frames.isInt() || static_cast<int>(frames) < 0)
+        throw fileError(options, "'frames' is not a count of frames (an integer >= 0)");
+      r.frames = static_cast<int>(frames);
+    }
   }
   return r;
 }

@@ -41,6 +41,9 @@ struct RecognitionRecord {
 
 struct RunResults {
   std::string dir;
+  // How many of the sequence's frames the run processed, from the first (options.yaml's
+  // `frames`; a run with --max-frames stops early); -1: not recorded.
+  int frames = -1;
   std::vector<TrackRecord> tracks;  // by frame, increasing
   std::vector<HandRecord> hand;     // by frame, increasing, one per frame at most
   // Stage 3; empty when recognition.csv is missing (a run of stages 1-2 only).
@@ -59,8 +62,9 @@ struct RunResults {
 
 // True when `dir` holds a run's results (its tracks.csv or hand.csv).
 bool hasRunResults(const std::string& dir);
-// Reads the results in `dir`. tracks.csv and hand.csv are required, recognition.csv and
-// segments.csv optional. Throws triact::Error naming the file and line at fault.
+// Reads the results in `dir`. tracks.csv and hand.csv are required, recognition.csv,
+// segments.csv and options.yaml optional. Throws triact::Error naming the file (and line) at
+// fault.
 RunResults readRunResults(const std::string& dir);
 
 // Write tracks.csv and hand.csv, as sequence-format.md defines them, atomically (positions and

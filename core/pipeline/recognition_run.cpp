@@ -176,7 +176,8 @@ std::vector<RecognitionFrame> recogniseTracks(const Sequence& seq, const RunResu
   const std::map<int, std::vector<TrackPosition>> by_frame = trackPositionsByFrame(results);
   Recogniser recogniser(model, seq.task(), -seq.rig().cam(0).R.row(1).transpose(), options);
   std::vector<RecognitionFrame> frames;
-  const auto& all = seq.frames();
+  std::vector<int> all = seq.frames();
+  if (results.frames >= 0 && static_cast<size_t>(results.frames) < all.size()) all.resize(results.frames);  // the run's
   frames.reserve(all.size());
   for (size_t i = 0; i < all.size(); ++i) {
     if (progress.stopRequested()) throw Error("recognise: stopped; nothing written for " + seq.path());

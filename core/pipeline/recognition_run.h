@@ -70,7 +70,8 @@ Eigen::Vector3d truePalm(const HandGroundTruth& truth);
 // the other tracks stay. Throws triact::Error when the sequence has no such ground truth.
 RunResults withTrueHand(const Sequence& sequence, RunResults results);
 
-// Stage 3 over every frame of `sequence` with the tracks of `results` (tracks.csv).
+// Stage 3 over every frame of `sequence` that the run of `results` processed (all, when it
+// does not say), with its tracks (tracks.csv).
 // Throws triact::Error when stopped.
 std::vector<RecognitionFrame> recogniseTracks(const Sequence& sequence, const RunResults& results,
                                               const RecognitionModel& model, const RecognitionOptions& options,

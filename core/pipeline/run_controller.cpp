@@ -78,6 +78,7 @@ RunResult RunController::run(const Progress& progress) {
 
 RunResults toRunResults(const RunResult& result) {
   RunResults r;
+  r.frames = result.frames;
   r.tracks = result.tracks;
   r.hand = result.hand;
   return r;

@@ -317,10 +317,12 @@ TEST(Cli, TrainRecogniseAndEvalTheRecognition) {
   const Result full = run({"run", seq, "--model", model, "--max-frames", "20"});
   ASSERT_EQ(full.status, 0) << full.err;
   EXPECT_TRUE(std::filesystem::exists(seq + "/triact/segments.csv"));
-  // Stage 3 again over that run's tracks gives the run's own recognition, to the last digit.
+  // Stage 3 again over that run's tracks gives the run's own recognition, to the last digit,
+  // over the frames that the run processed.
   const std::string run_rec = test::readText(seq + "/triact/recognition.csv");
+  EXPECT_EQ(lines(run_rec), 21);
   ASSERT_EQ(run({"recognise", seq, "--model", model}).status, 0);
-  EXPECT_EQ(test::readText(seq + "/triact/recognition.csv").substr(0, run_rec.size()), run_rec);
+  EXPECT_EQ(test::readText(seq + "/triact/recognition.csv"), run_rec);
   test::writeText(model + "/model.json", "{\"format\": \"triact-model\", \"version\": 2}");
   const Result bad = run({"recognise", seq, "--model", model});
   EXPECT_EQ(bad.status, 1);

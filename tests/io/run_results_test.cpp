@@ -158,5 +158,17 @@ TEST(RunResults, ARecordRoundedAsWrittenIsWhatTheFileReadsBackToTheBit) {
   EXPECT_EQ(roundedAsWritten(tracks[0]).ellipsoid.center.x(), -987.7);
 }
 
+TEST(RunResults, HowManyFramesTheRunProcessedComesFromItsOptions) {
+  TempDir dir;
+  writeStages12(dir);
+  EXPECT_EQ(readRunResults(dir.path()).frames, -1);  // not recorded
+  test::writeText(dir.file("options.yaml"), "%YAML:1.0\n---\nsequence: \"s\"\nframes: 4\nseconds: 0.5\n");
+  EXPECT_EQ(readRunResults(dir.path()).frames, 4);
+  test::writeText(dir.file("options.yaml"), "%YAML:1.0\n---\nframes: many\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "options.yaml", "frames");
+  test::writeText(dir.file("options.yaml"), "%YAML:1.0\n---\nframes: -2\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "options.yaml", "frames");
+}
+
 }  // namespace
 }  // namespace triact
