@@ -94,6 +94,12 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const 
       const RunResult result = controller.run(progress);  // throws when stopped
       writeRunResult(results.string(), result, pipeline, dir);
       if (log) log("tracked " + dir + " (" + std::to_string(result.frames) + " frames) into " + results.string());
+    } else if (log) {
+      const int run_frames = readRunResults(results.string()).frames;
+      const size_t all = seq->frames().size();
+      if (run_frames >= 0 && static_cast<size_t>(run_frames) < all)
+        log("note: the run in " + results.string() + " tracked " + std::to_string(run_frames) + " of " +
+            std::to_string(all) + " frames; training learns from those (run it again without --max-frames for all)");
     }
     sequences.push_back(trainingSequence(*seq, results.string(), options.window));
   }

@@ -323,6 +323,9 @@ TEST(Cli, TrainRecogniseAndEvalTheRecognition) {
   EXPECT_EQ(lines(run_rec), 21);
   ASSERT_EQ(run({"recognise", seq, "--model", model}).status, 0);
   EXPECT_EQ(test::readText(seq + "/triact/recognition.csv"), run_rec);
+  // Training from that run learns from its 20 frames only, and says so (here too few for every state).
+  const Result partial = run({"train", seq, "--model", dir.file("model20")});
+  EXPECT_NE(partial.out.find("tracked 20 of 330 frames"), std::string::npos) << partial.out;
   test::writeText(model + "/model.json", "{\"format\": \"triact-model\", \"version\": 2}");
   const Result bad = run({"recognise", seq, "--model", model});
   EXPECT_EQ(bad.status, 1);
