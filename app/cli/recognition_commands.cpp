@@ -91,8 +91,8 @@ bool scoreRecognitionOf(const std::vector<std::string>& sequences, const std::st
     if (!seq->hasLabels()) throw Error(dir + ": has no labels.csv to score the recognition against");
     RecognitionInput in;
     in.name = seq->name();
-    in.truth = seq->labels();
     const RunResults run = readRunResults(res.string());
+    in.truth = segmentsUpTo(seq->labels(), lastRunFrame(run.frames, seq->frames()));  // what the run covered
     in.recognised = run.segments;
     for (int f : seq->frames()) in.time_ms[f] = seq->timeMs(f);
     for (const auto& r : run.recognition) in.safety[r.frame] = r.safety;

@@ -8,6 +8,7 @@
 #include "app/cli/stop.h"
 #include "core/eval/tracking_eval.h"
 #include "core/io/csv.h"
+#include "core/io/run_results.h"
 #include "core/util/error.h"
 #include "core/util/strings.h"
 
@@ -79,15 +80,25 @@ int runRun(const RunCommand& cmd, bool progress, std::ostream& out, std::ostream
 
 int runEval(const EvalCommand& cmd, std::ostream& out, std::ostream& err) {
   std::vector<TrackingScore> scores;
+  std::string partial;  // the runs that processed only part of their sequence
   for (const auto& dir : cmd.sequences) {
     const auto seq = Sequence::open(dir);
     if (!seq->hasGroundTruth()) throw Error(dir + ": has no groundtruth.csv to score against");
-    const std::string hand = (fs::path(dir) / (cmd.results.empty() ? "triact" : cmd.results) / "hand.csv").string();
+    const fs::path results = fs::path(dir) / (cmd.results.empty() ? "triact" : cmd.results);
+    const std::string hand = (results / "hand.csv").string();
     if (!fs::exists(hand)) throw Error(hand + ": is missing; run 'triact run " + dir + "' first");
-    scores.push_back(scoreTracking(seq->name(), readHandCsv(hand), seq->groundTruth(), seq->labels()));
+    // A run with --max-frames is scored over the frames it processed.
+    const int run_frames = readRunFrames(results.string());
+    const int last = lastRunFrame(run_frames, seq->frames());
+    GroundTruth truth = seq->groundTruth();
+    truth.erase(truth.upper_bound(last), truth.end());
+    if (!seq->frames().empty() && last < seq->frames().back())
+      partial += "  " + seq->name() + ": the run processed " + std::to_string(run_frames) + " of " +
+                 std::to_string(seq->frames().size()) + " frames; scored over those\n";
+    scores.push_back(scoreTracking(seq->name(), readHandCsv(hand), truth, segmentsUpTo(seq->labels(), last)));
   }
   out << "Tracking of the working hand (the paper's Fig. 5): distance of the estimated wrist to the ground truth\n";
-  out << formatTrackingScores(scores);
+  out << formatTrackingScores(scores) << partial;
   RecognitionScore recognition;
   const bool has_recognition = scoreRecognitionOf(cmd.sequences, cmd.results.empty() ? "triact" : cmd.results, recognition);
   if (has_recognition) {

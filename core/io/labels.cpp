@@ -74,4 +74,12 @@ std::string labelAt(const std::vector<Segment>& segments, int frame) {
   return frame <= it->end_frame ? it->action : "";
 }
 
+std::vector<Segment> segmentsUpTo(std::vector<Segment> segments, int last) {
+  segments.erase(
+      std::remove_if(segments.begin(), segments.end(), [last](const Segment& s) { return s.begin_frame > last; }),
+      segments.end());
+  for (auto& s : segments) s.end_frame = std::min(s.end_frame, last);
+  return segments;
+}
+
 }  // namespace triact

@@ -25,5 +25,7 @@ void checkLabels(const std::vector<Segment>& segments, const Task& task, const s
 void writeLabels(const std::string& path, const std::vector<Segment>& segments, bool keep_backup = false);
 // The action of `frame`, or "" when no segment covers it.
 std::string labelAt(const std::vector<Segment>& segments, int frame);
+// The segments up to frame `last` (inclusive): later ones dropped, one across it cut there.
+std::vector<Segment> segmentsUpTo(std::vector<Segment> segments, int last);
 
 }  // namespace triact

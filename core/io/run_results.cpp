@@ -203,17 +203,26 @@ RunResults readRunResults(const std::string& dir) {
     if (!r.hasRecognition()) throw fileError(segments, "without recognition.csv, whose classes it names");
     r.segments = readSegments(segments, r.classes);
   }
-  const std::string options = join(dir, "options.yaml");
-  if (fs::exists(options, ec)) {
-    const cv::FileStorage yaml = openYaml(options);
-    const cv::FileNode frames = yaml["frames"];
-    if (!frames.empty()) {
-      if (!frames.isInt() || static_cast<int>(frames) < 0)
-        throw fileError(options, "'frames' is not a count of frames (an integer >= 0)");
-      r.frames = static_cast<int>(frames);
-    }
-  }
+  r.frames = readRunFrames(dir);
   return r;
+}
+
+int readRunFrames(const std::string& dir) {
+  const std::string options = join(dir, "options.yaml");
+  std::error_code ec;
+  if (!fs::exists(options, ec)) return -1;
+  const cv::FileStorage yaml = openYaml(options);
+  const cv::FileNode frames = yaml["frames"];
+  if (frames.empty()) return -1;
+  if (!frames.isInt() || static_cast<int>(frames) < 0)
+    throw fileError(options, "'frames' is not a count of frames (an integer >= 0)");
+  return static_cast<int>(frames);
+}
+
+int lastRunFrame(int run_frames, const std::vector<int>& sequence_frames) {
+  if (sequence_frames.empty() || run_frames == 0) return -1;
+  if (run_frames < 0 || static_cast<size_t>(run_frames) >= sequence_frames.size()) return sequence_frames.back();
+  return sequence_frames[static_cast<size_t>(run_frames) - 1];
 }
 
 namespace {

@@ -67,6 +67,15 @@ bool hasRunResults(const std::string& dir);
 // fault.
 RunResults readRunResults(const std::string& dir);
 
+// How many frames the run in `dir` processed (options.yaml's `frames`), -1 when it does not
+// say (no options.yaml, or one without `frames`). Throws triact::Error naming the file when
+// `frames` is there but not a count.
+int readRunFrames(const std::string& dir);
+// The last frame that a run of `run_frames` frames (RunResults::frames) processed of a
+// sequence with the (sorted) frames `sequence_frames`: the sequence's last when the run
+// processed all or does not say; -1 when it processed none.
+int lastRunFrame(int run_frames, const std::vector<int>& sequence_frames);
+
 // Write tracks.csv and hand.csv, as sequence-format.md defines them, atomically (positions and
 // axes in mm to 0.1, theta in radians to 1e-4).
 void writeTracksCsv(const std::string& path, const std::vector<TrackRecord>& tracks);

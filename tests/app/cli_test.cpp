@@ -248,6 +248,13 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   ASSERT_EQ(e.status, 0) << e.err;
   EXPECT_NE(e.out.find("Fig. 5"), std::string::npos);
   EXPECT_NE(test::readText(dir.file("eval.json")).find("\"mean_error_mm\""), std::string::npos);
+  // A run of part of the sequence is scored over the frames it processed, and eval says so.
+  ASSERT_EQ(run({"run", seq, "--model", "none", "--max-frames", "10"}).status, 0);
+  const Result part = run({"eval", seq, "--json", dir.file("part.json")});
+  ASSERT_EQ(part.status, 0) << part.err;
+  EXPECT_NE(part.out.find("the run processed 10 of 40 frames"), std::string::npos) << part.out;
+  const auto part_json = nlohmann::json::parse(test::readText(dir.file("part.json")));
+  EXPECT_EQ(part_json["tracking"][0]["frames"].get<int>(), 10) << part.out;
   // Bad input: a hand point that is no point, a sequence without results.
   EXPECT_EQ(run({"run", seq, "--hand", "1,2"}).status, 1);
   ASSERT_EQ(run({"synth", dir.file("other"), "--frames", "2", "--width", "64", "--height", "48", "--focal", "80"}).status, 0);

@@ -49,5 +49,13 @@ TEST(Labels, WriteIsAtomicWithBackup) {
                     "overlaps");
 }
 
+TEST(Labels, SegmentsUpToAFrameAreCutThereAndLaterOnesDropped) {
+  const std::vector<Segment> labels = {{0, 9, "transfer"}, {10, 30, "screw1"}, {31, 40, "transfer"}};
+  EXPECT_EQ(segmentsUpTo(labels, 40), labels);
+  EXPECT_EQ(segmentsUpTo(labels, 20), (std::vector<Segment>{{0, 9, "transfer"}, {10, 20, "screw1"}}));
+  EXPECT_EQ(segmentsUpTo(labels, 10), (std::vector<Segment>{{0, 9, "transfer"}, {10, 10, "screw1"}}));
+  EXPECT_TRUE(segmentsUpTo(labels, -1).empty());
+}
+
 }  // namespace
 }  // namespace triact

@@ -164,6 +164,13 @@ TEST(RunResults, HowManyFramesTheRunProcessedComesFromItsOptions) {
   EXPECT_EQ(readRunResults(dir.path()).frames, -1);  // not recorded
   test::writeText(dir.file("options.yaml"), "%YAML:1.0\n---\nsequence: \"s\"\nframes: 4\nseconds: 0.5\n");
   EXPECT_EQ(readRunResults(dir.path()).frames, 4);
+  // Its last frame, of a sequence with frames 0, 1, 3, 4, 7 (dropped frames in between).
+  const std::vector<int> frames = {0, 1, 3, 4, 7};
+  EXPECT_EQ(lastRunFrame(4, frames), 4);
+  EXPECT_EQ(lastRunFrame(5, frames), 7);
+  EXPECT_EQ(lastRunFrame(9, frames), 7);
+  EXPECT_EQ(lastRunFrame(-1, frames), 7);  // not recorded: all
+  EXPECT_EQ(lastRunFrame(0, frames), -1);
   test::writeText(dir.file("options.yaml"), "%YAML:1.0\n---\nframes: many\n");
   EXPECT_ERROR_WITH(readRunResults(dir.path()), "options.yaml", "frames");
   test::writeText(dir.file("options.yaml"), "%YAML:1.0\n---\nframes: -2\n");
