@@ -242,8 +242,9 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   EXPECT_NE(test::readText(seq + "/triact/options.yaml").find("dis_finest_scale: -1"), std::string::npos);
   const auto sequence = Sequence::open(seq);
   const TrackingScore score = scoreTracking("seq", hand, sequence->groundTruth());
-  // A bound that holds for this first version of the tracker (issue 4's goal is 45 mm).
-  EXPECT_LT(score.mean_error_mm, 150.0);
+  // The tracker makes 38 mm of it (max 60 mm); issue 4's goal is 45 mm on the benchmark set.
+  EXPECT_LT(score.mean_error_mm, 60.0);
+  EXPECT_LT(score.max_error_mm, 120.0);
   const Result e = run({"eval", seq, "--json", dir.file("eval.json")});
   ASSERT_EQ(e.status, 0) << e.err;
   EXPECT_NE(e.out.find("Fig. 5"), std::string::npos);
