@@ -1,6 +1,7 @@
 #include "app/cli/tracking_commands.h"
 
 #include <filesystem>
+#include <map>
 #include <ostream>
 
 #include "app/cli/progress_printer.h"
@@ -95,7 +96,10 @@ int runEval(const EvalCommand& cmd, std::ostream& out, std::ostream& err) {
     if (!seq->frames().empty() && last < seq->frames().back())
       partial += "  " + seq->name() + ": the run processed " + std::to_string(run_frames) + " of " +
                  std::to_string(seq->frames().size()) + " frames; scored over those\n";
-    scores.push_back(scoreTracking(seq->name(), readHandCsv(hand), truth, segmentsUpTo(seq->labels(), last)));
+    std::map<int, bool> hidden;  // where cam0 did not see the true hand, when the sequence has its depth
+    if (seq->numDepthFrames() > 0)
+      hidden = handHiddenInCam0(truth, seq->rig().cam(0), [&seq](int frame) { return seq->depth(frame); });
+    scores.push_back(scoreTracking(seq->name(), readHandCsv(hand), truth, segmentsUpTo(seq->labels(), last), hidden));
   }
   out << "Tracking of the working hand (the paper's Fig. 5): distance of the estimated wrist to the ground truth\n";
   out << formatTrackingScores(scores) << partial;

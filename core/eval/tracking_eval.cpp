@@ -29,10 +29,36 @@ std::vector<HandEstimate> readHandCsv(const std::string& path) {
   return out;
 }
 
+std::map<int, bool> handHiddenInCam0(const GroundTruth& gt, const Camera& cam0,
+                                     const std::function<cv::Mat(int)>& depth, double margin_mm) {
+  std::map<int, bool> hidden;
+  for (const auto& [frame, g] : gt) {
+    if (!g.hasWristAndFingertip()) continue;
+    const cv::Mat d = depth(frame);
+    if (d.empty()) continue;
+    int behind = 0;
+    for (double along : {0.2, 0.4, 0.6, 0.8}) {
+      const Eigen::Vector3d p = g.wrist + along * (g.fingertip - g.wrist);
+      const double z = cam0.depth(p);
+      const Eigen::Vector2d px = z > 0.0 ? cam0.project(p) : Eigen::Vector2d(-1.0, -1.0);
+      const int u = static_cast<int>(std::lround(px.x())), v = static_cast<int>(std::lround(px.y()));
+      if (u < 0 || v < 0 || u >= d.cols || v >= d.rows) {
+        ++behind;  // out of sight
+        continue;
+      }
+      const uint16_t seen = d.at<uint16_t>(v, u);
+      if (seen > 0 && seen < z - margin_mm) ++behind;
+    }
+    hidden[frame] = behind >= 2;
+  }
+  return hidden;
+}
+
 TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstimate>& hand, const GroundTruth& gt,
-                            const std::vector<Segment>& labels) {
+                            const std::vector<Segment>& labels, const std::map<int, bool>& hidden) {
   TrackingScore s;
   s.name = name;
+  if (!hidden.empty()) s.hidden_frames = 0;
   std::map<int, const HandEstimate*> by_frame;
   for (const auto& h : hand) {
     by_frame[h.frame] = &h;
@@ -65,9 +91,17 @@ TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstim
     const std::string action = labelAt(labels, frame);
     for (auto& a : s.by_action)
       if (a.action == action) ++a.frames, a.mean_error_mm += error;
+    if (const auto h = hidden.find(frame); h != hidden.end()) {
+      if (h->second)
+        ++s.hidden_frames, s.hidden_error_mm += error;
+      else
+        ++s.visible_frames, s.visible_error_mm += error;
+    }
   }
   for (auto& a : s.by_action)
     if (a.frames > 0) a.mean_error_mm /= a.frames;
+  if (s.hidden_frames > 0) s.hidden_error_mm /= s.hidden_frames;
+  if (s.visible_frames > 0) s.visible_error_mm /= s.visible_frames;
   if (!errors.empty()) {
     double sum = 0.0, sum2 = 0.0;
     for (double e : errors) sum += e, sum2 += e * e;
@@ -88,6 +122,12 @@ nlohmann::json TrackingScore::toJson() const {
     if (a.frames > 0) mean = a.mean_error_mm;
     actions.push_back({{"action", a.action}, {"frames", a.frames}, {"mean_error_mm", mean}});
   }
+  nlohmann::json visibility = nullptr;
+  if (hidden_frames >= 0) {
+    visibility = {{"hidden_frames", hidden_frames}, {"visible_frames", visible_frames}};
+    visibility["hidden_error_mm"] = hidden_frames > 0 ? nlohmann::json(hidden_error_mm) : nlohmann::json(nullptr);
+    visibility["visible_error_mm"] = visible_frames > 0 ? nlohmann::json(visible_error_mm) : nlohmann::json(nullptr);
+  }
   return {{"name", name},
           {"frames", frames},
           {"estimated", estimated},
@@ -100,8 +140,62 @@ nlohmann::json TrackingScore::toJson() const {
           {"far_error_mm", far_error_mm},
           {"far_frames", far_frames},
           {"longest_far", longest},
-          {"by_action", actions}};
+          {"by_action", actions},
+          {"cam0_visibility", visibility}};
 }
+
+namespace {
+
+std::string actionTable(const std::vector<TrackingScore>& scores, const std::vector<std::string>& actions) {
+  char line[256];
+  std::string out = "\nmean error (mm) while each labelled action is done\nsequence    ";
+  for (const auto& action : actions) {
+    std::snprintf(line, sizeof(line), " %9s", action.c_str());
+    out += line;
+  }
+  out += "\n";
+  for (const auto& s : scores) {
+    std::snprintf(line, sizeof(line), "%-12s", s.name.c_str());
+    out += line;
+    for (const auto& action : actions) {
+      const auto a = std::find_if(s.by_action.begin(), s.by_action.end(),
+                                  [&](const ActionError& e) { return e.action == action; });
+      if (a != s.by_action.end() && a->frames > 0)
+        std::snprintf(line, sizeof(line), " %9.1f", a->mean_error_mm);
+      else
+        std::snprintf(line, sizeof(line), " %9s", "-");
+      out += line;
+    }
+    out += "\n";
+  }
+  return out;
+}
+
+std::string visibilityTable(const std::vector<TrackingScore>& scores) {
+  char line[256];
+  std::string out =
+      "\nthe true hand hidden from cam0 (its ground-truth depth: a surface nearer than the hand)\n"
+      "sequence      hidden  mean err hidden  mean err visible\n";
+  auto mm = [](int frames, double error) {
+    char text[32] = "-";
+    if (frames > 0) std::snprintf(text, sizeof(text), "%.1f", error);
+    return std::string(text);
+  };
+  for (const auto& s : scores) {
+    if (s.hidden_frames < 0) {
+      std::snprintf(line, sizeof(line), "%-12s       -  (no depth maps)\n", s.name.c_str());
+    } else {
+      const int n = s.hidden_frames + s.visible_frames;
+      std::snprintf(line, sizeof(line), "%-12s  %5.1f%%  %15s  %16s\n", s.name.c_str(),
+                    n ? 100.0 * s.hidden_frames / n : 0.0, mm(s.hidden_frames, s.hidden_error_mm).c_str(),
+                    mm(s.visible_frames, s.visible_error_mm).c_str());
+    }
+    out += line;
+  }
+  return out;
+}
+
+}  // namespace
 
 std::string formatTrackingScores(const std::vector<TrackingScore>& scores) {
   char line[256];
@@ -127,27 +221,9 @@ std::string formatTrackingScores(const std::vector<TrackingScore>& scores) {
   for (const auto& s : scores)
     for (const auto& a : s.by_action)
       if (std::find(actions.begin(), actions.end(), a.action) == actions.end()) actions.push_back(a.action);
-  if (actions.empty()) return out;
-  out += "\nmean error (mm) while each labelled action is done\nsequence    ";
-  for (const auto& action : actions) {
-    std::snprintf(line, sizeof(line), " %9s", action.c_str());
-    out += line;
-  }
-  out += "\n";
-  for (const auto& s : scores) {
-    std::snprintf(line, sizeof(line), "%-12s", s.name.c_str());
-    out += line;
-    for (const auto& action : actions) {
-      const auto a = std::find_if(s.by_action.begin(), s.by_action.end(),
-                                  [&](const ActionError& e) { return e.action == action; });
-      if (a != s.by_action.end() && a->frames > 0)
-        std::snprintf(line, sizeof(line), " %9.1f", a->mean_error_mm);
-      else
-        std::snprintf(line, sizeof(line), " %9s", "-");
-      out += line;
-    }
-    out += "\n";
-  }
+  if (!actions.empty()) out += actionTable(scores, actions);
+  if (std::any_of(scores.begin(), scores.end(), [](const TrackingScore& s) { return s.hidden_frames >= 0; }))
+    out += visibilityTable(scores);
   return out;
 }
 

@@ -5,11 +5,15 @@
 // went wrong: the frames farther off than far_error_mm, the longest run of them, and the
 // mean error while each labelled action was done.
 
+#include <functional>
+#include <map>
 #include <nlohmann/json.hpp>
+#include <opencv2/core.hpp>
 #include <string>
 #include <vector>
 
 #include "core/eval/tracking_events.h"
+#include "core/geometry/camera.h"
 #include "core/io/groundtruth.h"
 #include "core/io/labels.h"
 
@@ -44,14 +48,26 @@ struct TrackingScore {
   // estimate ends a run); none when far_frames is 0.
   int longest_far_begin = -1, longest_far_end = -1;
   std::vector<ActionError> by_action;  // the labels' actions in the order they first occur
+  // [ours] With cam0's ground-truth depth (handHiddenInCam0): of the frames with an estimate,
+  // those whose true hand cam0 did not see, and the mean error then and otherwise; -1: no depth.
+  int hidden_frames = -1, visible_frames = 0;
+  double hidden_error_mm = 0.0, visible_error_mm = 0.0;
   double coverage() const { return frames ? double(estimated) / frames : 0.0; }
   int longestFarFrames() const { return far_frames ? longest_far_end - longest_far_begin + 1 : 0; }
   nlohmann::json toJson() const;
 };
 
-// `labels` (labels.csv, may be empty) gives by_action.
+// Where cam0 did not see the true hand: frame -> hidden, for each frame with a ground-truth
+// wrist and fingertip and a depth map (`depth` of cam0, 16-bit mm, 0 = none; empty: none).
+// Hidden: at least 2 of 4 points along the hand (0.2-0.8 of the way from the wrist to the
+// fingertip) lie behind a surface more than `margin_mm` nearer, or outside the image.
+std::map<int, bool> handHiddenInCam0(const GroundTruth& gt, const Camera& cam0,
+                                     const std::function<cv::Mat(int)>& depth, double margin_mm = 40.0);
+
+// `labels` (labels.csv, may be empty) gives by_action, `hidden` (handHiddenInCam0, may be
+// empty) the hidden and visible errors.
 TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstimate>& hand, const GroundTruth& gt,
-                            const std::vector<Segment>& labels = {});
+                            const std::vector<Segment>& labels = {}, const std::map<int, bool>& hidden = {});
 // The Fig. 5 table; below it, when a score has labels, the mean error per action and sequence.
 std::string formatTrackingScores(const std::vector<TrackingScore>& scores);
 

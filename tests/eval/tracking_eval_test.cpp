@@ -64,5 +64,42 @@ TEST(TrackingScore, CountsTheFramesFarOffTheirLongestRunAndTheErrorPerAction) {
   EXPECT_EQ(formatTrackingScores({close}).find("labelled action"), std::string::npos);
 }
 
+TEST(TrackingScore, SplitsTheErrorWhereCam0DidNotSeeTheTrueHand) {
+  Camera cam0;  // 640 x 480, looking along +z from the origin
+  cam0.K << 500, 0, 320, 0, 500, 240, 0, 0, 1;
+  GroundTruth gt;
+  for (int f = 0; f < 4; ++f) {
+    HandGroundTruth g;
+    g.wrist = Eigen::Vector3d(0, 0, 2000);
+    g.fingertip = Eigen::Vector3d(0, 180, 2000);
+    gt[f] = g;
+  }
+  // Frame 0: no surface seen; 1: a wall 1000 mm in front of the hand; 2: the hand itself; 3: no depth map.
+  auto depth = [](int frame) {
+    if (frame == 3) return cv::Mat();
+    const uint16_t z = frame == 0 ? 0 : frame == 1 ? 1000 : 1995;
+    return cv::Mat(480, 640, CV_16U, cv::Scalar(z));
+  };
+  const auto hidden = handHiddenInCam0(gt, cam0, depth);
+  ASSERT_EQ(hidden.size(), 3u);
+  EXPECT_FALSE(hidden.at(0));
+  EXPECT_TRUE(hidden.at(1));
+  EXPECT_FALSE(hidden.at(2));
+  std::vector<HandEstimate> hand;
+  for (int f = 0; f < 4; ++f) hand.push_back({f, 1, gt[f].wrist + Eigen::Vector3d(10.0 * (f + 1), 0, 0), false});
+  const TrackingScore s = scoreTracking("seq", hand, gt, {}, hidden);
+  EXPECT_EQ(s.hidden_frames, 1);
+  EXPECT_EQ(s.visible_frames, 2);
+  EXPECT_NEAR(s.hidden_error_mm, 20.0, 1e-9);
+  EXPECT_NEAR(s.visible_error_mm, 20.0, 1e-9);  // (10 + 30) / 2
+  EXPECT_EQ(s.toJson()["cam0_visibility"]["hidden_frames"], 1);
+  EXPECT_NE(formatTrackingScores({s}).find("hidden from cam0"), std::string::npos);
+  // Without depth maps there is no verdict, and the table says so.
+  const TrackingScore none = scoreTracking("seq", hand, gt);
+  EXPECT_EQ(none.hidden_frames, -1);
+  EXPECT_TRUE(none.toJson()["cam0_visibility"].is_null());
+  EXPECT_EQ(formatTrackingScores({none}).find("hidden from cam0"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace triact
