@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 #include <map>
+#include <opencv2/core/utility.hpp>
 
 #include "core/io/csv.h"
 #include "core/util/error.h"
@@ -31,26 +32,35 @@ std::vector<HandEstimate> readHandCsv(const std::string& path) {
 
 std::map<int, bool> handHiddenInCam0(const GroundTruth& gt, const Camera& cam0,
                                      const std::function<cv::Mat(int)>& depth, double margin_mm) {
-  std::map<int, bool> hidden;
-  for (const auto& [frame, g] : gt) {
-    if (!g.hasWristAndFingertip()) continue;
-    const cv::Mat d = depth(frame);
-    if (d.empty()) continue;
-    int behind = 0;
-    for (double along : {0.2, 0.4, 0.6, 0.8}) {
-      const Eigen::Vector3d p = g.wrist + along * (g.fingertip - g.wrist);
-      const double z = cam0.depth(p);
-      const Eigen::Vector2d px = z > 0.0 ? cam0.project(p) : Eigen::Vector2d(-1.0, -1.0);
-      const int u = static_cast<int>(std::lround(px.x())), v = static_cast<int>(std::lround(px.y()));
-      if (u < 0 || v < 0 || u >= d.cols || v >= d.rows) {
-        ++behind;  // out of sight
-        continue;
+  std::vector<std::pair<int, const HandGroundTruth*>> frames;
+  for (const auto& [frame, g] : gt)
+    if (g.hasWristAndFingertip()) frames.emplace_back(frame, &g);
+  std::vector<int> verdict(frames.size(), -1);  // -1: no depth map, 0: seen, 1: hidden
+  // The depth maps are decoded in parallel; each frame's verdict is its own.
+  cv::parallel_for_(cv::Range(0, static_cast<int>(frames.size())), [&](const cv::Range& range) {
+    for (int k = range.start; k < range.end; ++k) {
+      const HandGroundTruth& g = *frames[static_cast<size_t>(k)].second;
+      const cv::Mat d = depth(frames[static_cast<size_t>(k)].first);
+      if (d.empty()) continue;
+      int behind = 0;
+      for (double along : {0.2, 0.4, 0.6, 0.8}) {
+        const Eigen::Vector3d p = g.wrist + along * (g.fingertip - g.wrist);
+        const double z = cam0.depth(p);
+        const Eigen::Vector2d px = z > 0.0 ? cam0.project(p) : Eigen::Vector2d(-1.0, -1.0);
+        const int u = static_cast<int>(std::lround(px.x())), v = static_cast<int>(std::lround(px.y()));
+        if (u < 0 || v < 0 || u >= d.cols || v >= d.rows) {
+          ++behind;  // out of sight
+          continue;
+        }
+        const uint16_t seen = d.at<uint16_t>(v, u);
+        if (seen > 0 && seen < z - margin_mm) ++behind;
       }
-      const uint16_t seen = d.at<uint16_t>(v, u);
-      if (seen > 0 && seen < z - margin_mm) ++behind;
+      verdict[static_cast<size_t>(k)] = behind >= 2;
     }
-    hidden[frame] = behind >= 2;
-  }
+  });
+  std::map<int, bool> hidden;
+  for (size_t k = 0; k < frames.size(); ++k)
+    if (verdict[k] >= 0) hidden[frames[k].first] = verdict[k] == 1;
   return hidden;
 }
 

@@ -61,6 +61,7 @@ struct TrackingScore {
 // wrist and fingertip and a depth map (`depth` of cam0, 16-bit mm, 0 = none; empty: none).
 // Hidden: at least 2 of 4 points along the hand (0.2-0.8 of the way from the wrist to the
 // fingertip) lie behind a surface more than `margin_mm` nearer, or outside the image.
+// `depth` is called from several threads at once.
 std::map<int, bool> handHiddenInCam0(const GroundTruth& gt, const Camera& cam0,
                                      const std::function<cv::Mat(int)>& depth, double margin_mm = 40.0);
 
