@@ -90,6 +90,7 @@ int main(int argc, char** argv) {
     });
     // Give the views a moment to paint (the 3D view renders on the first paint).
     QTimer::singleShot(700, [&] {
+      window.waitForBackgroundWork();  // the events list complete, as a person sees it a moment later
       if (!window.exportScreenshot(&window, screenshot)) status = 1;
       QApplication::exit(status);
     });

@@ -27,7 +27,8 @@ void EventList::setEvents(const std::vector<TrackingEvent>& events) {
   clear();
   for (const TrackingEvent& e : events_) {
     auto* item = new QListWidgetItem(tr("%1  %2").arg(e.frame, 5).arg(QString::fromStdString(e.text)));
-    item->setToolTip(QString::fromStdString(trackingEventKindName(e.kind)));
+    // The whole line, as a narrow list cuts it short.
+    item->setToolTip(QString::fromStdString(trackingEventKindName(e.kind) + ": " + e.text));
     addItem(item);
   }
 }

@@ -1,8 +1,9 @@
 #pragma once
 // The events of a run (core/eval/tracking_events.h) as a list, one line per event by
 // frame: the hand's large errors, its re-initialisations and jumps, tracks born or
-// deleted near it. A click on an event asks to show its frame; nextEvent/previousEvent
-// find the event after or before a frame for the window's N / P keys.
+// deleted near it, and where cam0 did not see the true hand. A line's tooltip holds all of
+// it. A click on an event asks to show its frame; nextEvent/previousEvent find the event
+// after or before a frame for the window's N / P keys.
 
 #include <QListWidget>
 #include <vector>

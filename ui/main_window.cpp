@@ -28,6 +28,7 @@
 #include <QStringList>
 #include <QTabWidget>
 #include <QTableWidget>
+#include <QThreadPool>
 #include <QTimer>
 #include <QToolButton>
 #include <QUndoStack>
@@ -35,11 +36,12 @@
 #include <algorithm>
 #include <exception>
 #include <filesystem>
-#include <vector>
 #include <opencv2/core/utility.hpp>
 #include <opencv2/imgproc.hpp>
 #include <opencv2/videoio.hpp>
+#include <vector>
 
+#include "core/eval/tracking_eval.h"
 #include "core/eval/tracking_events.h"
 #include "core/io/eaf.h"
 #include "core/io/ply.h"
@@ -71,6 +73,8 @@ constexpr const char* kResultsFolder = "triact";
 
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
   setWindowTitle(tr("Triact"));
+  background_ = new QThreadPool(this);
+  background_->setMaxThreadCount(1);
 
   auto* cameras = new QWidget;
   auto* camera_row = new QHBoxLayout(cameras);
@@ -214,6 +218,8 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 // The worker must have stopped before the window it reports to is gone. The labels'
 // recovery file stays: a window that goes without closeEvent has not asked the user.
 MainWindow::~MainWindow() {
+  background_->clear();
+  background_->waitForDone();  // its task reports to this window
   delete run_thread_;
   delete retrain_thread_;
 }
@@ -724,6 +730,7 @@ bool MainWindow::openSequence(const QString& path) {
 }
 
 QString MainWindow::loadResults() {
+  ++events_generation_;
   results_.reset();
   plot_->clear();
   events_->clearEvents();
@@ -759,10 +766,39 @@ QString MainWindow::loadResults() {
   for (const RecognitionRecord& r : results_->recognition) rows.push_back({r.frame, r.safety, r.likelihood});
   likelihood_plot_->setRecognition(rows, results_->classes);
   events_->setEvents(trackingEvents(*results_, sequence_->groundTruth()));
+  addHiddenHandEvents();
   results_row_->show();
   plot_->show();
   likelihood_plot_->setVisible(results_->hasRecognition());
   return {};
+}
+
+void MainWindow::addHiddenHandEvents() {
+  if (!sequence_ || !results_ || sequence_->numDepthFrames() == 0 || sequence_->groundTruth().empty()) return;
+  const int generation = events_generation_;
+  background_->start([this, generation, sequence = sequence_, results = results_] {
+    std::vector<TrackingEvent> hidden;
+    try {
+      const GroundTruth& truth = sequence->groundTruth();
+      hidden = handHiddenEvents(
+          handHiddenInCam0(truth, sequence->rig().cam(0), [&sequence](int frame) { return sequence->depth(frame); }),
+          *results, truth);
+    } catch (const std::exception&) {
+      return;  // a broken depth map is reported when its frame is shown
+    }
+    if (hidden.empty()) return;
+    QMetaObject::invokeMethod(
+        this,
+        [this, generation, hidden] {
+          if (generation == events_generation_) events_->setEvents(mergedEvents(events_->events(), hidden));
+        },
+        Qt::QueuedConnection);
+  });
+}
+
+void MainWindow::waitForBackgroundWork() {
+  background_->waitForDone();
+  QCoreApplication::sendPostedEvents(this, QEvent::MetaCall);
 }
 
 void MainWindow::setFrameIndex(int index) {

@@ -32,6 +32,7 @@
 class QAction;
 class QMenu;
 class QProgressBar;
+class QThreadPool;
 class QTimer;
 class QToolButton;
 
@@ -201,6 +202,9 @@ class MainWindow : public QMainWindow {
   HandErrorPlot* handErrorPlot() const { return plot_; }
   LikelihoodPlot* likelihoodPlot() const { return likelihood_plot_; }
   EventList* eventList() const { return events_; }
+  // Waits until the background work on the results shown is done and its events are in the
+  // list (for tests; the window does not need it).
+  void waitForBackgroundWork();
   FramePrefetcher* prefetcher() const { return prefetcher_; }
   LabelDocument* labelDocument() const { return labels_; }
   LabelLanes* labelLanes() const { return lanes_; }
@@ -296,6 +300,12 @@ class MainWindow : public QMainWindow {
   HandErrorPlot* plot_ = nullptr;
   LikelihoodPlot* likelihood_plot_ = nullptr;
   EventList* events_ = nullptr;
+  // [ours] Where cam0 did not see the true hand (depth maps and ground truth): worked out
+  // after the results are shown, in the background, and added to the events; a result for an
+  // earlier generation (other results loaded since) is dropped.
+  QThreadPool* background_ = nullptr;
+  int events_generation_ = 0;
+  void addHiddenHandEvents();
   QWidget* results_row_ = nullptr;  // the events and agreement tabs, shown with results (and the plot)
   std::array<QAction*, kNumOverlayKinds> overlay_actions_{};
   QAction* next_frame_ = nullptr;

@@ -13,6 +13,12 @@ namespace {
 
 std::string mm(double v) { return formatNumber(std::round(v)) + " mm"; }
 
+void sortByFrame(std::vector<TrackingEvent>& events) {
+  std::stable_sort(events.begin(), events.end(), [](const TrackingEvent& a, const TrackingEvent& b) {
+    return std::tie(a.frame, a.kind) < std::tie(b.frame, b.kind);
+  });
+}
+
 }  // namespace
 
 void TrackingEventOptions::check() const {
@@ -30,6 +36,8 @@ std::string trackingEventKindName(TrackingEventKind kind) {
     case TrackingEventKind::kJump: return "jump";
     case TrackingEventKind::kTrackBorn: return "track born";
     case TrackingEventKind::kTrackDeleted: return "track deleted";
+    case TrackingEventKind::kHandHidden:
+      return "hand hidden";
   }
   return "?";
 }
@@ -112,10 +120,43 @@ std::vector<TrackingEvent> trackingEvents(const RunResults& results, const Groun
                           "track " + std::to_string(id) + " deleted " + mm(d) + " from the hand (last seen)"});
     }
   }
-  std::stable_sort(events.begin(), events.end(), [](const TrackingEvent& a, const TrackingEvent& b) {
-    return std::tie(a.frame, a.kind) < std::tie(b.frame, b.kind);
-  });
+  sortByFrame(events);
   return events;
+}
+
+std::vector<TrackingEvent> handHiddenEvents(const std::map<int, bool>& hidden, const RunResults& results,
+                                            const GroundTruth& ground_truth, int min_frames) {
+  std::vector<TrackingEvent> events;
+  int first = -1, frames = 0, estimated = 0;
+  double error_sum = 0.0;
+  auto endRun = [&] {
+    if (frames >= min_frames) {
+      std::string text = "hand hidden in cam0, " + std::to_string(frames) + " frames";
+      if (estimated > 0) text += ", " + mm(error_sum / estimated) + " off";
+      events.push_back({first, TrackingEventKind::kHandHidden, text});
+    }
+    first = -1, frames = estimated = 0, error_sum = 0.0;
+  };
+  for (const auto& [frame, is_hidden] : hidden) {
+    if (!is_hidden) {
+      endRun();
+      continue;
+    }
+    if (frames == 0) first = frame;
+    ++frames;
+    const HandRecord* h = results.handAt(frame);
+    const auto gt = ground_truth.find(frame);
+    if (h && gt != ground_truth.end() && gt->second.hasWrist())
+      ++estimated, error_sum += (h->wrist - gt->second.wrist).norm();
+  }
+  endRun();
+  return events;
+}
+
+std::vector<TrackingEvent> mergedEvents(std::vector<TrackingEvent> a, const std::vector<TrackingEvent>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  sortByFrame(a);
+  return a;
 }
 
 }  // namespace triact

@@ -4,6 +4,7 @@
 // the hand's position, and tracks born or deleted near the hand. From a run's results and the
 // sequence's ground truth; no Qt.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -20,7 +21,7 @@ struct TrackingEventOptions {
   void check() const;                 // throws triact::Error on a negative distance or count
 };
 
-enum class TrackingEventKind { kHandError, kHandUnseen, kReinit, kJump, kTrackBorn, kTrackDeleted };
+enum class TrackingEventKind { kHandError, kHandUnseen, kReinit, kJump, kTrackBorn, kTrackDeleted, kHandHidden };
 
 struct TrackingEvent {
   int frame = 0;
@@ -28,7 +29,8 @@ struct TrackingEvent {
   std::string text;  // one line for a person, e.g. "hand error above 100 mm for 4 frames (max 182 mm)"
 };
 
-// "hand error", "hand unseen", "re-initialised", "jump", "track born", "track deleted".
+// "hand error", "hand unseen", "re-initialised", "jump", "track born", "track deleted",
+// "hand hidden".
 std::string trackingEventKindName(TrackingEventKind kind);
 
 // The events of `results`, by frame (and kind within a frame):
@@ -44,5 +46,15 @@ std::string trackingEventKindName(TrackingEventKind kind);
 //   frame of tracks.csv are not born, and those still there in the last are not deleted.
 std::vector<TrackingEvent> trackingEvents(const RunResults& results, const GroundTruth& ground_truth,
                                           const TrackingEventOptions& options = {});
+
+// [ours] Where cam0 did not see the true hand (`hidden`: frame -> hidden, handHiddenInCam0 of
+// core/eval/tracking_eval.h): one "hand hidden" event per run of at least `min_frames` hidden
+// frames in a row (of the frames `hidden` has), at the run's first frame, with the hand's mean
+// error over it (from `results`' estimates), e.g. "hand hidden in cam0, 4 frames, 84 mm off".
+// By frame.
+std::vector<TrackingEvent> handHiddenEvents(const std::map<int, bool>& hidden, const RunResults& results,
+                                            const GroundTruth& ground_truth, int min_frames = 3);
+// `a` and `b`, both by frame, merged by frame (and kind within a frame).
+std::vector<TrackingEvent> mergedEvents(std::vector<TrackingEvent> a, const std::vector<TrackingEvent>& b);
 
 }  // namespace triact

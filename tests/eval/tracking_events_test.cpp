@@ -148,12 +148,33 @@ TEST(TrackingEventsTest, EventsAreByFrameAndEveryKindHasAName) {
   EXPECT_EQ(events[2].kind, TrackingEventKind::kHandError);
   EXPECT_EQ(events[3].kind, TrackingEventKind::kReinit);
   for (auto kind : {TrackingEventKind::kHandError, TrackingEventKind::kHandUnseen, TrackingEventKind::kReinit,
-                    TrackingEventKind::kJump,
-                    TrackingEventKind::kTrackBorn, TrackingEventKind::kTrackDeleted})
+                    TrackingEventKind::kJump, TrackingEventKind::kTrackBorn, TrackingEventKind::kTrackDeleted,
+                    TrackingEventKind::kHandHidden})
     EXPECT_FALSE(trackingEventKindName(kind).empty());
   TrackingEventOptions bad;
   bad.jump_mm = -1;
   EXPECT_THROW(bad.check(), Error);
+}
+
+TEST(TrackingEventsTest, ARunOfFramesWithTheTrueHandHiddenIsOneEventWithItsError) {
+  Fixture f;
+  for (int k = 2; k <= 5; ++k) f.results.hand[k].wrist.x() += 10.0 * k;  // 20, 30, 40, 50 mm off
+  std::map<int, bool> hidden;
+  for (int k = 0; k < 10; ++k) hidden[k] = (k >= 2 && k <= 5) || k == 8;  // 8: a single frame
+  const auto events = handHiddenEvents(hidden, f.results, f.gt);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].frame, 2);
+  EXPECT_EQ(events[0].kind, TrackingEventKind::kHandHidden);
+  EXPECT_EQ(events[0].text, "hand hidden in cam0, 4 frames, 35 mm off");
+  EXPECT_EQ(handHiddenEvents(hidden, f.results, f.gt, 1).size(), 2u);
+  EXPECT_TRUE(handHiddenEvents({}, f.results, f.gt).empty());
+  // Merged with the others, by frame.
+  f.results.hand[3].reinit = true;
+  const auto merged = mergedEvents(trackingEvents(f.results, f.gt), events);
+  ASSERT_EQ(merged.size(), 2u);
+  EXPECT_EQ(merged[0].kind, TrackingEventKind::kHandHidden);
+  EXPECT_EQ(merged[1].frame, 3);
+  EXPECT_EQ(merged[1].kind, TrackingEventKind::kReinit);
 }
 
 }  // namespace

@@ -24,7 +24,7 @@ TEST(EventListTest, ShowsALinePerEventWithItsFrame) {
   ASSERT_EQ(list.count(), 4);
   EXPECT_TRUE(list.item(2)->text().contains("9")) << list.item(2)->text().toStdString();
   EXPECT_TRUE(list.item(2)->text().contains("hand error above 100 mm")) << list.item(2)->text().toStdString();
-  EXPECT_EQ(list.item(3)->toolTip(), "track born");
+  EXPECT_EQ(list.item(3)->toolTip(), "track born: track 3 born 40 mm from the hand");  // the whole line
   list.clearEvents();
   EXPECT_EQ(list.count(), 0);
   EXPECT_TRUE(list.events().empty());

@@ -7,10 +7,12 @@
 #include <QSignalSpy>
 #include <QStatusBar>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/videoio.hpp>
 #include <set>
 #include <sstream>
-#include <opencv2/videoio.hpp>
 
+#include "core/eval/tracking_eval.h"
 #include "core/io/ply.h"
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
@@ -269,6 +271,7 @@ TEST_F(MainWindowResultsTest, AClickOnAnEventShowsItsFrameAndNAndPStepThroughThe
 
   ASSERT_TRUE(window_.openSequence(QString::fromStdString(copy.path())));
   ASSERT_TRUE(test::showAndWait(&window_));
+  window_.waitForBackgroundWork();  // the list is complete
   EventList* list = window_.eventList();
   ASSERT_TRUE(list->isVisible());
   const std::vector<TrackingEvent> events = list->events();
@@ -305,6 +308,41 @@ TEST_F(MainWindowResultsTest, AClickOnAnEventShowsItsFrameAndNAndPStepThroughThe
     EXPECT_EQ(window_.cameraView(0)->frame(), frames[k]);
   }
   EXPECT_EQ(list->currentRow() >= 0 ? list->events()[list->currentRow()].frame : -1, frames.front());
+}
+
+TEST_F(MainWindowResultsTest, WhereCam0DidNotSeeTheTrueHandIsAnEventAddedInTheBackground) {
+  // A copy with a wall right in front of cam0 in the last 4 frames of its ground-truth depth
+  // (the 12 frames' first 3 have the hand hidden already; the one before the wall does not).
+  test::TempDir copy;
+  fs::copy(dir_->path(), copy.path(), fs::copy_options::recursive | fs::copy_options::overwrite_existing);
+  const auto seq = Sequence::open(copy.path());
+  ASSERT_EQ(seq->numFrames(), 12u);
+  ASSERT_EQ(seq->numDepthFrames(), 12u);
+  const auto before = handHiddenInCam0(seq->groundTruth(), seq->rig().cam(0), [&](int f) { return seq->depth(f); });
+  ASSERT_FALSE(before.at(seq->frames()[7]));
+  for (int i = 8; i < 12; ++i) {
+    const int frame = seq->frames()[i];
+    cv::Mat wall(seq->depth(frame).size(), CV_16U, cv::Scalar(300));
+    ASSERT_TRUE(cv::imwrite(seq->depthPath(frame), wall));
+  }
+  ASSERT_TRUE(window_.openSequence(QString::fromStdString(copy.path())));
+  ASSERT_TRUE(test::showAndWait(&window_));
+  window_.waitForBackgroundWork();
+  const std::vector<TrackingEvent> events = window_.eventList()->events();
+  const auto hidden = std::find_if(events.begin(), events.end(), [&](const TrackingEvent& e) {
+    return e.kind == TrackingEventKind::kHandHidden && e.frame >= seq->frames()[7];
+  });
+  ASSERT_NE(hidden, events.end());
+  EXPECT_EQ(hidden->frame, seq->frames()[8]);
+  EXPECT_NE(hidden->text.find(", 4 frames"), std::string::npos) << hidden->text;
+  EXPECT_TRUE(std::is_sorted(events.begin(), events.end(),
+                             [](const TrackingEvent& a, const TrackingEvent& b) { return a.frame < b.frame; }));
+  EXPECT_EQ(window_.eventList()->count(), static_cast<int>(events.size()));
+  // The original, without the wall, has no such run there.
+  ASSERT_TRUE(window_.openSequence(path()));
+  window_.waitForBackgroundWork();
+  for (const TrackingEvent& e : window_.eventList()->events())
+    if (e.kind == TrackingEventKind::kHandHidden) EXPECT_LT(e.frame, seq->frames()[8]) << e.text;
 }
 
 TEST_F(MainWindowResultsTest, ExportsAViewAsPngTheCloudAsPlyAndAVideoWithOverlays) {
