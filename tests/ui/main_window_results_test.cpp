@@ -341,8 +341,11 @@ TEST_F(MainWindowResultsTest, WhereCam0DidNotSeeTheTrueHandIsAnEventAddedInTheBa
   // The original, without the wall, has no such run there.
   ASSERT_TRUE(window_.openSequence(path()));
   window_.waitForBackgroundWork();
-  for (const TrackingEvent& e : window_.eventList()->events())
-    if (e.kind == TrackingEventKind::kHandHidden) EXPECT_LT(e.frame, seq->frames()[8]) << e.text;
+  for (const TrackingEvent& e : window_.eventList()->events()) {
+    if (e.kind == TrackingEventKind::kHandHidden) {
+      EXPECT_LT(e.frame, seq->frames()[8]) << e.text;
+    }
+  }
 }
 
 TEST_F(MainWindowResultsTest, ExportsAViewAsPngTheCloudAsPlyAndAVideoWithOverlays) {
