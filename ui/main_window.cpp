@@ -218,6 +218,7 @@ MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
 // The worker must have stopped before the window it reports to is gone. The labels'
 // recovery file stays: a window that goes without closeEvent has not asked the user.
 MainWindow::~MainWindow() {
+  if (hidden_cancelled_) *hidden_cancelled_ = true;
   background_->clear();
   background_->waitForDone();  // its task reports to this window
   delete run_thread_;
@@ -731,6 +732,7 @@ bool MainWindow::openSequence(const QString& path) {
 
 QString MainWindow::loadResults() {
   ++events_generation_;
+  if (hidden_cancelled_) *hidden_cancelled_ = true;  // the results it was for are going
   results_.reset();
   plot_->clear();
   events_->clearEvents();
@@ -776,13 +778,14 @@ QString MainWindow::loadResults() {
 void MainWindow::addHiddenHandEvents() {
   if (!sequence_ || !results_ || sequence_->numDepthFrames() == 0 || sequence_->groundTruth().empty()) return;
   const int generation = events_generation_;
-  background_->start([this, generation, sequence = sequence_, results = results_] {
+  hidden_cancelled_ = std::make_shared<std::atomic<bool>>(false);
+  background_->start([this, generation, sequence = sequence_, results = results_, cancelled = hidden_cancelled_] {
     std::vector<TrackingEvent> hidden;
     try {
       const GroundTruth& truth = sequence->groundTruth();
-      hidden = handHiddenEvents(
-          handHiddenInCam0(truth, sequence->rig().cam(0), [&sequence](int frame) { return sequence->depth(frame); }),
-          *results, truth);
+      auto depth = [&](int frame) { return *cancelled ? cv::Mat() : sequence->depth(frame); };
+      hidden = handHiddenEvents(handHiddenInCam0(truth, sequence->rig().cam(0), depth), *results, truth);
+      if (*cancelled) return;
     } catch (const std::exception&) {
       return;  // a broken depth map is reported when its frame is shown
     }

@@ -15,6 +15,7 @@
 #include <QMessageBox>
 #include <QString>
 #include <array>
+#include <atomic>
 #include <functional>
 #include <map>
 #include <memory>
@@ -305,6 +306,7 @@ class MainWindow : public QMainWindow {
   // earlier generation (other results loaded since) is dropped.
   QThreadPool* background_ = nullptr;
   int events_generation_ = 0;
+  std::shared_ptr<std::atomic<bool>> hidden_cancelled_;  // set: the task skips the depth maps left
   void addHiddenHandEvents();
   QWidget* results_row_ = nullptr;  // the events and agreement tabs, shown with results (and the plot)
   std::array<QAction*, kNumOverlayKinds> overlay_actions_{};
