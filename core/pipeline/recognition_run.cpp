@@ -1,5 +1,6 @@
 #include "core/pipeline/recognition_run.h"
 
+#include <algorithm>
 #include <filesystem>
 #include <map>
 #include <tuple>
@@ -95,11 +96,11 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const 
       writeRunResult(results.string(), result, pipeline, dir);
       if (log) log("tracked " + dir + " (" + std::to_string(result.frames) + " frames) into " + results.string());
     } else if (log) {
-      const int run_frames = readRunResults(results.string()).frames;
-      const size_t all = seq->frames().size();
-      if (run_frames >= 0 && static_cast<size_t>(run_frames) < all)
+      const int run_frames = readRunFrames(results.string());
+      if (lastRunFrame(run_frames, seq->frames()) < seq->frames().back())
         log("note: the run in " + results.string() + " tracked " + std::to_string(run_frames) + " of " +
-            std::to_string(all) + " frames; training learns from those (run it again without --max-frames for all)");
+            std::to_string(seq->frames().size()) +
+            " frames; training learns from those (run it again without --max-frames for all)");
     }
     sequences.push_back(trainingSequence(*seq, results.string(), options.window));
   }
@@ -183,7 +184,7 @@ std::vector<RecognitionFrame> recogniseTracks(const Sequence& seq, const RunResu
   Recogniser recogniser(model, seq.task(), -seq.rig().cam(0).R.row(1).transpose(), options);
   std::vector<RecognitionFrame> frames;
   std::vector<int> all = seq.frames();
-  if (results.frames >= 0 && static_cast<size_t>(results.frames) < all.size()) all.resize(results.frames);  // the run's
+  all.erase(std::upper_bound(all.begin(), all.end(), lastRunFrame(results.frames, all)), all.end());  // the run's
   frames.reserve(all.size());
   for (size_t i = 0; i < all.size(); ++i) {
     if (progress.stopRequested()) throw Error("recognise: stopped; nothing written for " + seq.path());
