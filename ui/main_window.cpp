@@ -731,7 +731,6 @@ bool MainWindow::openSequence(const QString& path) {
 }
 
 QString MainWindow::loadResults() {
-  ++events_generation_;
   if (hidden_cancelled_) *hidden_cancelled_ = true;  // the results it was for are going
   results_.reset();
   plot_->clear();
@@ -777,9 +776,8 @@ QString MainWindow::loadResults() {
 
 void MainWindow::addHiddenHandEvents() {
   if (!sequence_ || !results_ || sequence_->numDepthFrames() == 0 || sequence_->groundTruth().empty()) return;
-  const int generation = events_generation_;
   hidden_cancelled_ = std::make_shared<std::atomic<bool>>(false);
-  background_->start([this, generation, sequence = sequence_, results = results_, cancelled = hidden_cancelled_] {
+  background_->start([this, sequence = sequence_, results = results_, cancelled = hidden_cancelled_] {
     std::vector<TrackingEvent> hidden;
     try {
       const GroundTruth& truth = sequence->groundTruth();
@@ -792,8 +790,8 @@ void MainWindow::addHiddenHandEvents() {
     if (hidden.empty()) return;
     QMetaObject::invokeMethod(
         this,
-        [this, generation, hidden] {
-          if (generation == events_generation_) events_->setEvents(mergedEvents(events_->events(), hidden));
+        [this, cancelled, hidden] {
+          if (!*cancelled) events_->setEvents(mergedEvents(events_->events(), hidden));
         },
         Qt::QueuedConnection);
   });

@@ -280,6 +280,8 @@ class MainWindow : public QMainWindow {
   void hideProgressWidgets();
   // Reads `sequence_`'s results, if any; returns what went wrong ("" when nothing did).
   QString loadResults();
+  // Starts the background task for the hand-hidden events of results_ (see background_).
+  void addHiddenHandEvents();
   void setOverlayVisible(OverlayKind kind, bool visible);
   // Shows the frame of the event after (+1) or before (-1) the frame shown.
   void stepEvent(int direction);
@@ -302,12 +304,11 @@ class MainWindow : public QMainWindow {
   LikelihoodPlot* likelihood_plot_ = nullptr;
   EventList* events_ = nullptr;
   // [ours] Where cam0 did not see the true hand (depth maps and ground truth): worked out
-  // after the results are shown, in the background, and added to the events; a result for an
-  // earlier generation (other results loaded since) is dropped.
+  // after the results are shown, in the background, and added to the events. Set, the flag
+  // tells the task that its results have gone (others loaded, the window closing): it skips
+  // the depth maps left, and its events are dropped.
   QThreadPool* background_ = nullptr;
-  int events_generation_ = 0;
-  std::shared_ptr<std::atomic<bool>> hidden_cancelled_;  // set: the task skips the depth maps left
-  void addHiddenHandEvents();
+  std::shared_ptr<std::atomic<bool>> hidden_cancelled_;
   QWidget* results_row_ = nullptr;  // the events and agreement tabs, shown with results (and the plot)
   std::array<QAction*, kNumOverlayKinds> overlay_actions_{};
   QAction* next_frame_ = nullptr;
