@@ -75,7 +75,14 @@ WorkerMotion::WorkerMotion(const PersonParams& person, const Workcell& workcell,
     const double push = plug ? 35.0 * person.amplitude * jitter(0.2) : 0.0;
     const Eigen::Vector3d base = loc->second + approach * (reach + push);
     const Eigen::Vector3d action_dir = -approach;
-    transferTo(base, action_dir, kTransfer, (60.0 + 80.0 * U(rng)) * person.amplitude);
+    const double lift = (60.0 + 80.0 * U(rng)) * person.amplitude;
+    // After an interruption the way back has brought the hand to the action already; a
+    // transfer of no distance was a hop in place, labelled transfer. (The same draws either
+    // way: the rest of the sequence does not change.)
+    if ((base - wrist).norm() > 1.0)
+      transferTo(base, action_dir, kTransfer, lift);
+    else
+      jitter(0.15);
 
     Piece p{Kind::kScrew, t, t, base, base, action_dir, action_dir};
     p.phase = 2 * kPi * U(rng);
@@ -120,10 +127,12 @@ WorkerMotion::WorkerMotion(const PersonParams& person, const Workcell& workcell,
       pieces_.push_back(d);
       addLabel(kUnknown, t, t + dwell);
       t += dwell;
-      // The way back is part of the interruption too.
+      // The way back to the next action is a transfer: the motion from one place to where
+      // the next action is done. (As part of the interruption, it was followed by a hop in
+      // place labelled transfer, which no trajectory can show.)
       const std::string& next = cycle[(n + 1) % cycle.size()];
-      transferTo(workcell.locations.at(next) + workcell.approach.at(next) * reach, -workcell.approach.at(next), kUnknown,
-                 60.0);
+      transferTo(workcell.locations.at(next) + workcell.approach.at(next) * reach, -workcell.approach.at(next),
+                 kTransfer, 60.0);
     }
   }
 }

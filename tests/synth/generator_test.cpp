@@ -92,6 +92,29 @@ TEST(Generator, LabelsCoverEveryFrameWithTheTaskCycle) {
   for (size_t i = 0; i < actions.size(); ++i) EXPECT_EQ(actions[i], seq.task().cycle[i % 4]);
 }
 
+TEST(Generator, EveryTransferTakesTheHandSomewhereElse) {
+  // A transfer is the motion from one place to another: the wrist ends it far from where it
+  // began. After an interruption the way back is that transfer (it was labelled unknown and
+  // followed by a hop in place labelled transfer, which no trajectory shows).
+  for (const int seed : {5, 6, 7}) {
+    SynthOptions o = shortOptions(seed, 700);
+    o.interruptions = 1;
+    const SyntheticSequence seq(o);
+    int transfers = 0;
+    bool after_unknown = false;
+    for (size_t i = 0; i < seq.labels().size(); ++i) {
+      const auto& s = seq.labels()[i];
+      if (s.action != "transfer" || s.end_frame == o.frames - 1) continue;
+      ++transfers;
+      after_unknown |= i > 0 && seq.labels()[i - 1].action == "unknown";
+      const double moved = (seq.handAt(s.end_frame).wrist - seq.handAt(s.begin_frame).wrist).norm();
+      EXPECT_GT(moved, 60.0) << "seed " << seed << ": transfer " << s.begin_frame << "-" << s.end_frame;
+    }
+    EXPECT_GE(transfers, 5);
+    EXPECT_TRUE(after_unknown) << "seed " << seed << ": no transfer after the interruption";
+  }
+}
+
 TEST(Generator, SeveralObjectsMoveAtOnce) {
   // Count the objects whose primitives move by more than 3 mm per frame (42 mm/s).
   const SyntheticSequence seq(shortOptions(6, 200));
