@@ -35,8 +35,9 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
   for (size_t k = 0; k < runs.size(); ++k) {
     const Segment& r = runs[k];
     // [ours] A short transfer from an interruption (an unknown segment) to a known action is no
-    // flicker: the hand comes back to the task that way, in 0.4-0.6 s, and the recogniser,
-    // whose window still holds the interruption, sees it for only a few frames.
+    // flicker: the hand comes back to the task that way, and the recogniser sees it for only
+    // its last few frames (its window holds the interruption at first, and the way back from
+    // the face or the toolbox lies where no trained transfer goes).
     const bool returning = r.action == kTransfer && !out.empty() && out.back().action == kUnknown &&
                            length(out.back()) >= min_frames && k + 1 < runs.size() && runs[k + 1].action != kTransfer &&
                            runs[k + 1].action != kUnknown && length(runs[k + 1]) >= min_frames;
