@@ -63,6 +63,14 @@ void SynthOptions::check() const {
   require(noise_sigma >= 0.0 && noise_sigma <= 50.0, "--noise", "0 to 50 grey levels");
   require(contrast > 0.0 && contrast <= 2.0, "--contrast", "a factor in (0, 2]");
   require(interruptions >= -1, "--interruptions", "a count, or -1 for automatic");
+  if (interruptions > 0) {
+    // Automatic (-1) asks for one per 30 s, which always fits.
+    const double need_s = minimumSecondsForInterruptions(interruptions);
+    const int need_frames = static_cast<int>(std::ceil(need_s * 1000.0 / frame_interval_ms)) - 2;
+    require((frames + 2) * frame_interval_ms / 1000.0 >= need_s, "--interruptions",
+            "at most as many as fit: " + std::to_string(interruptions) + " need --frames " +
+                std::to_string(need_frames) + " or more at this frame interval");
+  }
   require(distractors >= 0 && distractors <= 3, "--distractors", "0 to 3");
   require(drop_rate >= 0.0 && drop_rate < 0.5, "--drop-rate", "a fraction in [0, 0.5)");
   require(distance_mm == 0.0 || (distance_mm >= 1000.0 && distance_mm <= 6000.0), "--distance", "1000 to 6000 mm");

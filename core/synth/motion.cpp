@@ -4,7 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
-#include <set>
+#include <string>
 
 #include "core/io/task.h"
 #include "core/util/error.h"
@@ -38,11 +38,17 @@ WorkerMotion::WorkerMotion(const PersonParams& person, const Workcell& workcell,
   const double reach = person.palm_offset_mm + 105.0 * k;  // wrist to fingertip
   auto jitter = [&](double spread) { return 1.0 + spread * (2.0 * U(rng) - 1.0); };
 
-  // Interruptions go after randomly chosen actions (never before the first one).
-  const int n_estimate = std::max(1, static_cast<int>(duration_s / 3.0));
-  std::set<int> interrupt_after;
-  for (int tries = 0; static_cast<int>(interrupt_after.size()) < interruptions && tries < 1000; ++tries)
-    interrupt_after.insert(static_cast<int>(U(rng) * std::max(1, n_estimate - 1)));
+  // Interruptions: the i-th of n goes after the first action to end past a random point of
+  // the i-th n-th of the time that leaves room for them (so never before the first action,
+  // and as many as asked for). Before, they went after actions picked by an estimate of their
+  // count, and when the pick lay past the last action there was none: 3 of the benchmark's 22
+  // sequences that asked for one had none.
+  if (duration_s < minimumSecondsForInterruptions(interruptions))
+    throw Error("synth: " + std::to_string(interruptions) + " interruptions need at least " +
+                std::to_string(std::lround(minimumSecondsForInterruptions(interruptions))) + " s of motion");
+  std::vector<double> interrupt_after_s;
+  const double span = duration_s - kInterruptionRoomS;
+  for (int i = 0; i < interruptions; ++i) interrupt_after_s.push_back(span * (i + 0.15 + 0.7 * U(rng)) / interruptions);
 
   Eigen::Vector3d wrist = workcell.worker_base + Eigen::Vector3d(-250.0 * k, -180.0, 960.0);  // rest on the bench
   Eigen::Vector3d dir = Eigen::Vector3d(0.0, -0.8, -0.6).normalized();
@@ -64,7 +70,7 @@ WorkerMotion::WorkerMotion(const PersonParams& person, const Workcell& workcell,
     dir = target_dir;
   };
 
-  int index = 0;
+  size_t next_interruption = 0;
   for (int n = 0; t < duration_s; ++n) {
     const std::string& action = cycle[n % cycle.size()];
     const auto loc = workcell.locations.find(action);
@@ -111,7 +117,8 @@ WorkerMotion::WorkerMotion(const PersonParams& person, const Workcell& workcell,
     double end_roll;
     rightHand(p.t1, &wrist, &dir, &end_roll);
 
-    if (interrupt_after.count(index++) && t < duration_s - 4.0) {
+    if (next_interruption < interrupt_after_s.size() && t >= interrupt_after_s[next_interruption]) {
+      ++next_interruption;
       // Interruption: to the face or to the toolbox, a pause, and back.
       const bool face = U(rng) < 0.6;
       const Eigen::Vector3d torso = workcell.worker_base + Eigen::Vector3d(0, 0, 1230.0 * k);

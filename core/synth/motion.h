@@ -18,10 +18,19 @@ struct TimedSegment {
   double t0 = 0.0, t1 = 0.0;
 };
 
+// An interruption and the action after it fit in the last kInterruptionRoomS seconds; each
+// interruption takes a share of the time before of at least kSecondsPerInterruption.
+constexpr double kInterruptionRoomS = 10.0;
+constexpr double kSecondsPerInterruption = 9.0;
+inline double minimumSecondsForInterruptions(int n) {
+  return n > 0 ? kInterruptionRoomS + kSecondsPerInterruption * n : 0.0;
+}
+
 class WorkerMotion {
  public:
   // Plans `duration_s` seconds of work through `cycle` (action names that have a location
-  // in the workcell), with `interruptions` interruptions at random action boundaries.
+  // in the workcell), with `interruptions` interruptions at random action boundaries (throws triact::Error
+  // when they do not fit: see minimumSecondsForInterruptions).
   WorkerMotion(const PersonParams& person, const Workcell& workcell, const std::vector<std::string>& cycle,
                double duration_s, int interruptions, unsigned seed);
 

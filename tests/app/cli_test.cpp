@@ -96,6 +96,12 @@ TEST(Cli, SynthRejectsBadOptions) {
   EXPECT_EQ(r.status, 1);
   EXPECT_NE(r.err.find("--frames"), std::string::npos) << r.err;
   EXPECT_FALSE(fs::exists(dir.file("x")));
+  // More interruptions than fit: said before anything is written.
+  const Result too_many = run({"synth", dir.file("y"), "--frames", "200", "--interruptions", "1"});
+  EXPECT_EQ(too_many.status, 1);
+  EXPECT_NE(too_many.err.find("--interruptions"), std::string::npos) << too_many.err;
+  EXPECT_NE(too_many.err.find("--frames 266 or more"), std::string::npos) << too_many.err;
+  EXPECT_FALSE(fs::exists(dir.file("y")));
 }
 
 TEST(Cli, InfoRejectsEachBrokenVariantWithTheRightMessage) {

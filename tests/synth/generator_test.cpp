@@ -115,6 +115,29 @@ TEST(Generator, EveryTransferTakesTheHandSomewhereElse) {
   }
 }
 
+TEST(Generator, MakesAsManyInterruptionsAsAskedForOrSaysThatTheyDoNotFit) {
+  // Before, an interruption went after an action picked by an estimate of their count, and
+  // none happened when the pick lay past the last action (3 of the benchmark's 22).
+  for (const auto& [frames, interruptions] : {std::pair{420, 1}, std::pair{700, 2}})
+    for (const unsigned seed : {3000u, 3002u, 3007u, 2000u, 11u}) {
+      SynthOptions o = shortOptions(seed, frames);
+      o.interruptions = interruptions;
+      const SyntheticSequence seq(o);
+      int unknown = 0;
+      for (const auto& s : seq.labels()) unknown += s.action == "unknown";
+      EXPECT_EQ(unknown, interruptions) << "seed " << seed << ", " << frames << " frames";
+      EXPECT_NE(seq.labels().back().action, "unknown") << "seed " << seed;
+    }
+  SynthOptions o = shortOptions(1, 420);
+  o.interruptions = 3;  // 29.9 s: room for 2
+  try {
+    o.check();
+    ADD_FAILURE() << "3 interruptions in 420 frames were accepted";
+  } catch (const Error& e) {
+    EXPECT_NE(std::string(e.what()).find("--frames 520 or more"), std::string::npos) << e.what();
+  }
+}
+
 TEST(Generator, SeveralObjectsMoveAtOnce) {
   // Count the objects whose primitives move by more than 3 mm per frame (42 mm/s).
   const SyntheticSequence seq(shortOptions(6, 200));
