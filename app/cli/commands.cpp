@@ -100,8 +100,9 @@ void addSynthOptions(CLI::App* cmd, synth::SynthOptions* o) {
   cmd->add_option("--noise", o->noise_sigma, "Sensor noise sigma, grey levels")->capture_default_str();
   cmd->add_option("--contrast", o->contrast, "Contrast factor (< 1 is harder)")->capture_default_str();
   cmd->add_option("--interruptions", o->interruptions,
-                  "Interruptions, each after an action at a random time (-1: one per 30 s; each needs 9 s, plus 10 s "
-                  "at the end)")
+                  "Interruptions, each after an action at a random time (-1: one per 30 s; each needs " +
+                      formatNumber(synth::kSecondsPerInterruption) + " s, plus " +
+                      formatNumber(synth::kInterruptionRoomS) + " s at the end)")
       ->capture_default_str();
   cmd->add_option("--distractors", o->distractors, "Moving background objects, 0-3")->capture_default_str();
   cmd->add_option("--drop-rate", o->drop_rate, "Fraction of dropped frames")->capture_default_str();

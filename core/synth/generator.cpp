@@ -67,7 +67,7 @@ void SynthOptions::check() const {
     // Automatic (-1) asks for one per 30 s, which always fits.
     const double need_s = minimumSecondsForInterruptions(interruptions);
     const int need_frames = static_cast<int>(std::ceil(need_s * 1000.0 / frame_interval_ms)) - 2;
-    require((frames + 2) * frame_interval_ms / 1000.0 >= need_s, "--interruptions",
+    require(motionSeconds() >= need_s, "--interruptions",
             "at most as many as fit: " + std::to_string(interruptions) + " need --frames " +
                 std::to_string(need_frames) + " or more at this frame interval");
   }
@@ -105,7 +105,7 @@ SyntheticSequence::SyntheticSequence(const SynthOptions& options) : options_(opt
   task_.cycle = Task::defaultTask().cycle;
   for (const auto& name : task_.cycle) task_.actions.push_back({name, toWorld(workcell_.locations.at(name))});
 
-  const double duration = (o.frames + 2) * o.frame_interval_ms / 1000.0;
+  const double duration = o.motionSeconds();
   const int interruptions = o.interruptions >= 0 ? o.interruptions : static_cast<int>(duration / 30.0);
   motion_ = std::make_unique<WorkerMotion>(person_, workcell_, task_.cycle, duration, interruptions, o.seed);
 

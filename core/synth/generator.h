@@ -43,6 +43,8 @@ struct SynthOptions {
 
   // Throws triact::Error naming the option when a value is out of range.
   void check() const;
+  // How long the worker's motion is planned for: the frames and one interval either side.
+  double motionSeconds() const { return (frames + 2) * frame_interval_ms / 1000.0; }
 };
 
 // One rendered frame triple with its ground truth.
