@@ -5,6 +5,9 @@
 #include "core/io/task.h"
 
 namespace triact {
+namespace {
+constexpr int kMinLastRunFrames = 2;
+}  // namespace
 
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames, int lag,
                                         int window) {
@@ -41,7 +44,13 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
     const bool returning = r.action == kTransfer && !out.empty() && out.back().action == kUnknown &&
                            length(out.back()) >= min_frames && k + 1 < runs.size() && runs[k + 1].action != kTransfer &&
                            runs[k + 1].action != kUnknown && length(runs[k + 1]) >= min_frames;
-    const bool short_run = length(r) < min_frames && !returning;
+    // [ours] The last run, still going when the recording ends, is the recogniser's present,
+    // not flicker (flicker is a run that the action before it follows again): from
+    // kMinLastRunFrames on it is a segment of its own. With min_frames for it as well, 9 of the
+    // 10 deletions of the 20 test sequences (true hand) were of actions the recording ends 3-9
+    // frames into, that the recogniser had reported from 2-5 frames before the end.
+    const bool last = k + 1 == runs.size();
+    const bool short_run = length(r) < (last ? std::min(min_frames, kMinLastRunFrames) : min_frames) && !returning;
     if (!out.empty() && (short_run || out.back().action == r.action)) {
       out.back().end_frame = r.end_frame;
     } else if (out.size() == 1 && length(out.back()) < min_frames) {

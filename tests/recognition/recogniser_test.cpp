@@ -161,6 +161,33 @@ TEST(Segments, AShortTransferBackFromAnInterruptionIsASegment) {
   EXPECT_EQ(plug[0].action, "unknown");
 }
 
+// The run a recording ends in is the recogniser's present, not flicker: no action follows
+// it to show that it was one. From 2 frames on it is a segment; a single last frame is not.
+TEST(Segments, TheRunTheRecordingEndsInIsASegmentFromTwoFramesOn) {
+  const auto ends = segmentsFromFrames(framesOf([] {
+                                         auto a = repeat("screw", 10);
+                                         for (const auto& s : repeat("clean", 3)) a.push_back(s);
+                                         return a;
+                                       }()),
+                                       6, 4);
+  ASSERT_EQ(ends.size(), 2u);
+  EXPECT_EQ(ends[0].action, "screw");
+  EXPECT_EQ(ends[0].end_frame, 9 - 4);
+  EXPECT_EQ(ends[1].action, "clean");
+  EXPECT_EQ(ends[1].begin_frame, 10 - 4);  // moved back by the lag
+  EXPECT_EQ(ends[1].end_frame, 12);        // and ending at the last frame
+  auto blip = repeat("screw", 10);
+  blip.push_back("clean");
+  const auto one = segmentsFromFrames(framesOf(blip), 6, 4);
+  ASSERT_EQ(one.size(), 1u);
+  EXPECT_EQ(one[0].action, "screw");
+  EXPECT_EQ(one[0].end_frame, 10);
+  // The same 3 frames before the end are flicker when the action before them goes on.
+  auto inside = repeat("screw", 10);
+  for (const auto& s : {"clean", "clean", "clean", "screw", "screw"}) inside.push_back(s);
+  EXPECT_EQ(segmentsFromFrames(framesOf(inside), 6, 4).size(), 1u);
+}
+
 TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
   const TrainingSequence s = test::scriptedSequence(1, -1, 5);
