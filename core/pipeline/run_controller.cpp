@@ -142,12 +142,12 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   hand_depth_flow: " << (o.tracker.hand_depth_flow ? 1 : 0)
       << "\n   hand_shift_gain: " << o.tracker.hand_shift_gain << "\n   hand_axis_rate: " << o.tracker.hand_axis_rate
       << "\n   hand_axis_flip_steps: " << o.tracker.hand_axis_flip_steps
-      << "\n   hand_axis_prior: " << o.tracker.hand_axis_prior
-      << "\n   hand_tip_mm: " << o.tracker.hand_tip_mm << "\n   hand_tip_gain: " << o.tracker.hand_tip_gain
-      << "\n   hand_halo_change: " << o.tracker.hand_halo_change
+      << "\n   hand_axis_prior: " << o.tracker.hand_axis_prior << "\n   hand_tip_mm: " << o.tracker.hand_tip_mm
+      << "\n   hand_tip_gain: " << o.tracker.hand_tip_gain << "\n   hand_halo_change: " << o.tracker.hand_halo_change
       << "\n   hand_still_tolerance_mm: " << o.tracker.hand_still_tolerance_mm
       << "\n   hand_still_grey_tolerance: " << o.tracker.hand_still_grey_tolerance
       << "\n   hand_still_fraction: " << o.tracker.hand_still_fraction
+      << "\n   hand_max_speed_mm_s: " << o.tracker.hand_max_speed_mm_s
       << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm << "\n";
   if (!result.classes.empty())

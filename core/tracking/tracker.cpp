@@ -21,6 +21,7 @@ void TrackerOptions::check() const {
   if (!(wrist_offset_mm >= 0.0)) throw Error("tracker option wrist_offset_mm: expected a distance >= 0");
   if (cluster_pull < 0.0 || cluster_pull > 1.0) throw Error("tracker option cluster_pull: expected 0 to 1");
   if (hand_shift_gain < 0.0 || hand_shift_gain > 1.0) throw Error("tracker option hand_shift_gain: expected 0 to 1");
+  if (!(hand_max_speed_mm_s > 0.0)) throw Error("tracker option hand_max_speed_mm_s: expected a speed > 0");
   if (!(hand_axis_rate > 0.0) || hand_axis_rate > 1.0) throw Error("tracker option hand_axis_rate: expected a fraction in (0, 1]");
   if (!(hand_still_tolerance_mm > 0.0) || !(hand_still_grey_tolerance > 0.0) || !(hand_still_fraction > 0.0) ||
       hand_still_fraction > 1.0)
@@ -170,12 +171,14 @@ Eigen::Vector3d Tracker::flowDisplacement(const MovingPoints& moving, double dt_
   // and, at the hand's outline, sometimes one of the background's.
   const double sigma = options_.hand_sigma_mm;
   const double limit2 = std::pow(options_.hand_truncation * sigma, 2);
+  const double max_step = options_.hand_max_speed_mm_s * dt_s;
   const Eigen::Vector3d depth_axis = rig_.cam(0).opticalAxis();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double mass = 0.0;
   std::vector<std::pair<double, double>> depth_steps;  // (step, weight)
   for (size_t n = 0; n < moving.points.size(); ++n) {
     const double dz = moving.depth_steps[n];
+    if (std::abs(dz) > max_step) continue;  // an outline over the background, see hand_max_speed_mm_s
     const bool in_depth = options_.hand_depth_flow && std::isfinite(dz);
     const Eigen::Vector3d lateral = moving.velocities[n].cast<double>() * dt_s;
     const Eigen::Vector3d step = in_depth ? Eigen::Vector3d(lateral + dz * depth_axis) : lateral;
@@ -264,6 +267,7 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
   // the scene flow of the points around it (hand_flow) and then hand_shift_gain of the way to
   // where the hand's own point-cloud mean shift converges. Without moving points under the
   // kernel the hand holds still, and its depth is re-measured, or it has gone: it stays.
+  const Eigen::Vector3d start = palm_;
   if (options_.hand_flow && dt_s > 0.0) palm_ += flowDisplacement(moving, dt_s);
   const HandShift shift = handMeanShift(palm_, model, moving);
   bool observed = shift.found;
@@ -281,6 +285,10 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
   } else {
     ++hidden_steps_;
   }
+  // No faster than a hand moves (after a gap, dt_s = 0: however far).
+  const Eigen::Vector3d moved = palm_ - start;
+  const double max_step = options_.hand_max_speed_mm_s * dt_s;
+  if (dt_s > 0.0 && moved.norm() > max_step) palm_ = start + moved * (max_step / moved.norm());
   e.center = palm_;
   return observed;
 }

@@ -104,6 +104,14 @@ struct TrackerOptions {
   double hand_still_tolerance_mm = 40.0;
   double hand_still_grey_tolerance = 10.0;
   double hand_still_fraction = 0.5;
+  // [ours] A hand moves at most this fast (the benchmark's wrists: at most 1.24 m/s; people
+  // reach at up to about 3 m/s). A moving point whose depth changed by more than a step at this
+  // speed since the previous frame sees a surface that was hidden or has just come in front (an
+  // outline moving over the background): it says nothing of how the hand moved and is left out
+  // of its flow step; and the palm moves at most that far in a step. test_11: with the
+  // hand's arm gone from under its kernel, the background behind took the palm 1.6 m deeper
+  // in one step, and the hand followed a distractor for the rest of the sequence.
+  double hand_max_speed_mm_s = 3000.0;
   double arm_radius_mm = 250.0;      // the arm around the hand: which end of the hand's axis is the wrist
   Eigen::Vector3d hand_axes_mm = Eigen::Vector3d(90.0, 60.0, 45.0);  // the hand track's ellipsoid
   int max_hand_hidden_steps = 28;    // hidden for longer (2 s at 14 fps) it is re-initialised; with 5 steps a hand

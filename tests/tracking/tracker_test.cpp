@@ -245,6 +245,43 @@ TEST(Tracker, HandMovesInDepthWithTheDepthStepsOfItsPoints) {
   }
 }
 
+// Where the arm has moved off the background, the points there are the background's, far
+// behind, and their depth step is the depth between: faster than any hand, it is no motion of
+// the hand's. Taken for one (no speed limit), the hand jumps a metre deep in a step. And the
+// palm moves at most as fast as a hand can.
+TEST(Tracker, DepthStepsFasterThanAHandDoNotMoveItAndItMovesNoFasterThanOne) {
+  const Eigen::Vector3d motion(4.0, 0.0, 0.0);
+  auto uncovered = [](SceneFlowFrame& sf, const Eigen::Vector3d& w) {
+    for (int i = 0; i < 20; ++i)
+      for (int k = 0; k < 20; ++k) {  // 1.5 m behind the palm; a step ago the arm was in front
+        ScenePoint s;
+        s.world = (w + Eigen::Vector3d(-40.0 + 4.0 * k, -40.0 + 4.0 * i, 1500.0)).cast<float>();
+        s.depth = s.world.z();
+        s.velocity = Eigen::Vector3f(60.0f, 0.0f, 0.0f);
+        s.depth_step = 1500.0f;
+        s.image_change = 5.0f;
+        s.moving = true;
+        sf.points.push_back(s);
+      }
+  };
+  for (const double max_speed : {3000.0, 1e5}) {
+    TrackerOptions o;
+    o.hand_max_speed_mm_s = max_speed;
+    const auto [first, last] = followArm(o, motion, 6, uncovered);
+    if (max_speed < 1e4)
+      EXPECT_NEAR(last.z(), first.z(), 20.0) << "the uncovered background moved the hand";
+    else
+      EXPECT_GT(last.z() - first.z(), 500.0)
+          << "no speed limit, and the background did not move it (is the test still one?)";
+  }
+  // An arm moving 25 mm a step, a hand allowed 7.1 mm (100 mm/s): it lags, a step at a time.
+  TrackerOptions slow;
+  slow.hand_max_speed_mm_s = 100.0;
+  const auto [first, last] = followArm(slow, Eigen::Vector3d(25.0, 0.0, 0.0), 6);
+  EXPECT_LE((last - first).norm(), 6 * 100.0 * kFrameMs / 1000.0 + 1.0);
+  EXPECT_GT((last - first).norm(), 6 * 5.0);
+}
+
 // The synthetic arm of addArm with its wrist 75 mm above `palm`, mirrored about the palm: the
 // hand's points lie about the same place, the forearm below it instead of above.
 void addArmReversed(SceneFlowFrame& f, const Eigen::Vector3d& palm) {
