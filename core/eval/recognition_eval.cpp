@@ -112,6 +112,17 @@ RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, c
   int tp[3] = {0, 0, 0}, fp[3] = {0, 0, 0}, fn[3] = {0, 0, 0};
   for (const auto& in : inputs) {
     const int edits = alignSegments(in.truth, in.recognised, in.time_ms, s.per_class);
+    // What safety costs: the frames of known actions in safety mode.
+    for (const auto& t : in.truth) {
+      if (t.action == "unknown") continue;
+      for (int f = t.begin_frame; f <= t.end_frame; ++f) {
+        const auto it = in.safety.find(f);
+        if (it == in.safety.end()) continue;  // no result (the start-up has one: safety)
+        ++s.known_frames;
+        s.known_frames_in_safety += it->second;
+        if (t.action == "transfer") ++s.transfer_frames, s.transfer_frames_in_safety += it->second;
+      }
+    }
     // Frame accuracy over the frames the truth labels.
     for (const auto& t : in.truth)
       for (int f = t.begin_frame; f <= t.end_frame; ++f) {
@@ -148,6 +159,22 @@ RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, c
         u.latency_ms = std::max(0.0, timeOf(in.time_ms, it->first) - timeOf(in.time_ms, t.begin_frame));
         break;
       }
+      // Held: the first safety frame from which every frame in safety mode runs on for
+      // kSafetyHeldMs or to the segment's end (frames without a result break the run).
+      for (int f = t.begin_frame; u.safety && f <= t.end_frame && !u.held; ++f) {
+        int g = f;
+        while (g <= t.end_frame && timeOf(in.time_ms, g) - timeOf(in.time_ms, f) < kSafetyHeldMs) {
+          const auto it = in.safety.find(g);
+          if (it == in.safety.end() || !it->second) break;
+          ++g;
+        }
+        if (g > t.end_frame || timeOf(in.time_ms, g) - timeOf(in.time_ms, f) >= kSafetyHeldMs) {
+          u.held = true;
+          u.held_latency_ms = std::max(0.0, timeOf(in.time_ms, f) - timeOf(in.time_ms, t.begin_frame));
+        } else {
+          f = g;  // the run broke at g
+        }
+      }
       s.unknowns.push_back(u);
     }
   }
@@ -168,6 +195,17 @@ std::vector<double> RecognitionScore::safetyLatenciesMs() const {
   std::vector<double> ms;
   for (const auto& u : unknowns)
     if (u.safety) ms.push_back(u.latency_ms);
+  return ms;
+}
+
+int RecognitionScore::unknownHeldInSafety() const {
+  return static_cast<int>(std::count_if(unknowns.begin(), unknowns.end(), [](const auto& u) { return u.held; }));
+}
+
+std::vector<double> RecognitionScore::heldSafetyLatenciesMs() const {
+  std::vector<double> ms;
+  for (const auto& u : unknowns)
+    if (u.held) ms.push_back(u.held_latency_ms);
   return ms;
 }
 
@@ -196,13 +234,23 @@ nlohmann::json RecognitionScore::toJson() const {
   j["unknown_segments"] = unknowns.size();
   j["unknown_in_safety"] = unknownInSafety();
   j["safety_latency_ms"] = {{"mean", meanOf(latencies)}, {"max", maxOf(latencies)}};
+  const std::vector<double> held = heldSafetyLatenciesMs();
+  j["unknown_held_in_safety"] = unknownHeldInSafety();
+  j["safety_held_ms"] = kSafetyHeldMs;
+  j["safety_held_latency_ms"] = {{"mean", meanOf(held)}, {"max", maxOf(held)}};
+  j["known_frames"] = known_frames;
+  j["known_frames_in_safety"] = known_frames_in_safety;
+  j["transfer_frames"] = transfer_frames;
+  j["transfer_frames_in_safety"] = transfer_frames_in_safety;
   j["unknown"] = nlohmann::json::array();
   for (const auto& u : unknowns)
     j["unknown"].push_back({{"sequence", u.sequence},
                             {"begin_frame", u.begin_frame},
                             {"end_frame", u.end_frame},
                             {"safety", u.safety},
-                            {"latency_ms", u.safety ? nlohmann::json(u.latency_ms) : nlohmann::json()}});
+                            {"latency_ms", u.safety ? nlohmann::json(u.latency_ms) : nlohmann::json()},
+                            {"held", u.held},
+                            {"held_latency_ms", u.held ? nlohmann::json(u.held_latency_ms) : nlohmann::json()}});
   return j;
 }
 
@@ -233,25 +281,38 @@ std::string formatRecognitionScore(const RecognitionScore& s) {
   std::snprintf(line, sizeof line, "safety mode on unknown segments: %d of %zu, latency mean %.0f ms, max %.0f ms\n",
                 s.unknownInSafety(), s.unknowns.size(), meanOf(latencies), maxOf(latencies));
   o << line;
-  // Where to look first: the unknown segments never put into safety mode, then the slowest.
+  const std::vector<double> held = s.heldSafetyLatenciesMs();
+  const int held_fast =
+      static_cast<int>(std::count_if(held.begin(), held.end(), [](double ms) { return ms <= 500.0; }));
+  std::snprintf(
+      line, sizeof line,
+      "  held for %.1f s (or to the segment's end): %d of %zu, after mean %.0f ms, max %.0f ms; within 0.5 s: %d\n",
+      kSafetyHeldMs / 1000.0, s.unknownHeldInSafety(), s.unknowns.size(), meanOf(held), maxOf(held), held_fast);
+  o << line;
+  // Where to look first: the unknown segments never held in safety mode, then the slowest to be.
   std::vector<const UnknownSegmentScore*> worst;
   for (const auto& u : s.unknowns) worst.push_back(&u);
   std::stable_sort(worst.begin(), worst.end(), [](const auto* a, const auto* b) {
-    return a->safety != b->safety ? !a->safety : a->latency_ms > b->latency_ms;
+    return a->held != b->held ? !a->held : a->held_latency_ms > b->held_latency_ms;
   });
   if (worst.size() > 3) worst.resize(3);
   std::string slowest;
   for (const auto* u : worst) {
     if (!slowest.empty()) slowest += ", ";
     slowest += u->sequence + " frames " + std::to_string(u->begin_frame) + "-" + std::to_string(u->end_frame) + " ";
-    if (!u->safety) {
-      slowest += "never";
+    if (!u->held) {
+      slowest += u->safety ? "never held" : "never";
     } else {
-      std::snprintf(line, sizeof line, "%.0f ms", u->latency_ms);
+      std::snprintf(line, sizeof line, "%.0f ms", u->held_latency_ms);
       slowest += line;
     }
   }
   if (!slowest.empty()) o << "  slowest: " << slowest << "\n";
+  auto percent = [](int part, int whole) { return whole ? 100.0 * part / whole : 0.0; };
+  std::snprintf(line, sizeof line, "safety mode on known actions: %.1f%% of their frames (transfer %.1f%%)\n",
+                percent(s.known_frames_in_safety, s.known_frames),
+                percent(s.transfer_frames_in_safety, s.transfer_frames));
+  o << line;
   std::string cut;
   for (const auto& name : s.classes) {
     const int k = s.per_class.at(name).last_segment_deletions;

@@ -3,8 +3,9 @@
 // the recognised segment sequence with the true one by Levenshtein (as HTK's HResults and
 // NIST's sclite do): total N, correct H, deletions D, substitutions S, insertions I,
 // duplicates, RR = H / N, WER = (S + D + I) / N, and the begin/end offsets of the matched
-// segments; plus frame accuracy, segmental edit score, F1@{10,25,50}, and how often and how
-// fast safety mode was entered on `unknown` segments, each listed.
+// segments; plus frame accuracy, segmental edit score, F1@{10,25,50}, how often and how
+// fast safety mode was entered on `unknown` segments, each listed, and how much of the known
+// actions' time it took (what safety costs).
 
 #include <map>
 #include <nlohmann/json.hpp>
@@ -39,7 +40,13 @@ struct UnknownSegmentScore {
   int begin_frame = 0, end_frame = 0;
   bool safety = false;
   double latency_ms = 0.0;  // from its first frame to the first in safety mode (if safety)
+  // [ours] ... to the first from which safety mode holds for kSafetyHeldMs, or to the
+  // segment's end: a safety mode entered for a frame and left again does not stop a robot.
+  bool held = false;
+  double held_latency_ms = 0.0;
 };
+
+constexpr double kSafetyHeldMs = 500.0;
 
 struct RecognitionScore {
   std::vector<std::string> classes;  // in the order of the rows
@@ -48,9 +55,13 @@ struct RecognitionScore {
   double edit_score = 0.0;          // mean over sequences, 0-100
   double f1[3] = {0, 0, 0};         // @10, @25, @50, 0-100
   std::vector<UnknownSegmentScore> unknowns;  // every true unknown segment, in input order
+  // Frames of true known actions (transfer and the task's), and of transfers, in all / in safety mode.
+  int known_frames = 0, known_frames_in_safety = 0, transfer_frames = 0, transfer_frames_in_safety = 0;
   double frameAccuracy() const { return frames ? double(frames_correct) / frames : 0.0; }
   int unknownInSafety() const;                    // of `unknowns`, those put into safety mode
   std::vector<double> safetyLatenciesMs() const;  // theirs, in order
+  int unknownHeldInSafety() const;                // of `unknowns`, those held in safety mode
+  std::vector<double> heldSafetyLatenciesMs() const;  // theirs, in order
   nlohmann::json toJson() const;
 };
 

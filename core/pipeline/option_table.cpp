@@ -116,6 +116,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
       TRIACT_FIELD("reach-softness", "Recognition",
                    "... with a soft edge this wide, mm (0: actions are not checked for where they are done)",
                    Kind::kDouble, 0, 1000, recognition.reach_softness_mm),
+      TRIACT_FIELD("confirm-transfer", "Recognition",
+                   "A transfer's first this many steps are in safety mode: it cannot yet be told from the way out "
+                   "of an interruption (0: off)",
+                   Kind::kInt, 0, 1000, recognition.confirm_transfer_steps),
       TRIACT_FIELD("seed", "Recognition",
                    "Seed of the particle filter's random numbers: one seed, one result; runs with other seeds show how "
                    "much of a figure is chance",

@@ -28,6 +28,7 @@ void RecognitionOptions::check() const {
   if (!(reach_margin_mm >= 0.0) || !(reach_softness_mm >= 0.0))
     throw Error("recognition options reach_*: expected distances >= 0");
   if (regular_after < 1) throw Error("recognition option regular_after: expected >= 1");
+  if (confirm_transfer_steps < 0) throw Error("recognition option confirm_transfer_steps: expected >= 0");
   if (max_frame_gap < 1) throw Error("recognition option max_frame_gap: expected >= 1");
 }
 
@@ -45,6 +46,7 @@ Recogniser::Recogniser(const RecognitionModel& model, const Task& task, const Ei
   // A transfer state leads to the action state after it; where that action is done.
   const auto classes = model_.classNames();
   const int transfer_class = static_cast<int>(std::find(classes.begin(), classes.end(), kTransfer) - classes.begin());
+  transfer_class_ = transfer_class;
   // An action state is done at its action's location.
   destination_.resize(model_.states.size());
   location_.resize(model_.states.size());
@@ -170,6 +172,7 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
     // Nothing to decide on: safety, and the particles start afresh when tracks come back.
     safety_ = true;
     evidence_steps_ = 0;
+    last_class_ = -1;
     out.safety = true;
     out.action = kUnknown;
     out.likelihood[0] = 1.0;
@@ -259,9 +262,15 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
       !dropped && unknown <= options_.unknown_threshold && state_likelihood >= options_.min_likelihood;
   evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
   safety_ = evidence_steps_ < options_.regular_after;
-  out.safety = safety_;
+  // A transfer begun is not yet told from the way out of an interruption (see
+  // confirm_transfer_steps): safety mode, the transfer still the recognised action.
+  const int recognised_class = model_.states[best].class_index;
+  class_steps_ = recognised_class == last_class_ ? class_steps_ + 1 : 1;
+  last_class_ = recognised_class;
+  const bool unconfirmed = recognised_class == transfer_class_ && class_steps_ <= options_.confirm_transfer_steps;
+  out.safety = safety_ || unconfirmed;
   out.track_id = relevant;
-  out.action = safety_ ? kUnknown : classes[model_.states[best].class_index];
+  out.action = safety_ ? kUnknown : classes[recognised_class];
   return out;
 }
 

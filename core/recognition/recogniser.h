@@ -60,6 +60,15 @@ struct RecognitionOptions {
   // sooner still and take more short transfers for unknown: 0.15 gives 548 ms, transfer RR 80 %.)
   double min_likelihood = 0.05;
   int regular_after = 2;           // steps with evidence before leaving safety mode
+  // [ours] A transfer just begun cannot be told from the way out of an interruption: both leave
+  // the action the same way (0.43 s after an action ends, the true wrist was within 13-28 mm of
+  // where a regular transfer from that action takes it in 5 of 18 interruptions). The system
+  // cannot decide, so its first confirm_transfer_steps steps are in safety mode, the transfer
+  // still the recognised action (0: off). 20 test sequences, true hand: safety mode held for
+  // 0.5 s from within 0.5 s of an interruption's start in 8 -> 13 of 20 (tracked: 6 -> 10), at
+  // the cost of safety mode in 5.8 -> 11.0 % of the known actions' frames (transfers' 19.5 ->
+  // 37.3 %; tracked 11.7 -> 18.1 %). Segments and frame accuracy are as without.
+  int confirm_transfer_steps = 3;
   int max_frame_gap = 1;           // a larger jump of the frame index is a dropped frame: safety
   unsigned seed = 1;
   void check() const;
@@ -139,6 +148,8 @@ class Recogniser {
   int last_frame_ = -1;
   double last_time_ = 0.0;
   int evidence_steps_ = 0;
+  int transfer_class_ = -1;
+  int last_class_ = -1, class_steps_ = 0;  // the recognised class, and for how many steps in a row
   bool safety_ = true;
 };
 

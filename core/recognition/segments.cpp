@@ -20,7 +20,8 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
   // too; and the first decision was made on a window that reaches `window` - 1 frames back.
   const bool startup = start > 0;
   size_t first_regular = start;
-  while (first_regular < frames.size() && frames[first_regular].safety) ++first_regular;
+  while (first_regular < frames.size() && frames[first_regular].safety && frames[first_regular].action == kUnknown)
+    ++first_regular;
   if (startup && window > 0 && first_regular < frames.size()) start = first_regular;
   for (size_t i = start; i < frames.size(); ++i) {
     const RecognitionFrame& f = frames[i];

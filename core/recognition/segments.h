@@ -17,7 +17,8 @@ namespace triact {
 // there. A frame's action is that of the window ending there, whose middle lies `lag` frames
 // earlier: the segments are moved back by that much (the first begins at the first frame, the
 // last ends at the last). With the recogniser's `window` (> 0), the safety mode at the start-up
-// before the first regular frame, while evidence builds up, belongs to the start-up as well,
+// before the first regular frame, while evidence builds up (frames in safety mode that
+// recognise nothing: a transfer not yet confirmed is no start-up), belongs to the start-up as well,
 // and the first segment after a start-up begins where the window of its first decision began,
 // window - 1 frames earlier.
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames = 3, int lag = 0,

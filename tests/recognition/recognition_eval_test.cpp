@@ -112,5 +112,47 @@ TEST(RecognitionScoring, ListsEveryUnknownSegmentAndTheDeletedLastSegments) {
       << text;
 }
 
+// A safety mode entered for a frame and left again stops no robot: the held latency is that
+// of the first run in safety mode lasting kSafetyHeldMs (500 ms: 5 frames here) or to the
+// segment's end. And what safety costs: the known actions' frames in safety mode.
+TEST(RecognitionScoring, SafetyCountsAsHeldOnlyWhenItLastsAndItsCostOnKnownActionsIsCounted) {
+  RecognitionInput a;
+  a.name = "a";
+  a.time_ms = times(100);
+  a.truth = {{0, 29, "screw"}, {30, 39, "transfer"}, {40, 69, "unknown"}, {70, 99, "plug"}};
+  a.recognised = {{0, 29, "screw"}, {30, 43, "transfer"}, {44, 69, "unknown"}, {70, 99, "plug"}};
+  // Safety: the first 2 frames of the transfer (30, 31), a blip at 41, 44-46, then 50-69;
+  // and the first frame of the plug.
+  for (int f = 0; f < 100; ++f)
+    a.safety[f] = f == 30 || f == 31 || f == 41 || (f >= 44 && f <= 46) || (f >= 50 && f <= 70);
+  const RecognitionScore s = scoreRecognition({a}, {"unknown", "transfer", "screw", "plug"});
+  ASSERT_EQ(s.unknowns.size(), 1u);
+  EXPECT_DOUBLE_EQ(s.unknowns[0].latency_ms, 100.0);  // first entered at 41
+  EXPECT_TRUE(s.unknowns[0].held);
+  EXPECT_DOUBLE_EQ(s.unknowns[0].held_latency_ms, 1000.0);  // held from 50
+  EXPECT_EQ(s.known_frames, 70);
+  EXPECT_EQ(s.known_frames_in_safety, 3);  // 30, 31, 70
+  EXPECT_EQ(s.transfer_frames, 10);
+  EXPECT_EQ(s.transfer_frames_in_safety, 2);
+  // Safety to the segment's end counts as held however short: from 66 of 40-69.
+  RecognitionInput b = a;
+  for (int f = 0; f < 100; ++f) b.safety[f] = f >= 66 && f <= 69;
+  const RecognitionScore t = scoreRecognition({b}, {"unknown", "transfer", "screw", "plug"});
+  EXPECT_TRUE(t.unknowns[0].held);
+  EXPECT_DOUBLE_EQ(t.unknowns[0].held_latency_ms, 2600.0);
+  // Only blips: entered, never held.
+  RecognitionInput c = a;
+  for (int f = 0; f < 100; ++f) c.safety[f] = f == 45 || f == 55 || f == 65;
+  const RecognitionScore u = scoreRecognition({c}, {"unknown", "transfer", "screw", "plug"});
+  EXPECT_TRUE(u.unknowns[0].safety);
+  EXPECT_FALSE(u.unknowns[0].held);
+  const auto j = u.toJson();
+  EXPECT_TRUE(j["unknown"][0]["held_latency_ms"].is_null());
+  EXPECT_EQ(j["unknown_held_in_safety"].get<int>(), 0);
+  const std::string text = formatRecognitionScore(u);
+  EXPECT_NE(text.find("slowest: a frames 40-69 never held"), std::string::npos) << text;
+  EXPECT_NE(text.find("safety mode on known actions: 0.0% of their frames (transfer 0.0%)"), std::string::npos) << text;
+}
+
 }  // namespace
 }  // namespace triact
