@@ -136,6 +136,20 @@ TEST(Segments, TheFirstDecisionAfterTheStartUpCoversTheWindowItWasMadeOn) {
   EXPECT_EQ(interrupted[2].begin_frame, 14 - 4);
 }
 
+// A transfer not yet confirmed is in safety mode but recognised: it is no start-up.
+TEST(Segments, AnUnconfirmedTransferAtTheStartIsASegment) {
+  std::vector<std::string> a = repeat("-", 4);
+  for (const auto& part : {repeat("unknown", 2), repeat("transfer", 9), repeat("screw", 20)})
+    a.insert(a.end(), part.begin(), part.end());
+  auto frames = framesOf(a);
+  for (int i = 6; i < 9; ++i) frames[i].safety = true;  // the transfer's first 3 steps
+  const auto segments = segmentsFromFrames(frames, 4, 4, 8);
+  ASSERT_EQ(segments.size(), 2u);
+  EXPECT_EQ(segments[0].action, "transfer");
+  EXPECT_EQ(segments[0].begin_frame, 0);  // from where the first decision's window began
+  EXPECT_EQ(segments[1].action, "screw");
+}
+
 // A short run is flicker and joins the run before it, except a transfer from an interruption
 // back to a known action: the hand returning to the task, seen for a few frames only.
 TEST(Segments, AShortTransferBackFromAnInterruptionIsASegment) {
