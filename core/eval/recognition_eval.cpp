@@ -187,26 +187,29 @@ RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, c
   return s;
 }
 
-int RecognitionScore::unknownInSafety() const {
-  return static_cast<int>(std::count_if(unknowns.begin(), unknowns.end(), [](const auto& u) { return u.safety; }));
+namespace {
+
+// Of the unknown segments, the latencies of those where `flag` holds.
+std::vector<double> latenciesWhere(const std::vector<UnknownSegmentScore>& unknowns, bool UnknownSegmentScore::*flag,
+                                   double UnknownSegmentScore::*latency) {
+  std::vector<double> ms;
+  for (const auto& u : unknowns)
+    if (u.*flag) ms.push_back(u.*latency);
+  return ms;
 }
+
+}  // namespace
+
+int RecognitionScore::unknownInSafety() const { return static_cast<int>(safetyLatenciesMs().size()); }
 
 std::vector<double> RecognitionScore::safetyLatenciesMs() const {
-  std::vector<double> ms;
-  for (const auto& u : unknowns)
-    if (u.safety) ms.push_back(u.latency_ms);
-  return ms;
+  return latenciesWhere(unknowns, &UnknownSegmentScore::safety, &UnknownSegmentScore::latency_ms);
 }
 
-int RecognitionScore::unknownHeldInSafety() const {
-  return static_cast<int>(std::count_if(unknowns.begin(), unknowns.end(), [](const auto& u) { return u.held; }));
-}
+int RecognitionScore::unknownHeldInSafety() const { return static_cast<int>(heldSafetyLatenciesMs().size()); }
 
 std::vector<double> RecognitionScore::heldSafetyLatenciesMs() const {
-  std::vector<double> ms;
-  for (const auto& u : unknowns)
-    if (u.held) ms.push_back(u.held_latency_ms);
-  return ms;
+  return latenciesWhere(unknowns, &UnknownSegmentScore::held, &UnknownSegmentScore::held_latency_ms);
 }
 
 nlohmann::json RecognitionScore::toJson() const {
