@@ -263,10 +263,13 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
   safety_ = evidence_steps_ < options_.regular_after;
   // A transfer begun is not yet told from the way out of an interruption (see
-  // confirm_transfer_steps): safety mode, the transfer still the recognised action.
+  // confirm_transfer_steps): safety mode, the transfer still the recognised action. A transfer
+  // of another track, or one after safety mode, has begun anew.
   const int recognised_class = model_.states[best].class_index;
-  class_steps_ = recognised_class == last_class_ ? class_steps_ + 1 : 1;
-  last_class_ = recognised_class;
+  const bool same = recognised_class == last_class_ && relevant == last_relevant_;
+  class_steps_ = same ? class_steps_ + 1 : 1;
+  last_class_ = safety_ ? -1 : recognised_class;
+  last_relevant_ = relevant;
   const bool unconfirmed = recognised_class == transfer_class_ && class_steps_ <= options_.confirm_transfer_steps;
   out.safety = safety_ || unconfirmed;
   out.track_id = relevant;

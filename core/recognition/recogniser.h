@@ -64,10 +64,12 @@ struct RecognitionOptions {
   // the action the same way (0.43 s after an action ends, the true wrist was within 13-28 mm of
   // where a regular transfer from that action takes it in 5 of 18 interruptions). The system
   // cannot decide, so its first confirm_transfer_steps steps are in safety mode, the transfer
-  // still the recognised action (0: off). 20 test sequences, true hand: safety mode held for
-  // 0.5 s from within 0.5 s of an interruption's start in 8 -> 13 of 20 (tracked: 6 -> 10), at
-  // the cost of safety mode in 5.8 -> 11.0 % of the known actions' frames (transfers' 19.5 ->
-  // 37.3 %; tracked 11.7 -> 18.1 %). Segments and frame accuracy are as without.
+  // still the recognised action (0: off); a transfer of another track, or after safety mode,
+  // is confirmed anew. 20 test sequences, true hand: safety mode held for 0.5 s from within
+  // 0.5 s of an interruption's start in 8 -> 15 of 20 (tracked: 6 -> 13), at the cost of
+  // safety mode in 5.8 -> 12.3 % of the known actions' frames (transfers' 19.5 -> 41.2 %;
+  // tracked 11.7 -> 20.3 %). Segments and frame accuracy are as without. (Confirmed once per
+  // run of the class, whatever the track: 13 of 20, tracked 10, at 11.0 and 18.1 %.)
   int confirm_transfer_steps = 3;
   int max_frame_gap = 1;           // a larger jump of the frame index is a dropped frame: safety
   unsigned seed = 1;
@@ -149,7 +151,9 @@ class Recogniser {
   double last_time_ = 0.0;
   int evidence_steps_ = 0;
   int transfer_class_ = -1;
-  int last_class_ = -1, class_steps_ = 0;  // the recognised class, and for how many steps in a row
+  // The recognised class and relevant track of the last step (class -1 after safety mode for
+  // want of evidence), and for how many steps in a row they have been so.
+  int last_class_ = -1, last_relevant_ = -1, class_steps_ = 0;
   bool safety_ = true;
 };
 

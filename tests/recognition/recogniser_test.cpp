@@ -207,32 +207,36 @@ TEST(Segments, TheRunTheRecordingEndsInIsASegmentFromTwoFramesOn) {
 // recognised actions are the same as without.
 TEST(Recogniser, ATransferBegunIsInSafetyModeUntilConfirmed) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
-  const TrainingSequence s = test::scriptedSequence(3, -1, 42);
-  auto run = [&](int confirm) {
-    RecognitionOptions o;
-    o.confirm_transfer_steps = confirm;
-    Recogniser r(model, model.task, s.up, o);
-    std::vector<RecognitionFrame> out;
-    for (size_t i = 0; i < s.frames.size(); ++i) out.push_back(r.step(s.frames[i], s.times_s[i], {{7, s.points[i]}}));
-    return out;
-  };
-  const auto plain = run(0), confirmed = run(3);
-  ASSERT_EQ(plain.size(), confirmed.size());
-  int transfers = 0;
-  for (size_t i = 1; i < plain.size(); ++i) {
-    EXPECT_EQ(plain[i].action, confirmed[i].action) << "frame " << i;
-    if (plain[i].action != "transfer" || plain[i - 1].action == "transfer" || plain[i].safety) continue;
-    // A transfer begins in regular mode without confirmation: with it, 3 steps of safety.
-    ++transfers;
-    for (size_t k = i; k < i + 3 && k < plain.size() && plain[k].action == "transfer"; ++k)
-      EXPECT_TRUE(confirmed[k].safety) << "frame " << k;
-    size_t k = i;
-    while (k < plain.size() && plain[k].action == "transfer") ++k;
-    if (k - i > 4 && !plain[i + 3].safety) {
-      EXPECT_FALSE(confirmed[i + 3].safety) << "frame " << i + 3;
+  // Without an interruption, and with one: the transfer back from it, after safety mode, is
+  // confirmed anew.
+  for (const int interrupt_after : {-1, 1}) {
+    const TrainingSequence s = test::scriptedSequence(3, interrupt_after, 42);
+    auto run = [&](int confirm) {
+      RecognitionOptions o;
+      o.confirm_transfer_steps = confirm;
+      Recogniser r(model, model.task, s.up, o);
+      std::vector<RecognitionFrame> out;
+      for (size_t i = 0; i < s.frames.size(); ++i) out.push_back(r.step(s.frames[i], s.times_s[i], {{7, s.points[i]}}));
+      return out;
+    };
+    const auto plain = run(0), confirmed = run(3);
+    ASSERT_EQ(plain.size(), confirmed.size());
+    int transfers = 0;
+    for (size_t i = 1; i < plain.size(); ++i) {
+      EXPECT_EQ(plain[i].action, confirmed[i].action) << "frame " << i;
+      if (plain[i].action != "transfer" || plain[i - 1].action == "transfer" || plain[i].safety) continue;
+      // A transfer begins in regular mode without confirmation: with it, 3 steps of safety.
+      ++transfers;
+      for (size_t k = i; k < i + 3 && k < plain.size() && plain[k].action == "transfer"; ++k)
+        EXPECT_TRUE(confirmed[k].safety) << "frame " << k << ", interruption after " << interrupt_after;
+      size_t k = i;
+      while (k < plain.size() && plain[k].action == "transfer") ++k;
+      if (k - i > 4 && !plain[i + 3].safety) {
+        EXPECT_FALSE(confirmed[i + 3].safety) << "frame " << i + 3;
+      }
     }
+    EXPECT_GE(transfers, 3);
   }
-  EXPECT_GE(transfers, 3);
 }
 
 TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
