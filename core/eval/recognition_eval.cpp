@@ -281,17 +281,22 @@ std::string formatRecognitionScore(const RecognitionScore& s) {
                 100.0 * s.frameAccuracy(), s.edit_score, s.f1[0], s.f1[1], s.f1[2]);
   o << line;
   const std::vector<double> latencies = s.safetyLatenciesMs();
-  std::snprintf(line, sizeof line, "safety mode on unknown segments: %d of %zu, latency mean %.0f ms, max %.0f ms\n",
-                s.unknownInSafety(), s.unknowns.size(), meanOf(latencies), maxOf(latencies));
-  o << line;
   const std::vector<double> held = s.heldSafetyLatenciesMs();
-  const int held_fast =
-      static_cast<int>(std::count_if(held.begin(), held.end(), [](double ms) { return ms <= 500.0; }));
-  std::snprintf(
-      line, sizeof line,
-      "  held for %.1f s (or to the segment's end): %d of %zu, after mean %.0f ms, max %.0f ms; within 0.5 s: %d\n",
-      kSafetyHeldMs / 1000.0, s.unknownHeldInSafety(), s.unknowns.size(), meanOf(held), maxOf(held), held_fast);
-  o << line;
+  if (s.unknowns.empty()) {
+    o << "safety mode on unknown segments: the ground truth has none\n";
+  } else {
+    std::snprintf(line, sizeof line, "safety mode on unknown segments: %d of %zu, latency mean %.0f ms, max %.0f ms\n",
+                  s.unknownInSafety(), s.unknowns.size(), meanOf(latencies), maxOf(latencies));
+    o << line;
+    constexpr double kSoonMs = 500.0;  // how soon it should be held (the recognition issue's goal)
+    const int soon = static_cast<int>(std::count_if(held.begin(), held.end(), [](double ms) { return ms <= kSoonMs; }));
+    std::snprintf(line, sizeof line,
+                  "  held for %.1f s (or to the segment's end): %d of %zu, after mean %.0f ms, max %.0f ms; within "
+                  "%.1f s: %d\n",
+                  kSafetyHeldMs / 1000.0, s.unknownHeldInSafety(), s.unknowns.size(), meanOf(held), maxOf(held),
+                  kSoonMs / 1000.0, soon);
+    o << line;
+  }
   // Where to look first: the unknown segments never held in safety mode, then the slowest to be.
   std::vector<const UnknownSegmentScore*> worst;
   for (const auto& u : s.unknowns) worst.push_back(&u);

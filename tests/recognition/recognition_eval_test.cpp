@@ -152,6 +152,12 @@ TEST(RecognitionScoring, SafetyCountsAsHeldOnlyWhenItLastsAndItsCostOnKnownActio
   const std::string text = formatRecognitionScore(u);
   EXPECT_NE(text.find("slowest: a frames 40-69 never held"), std::string::npos) << text;
   EXPECT_NE(text.find("safety mode on known actions: 0.0% of their frames (transfer 0.0%)"), std::string::npos) << text;
+  // Without interruptions there is nothing to time (no "0 of 0, latency 0 ms").
+  RecognitionInput d = a;
+  d.truth = {{0, 29, "screw"}, {30, 99, "plug"}};
+  const std::string none = formatRecognitionScore(scoreRecognition({d}, {"unknown", "transfer", "screw", "plug"}));
+  EXPECT_NE(none.find("safety mode on unknown segments: the ground truth has none"), std::string::npos) << none;
+  EXPECT_EQ(none.find("held for"), std::string::npos) << none;
 }
 
 }  // namespace
