@@ -112,22 +112,17 @@ RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, c
   int tp[3] = {0, 0, 0}, fp[3] = {0, 0, 0}, fn[3] = {0, 0, 0};
   for (const auto& in : inputs) {
     const int edits = alignSegments(in.truth, in.recognised, in.time_ms, s.per_class);
-    // What safety costs: the frames of known actions in safety mode.
-    for (const auto& t : in.truth) {
-      if (t.action == "unknown") continue;
-      for (int f = t.begin_frame; f <= t.end_frame; ++f) {
-        const auto it = in.safety.find(f);
-        if (it == in.safety.end()) continue;  // no result (the start-up has one: safety)
-        ++s.known_frames;
-        s.known_frames_in_safety += it->second;
-        if (t.action == "transfer") ++s.transfer_frames, s.transfer_frames_in_safety += it->second;
-      }
-    }
-    // Frame accuracy over the frames the truth labels.
+    // Frame accuracy over the frames the truth labels; and what safety costs: the frames of
+    // known actions in safety mode (of those with a result; the start-up has one: safety).
     for (const auto& t : in.truth)
       for (int f = t.begin_frame; f <= t.end_frame; ++f) {
         ++s.frames;
         s.frames_correct += labelAt(in.recognised, f) == t.action;
+        const auto it = in.safety.find(f);
+        if (t.action == "unknown" || it == in.safety.end()) continue;
+        ++s.known_frames;
+        s.known_frames_in_safety += it->second;
+        if (t.action == "transfer") ++s.transfer_frames, s.transfer_frames_in_safety += it->second;
       }
     // Segmental edit score: the alignment's edit count over the longer segment sequence.
     const size_t longer = std::max(in.truth.size(), in.recognised.size());
@@ -159,20 +154,20 @@ RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, c
         u.latency_ms = std::max(0.0, timeOf(in.time_ms, it->first) - timeOf(in.time_ms, t.begin_frame));
         break;
       }
-      // Held: the first safety frame from which every frame in safety mode runs on for
-      // kSafetyHeldMs or to the segment's end (frames without a result break the run).
-      for (int f = t.begin_frame; u.safety && f <= t.end_frame && !u.held; ++f) {
-        int g = f;
-        while (g <= t.end_frame && timeOf(in.time_ms, g) - timeOf(in.time_ms, f) < kSafetyHeldMs) {
-          const auto it = in.safety.find(g);
-          if (it == in.safety.end() || !it->second) break;
-          ++g;
-        }
-        if (g > t.end_frame || timeOf(in.time_ms, g) - timeOf(in.time_ms, f) >= kSafetyHeldMs) {
+      // Held: the first run of frames in safety mode that lasts kSafetyHeldMs or to the
+      // segment's end (frames without a result break a run).
+      int run = -1;  // first frame of the current run, -1: none
+      for (int f = t.begin_frame; f <= t.end_frame + 1; ++f) {
+        if (run >= 0 && (f > t.end_frame || timeOf(in.time_ms, f) - timeOf(in.time_ms, run) >= kSafetyHeldMs)) {
           u.held = true;
-          u.held_latency_ms = std::max(0.0, timeOf(in.time_ms, f) - timeOf(in.time_ms, t.begin_frame));
+          u.held_latency_ms = std::max(0.0, timeOf(in.time_ms, run) - timeOf(in.time_ms, t.begin_frame));
+          break;
+        }
+        const auto it = f <= t.end_frame ? in.safety.find(f) : in.safety.end();
+        if (it != in.safety.end() && it->second) {
+          if (run < 0) run = f;
         } else {
-          f = g;  // the run broke at g
+          run = -1;
         }
       }
       s.unknowns.push_back(u);
