@@ -45,13 +45,12 @@ Recogniser::Recogniser(const RecognitionModel& model, const Task& task, const Ei
   for (const auto& r : model_.references) references_[r.state].push_back(r.points);
   // A transfer state leads to the action state after it; where that action is done.
   const auto classes = model_.classNames();
-  const int transfer_class = static_cast<int>(std::find(classes.begin(), classes.end(), kTransfer) - classes.begin());
-  transfer_class_ = transfer_class;
+  transfer_class_ = static_cast<int>(std::find(classes.begin(), classes.end(), kTransfer) - classes.begin());
   // An action state is done at its action's location.
   destination_.resize(model_.states.size());
   location_.resize(model_.states.size());
   for (size_t s = 0; s < model_.states.size(); ++s) {
-    const bool transfer = model_.states[s].class_index == transfer_class;
+    const bool transfer = model_.states[s].class_index == transfer_class_;
     const std::string& at = transfer ? model_.states[model_.states[s].next].name : model_.states[s].name;
     for (const auto& a : task_.actions)
       if (a.name == at) (transfer ? destination_ : location_)[s] = a.location;

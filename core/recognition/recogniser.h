@@ -150,7 +150,7 @@ class Recogniser {
   int last_frame_ = -1;
   double last_time_ = 0.0;
   int evidence_steps_ = 0;
-  int transfer_class_ = -1;
+  int transfer_class_ = -1;  // the transfer's index in the model's classes
   // The recognised class and relevant track of the last step (class -1 after safety mode for
   // want of evidence), and for how many steps in a row they have been so.
   int last_class_ = -1, last_relevant_ = -1, class_steps_ = 0;

@@ -171,7 +171,7 @@ Eigen::Vector3d Tracker::flowDisplacement(const MovingPoints& moving, double dt_
   // and, at the hand's outline, sometimes one of the background's.
   const double sigma = options_.hand_sigma_mm;
   const double limit2 = std::pow(options_.hand_truncation * sigma, 2);
-  const double max_step = options_.hand_max_speed_mm_s * dt_s;
+  const double max_step = maxHandStep(dt_s);
   const Eigen::Vector3d depth_axis = rig_.cam(0).opticalAxis();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double mass = 0.0;
@@ -287,7 +287,7 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
   }
   // No faster than a hand moves (after a gap, dt_s = 0: however far).
   const Eigen::Vector3d moved = palm_ - start;
-  const double max_step = options_.hand_max_speed_mm_s * dt_s;
+  const double max_step = maxHandStep(dt_s);
   if (dt_s > 0.0 && moved.norm() > max_step) palm_ = start + moved * (max_step / moved.norm());
   e.center = palm_;
   return observed;

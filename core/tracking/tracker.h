@@ -188,6 +188,8 @@ class Tracker {
   // How far the palm lies down the hand's axis beyond where hand_tip_mm puts it (see there):
   // negative when the palm is too far up, else 0 (also with too few points).
   double palmBeyondTip(const std::vector<Eigen::Vector3f>& points) const;
+  // How far the hand can move in a step of dt_s (see hand_max_speed_mm_s).
+  double maxHandStep(double dt_s) const { return options_.hand_max_speed_mm_s * dt_s; }
   // Turns hand_axis_ towards a measured axis (unit, palm towards wrist), see hand_axis_rate.
   void updateHandAxis(const Eigen::Vector3d& measured);
   // From the hand up the arm, as the method assumes it (see hand_axis_prior): up in cam0's
