@@ -29,6 +29,23 @@ SceneFlowFrame frameWithObjects(int frame, const std::vector<Eigen::Vector3d>& c
   return f;
 }
 
+// A grid of moving points 4 mm apart, `columns` along x and `rows` along y from `corner`
+// (row by row), all with one velocity, depth step and image change.
+void addMovingGrid(SceneFlowFrame& sf, const Eigen::Vector3d& corner, int columns, int rows,
+                   const Eigen::Vector3f& velocity, float depth_step, float image_change) {
+  for (int i = 0; i < rows; ++i)
+    for (int k = 0; k < columns; ++k) {
+      ScenePoint s;
+      s.world = (corner + Eigen::Vector3d(4.0 * k, 4.0 * i, 0.0)).cast<float>();
+      s.depth = s.world.z();
+      s.velocity = velocity;
+      s.depth_step = depth_step;
+      s.image_change = image_change;
+      s.moving = true;
+      sf.points.push_back(s);
+    }
+}
+
 TEST(Tracker, ClustersStartTracksAndAStaticTrackIsDeletedAfterFiveSteps) {
   Tracker tracker(idealRig(), TrackerOptions{});
   const auto images = test::uniformImages(128);
@@ -148,17 +165,8 @@ std::pair<Eigen::Vector3d, Eigen::Vector3d> followArm(
 TEST(Tracker, PointsOfAStillSurfaceNextToTheHandDoNotPullIt) {
   const Eigen::Vector3d motion(6.0, 2.0, 0.0);
   auto halo = [](SceneFlowFrame& sf, const Eigen::Vector3d& w) {
-    for (int i = 0; i < 16; ++i)
-      for (int k = 0; k < 10; ++k) {  // 95-131 mm beside the palm, 30 mm nearer to cam0
-        ScenePoint s;
-        s.world = (w + Eigen::Vector3d(95.0 + 4.0 * k, 45.0 + 4.0 * i, -30.0)).cast<float>();
-        s.depth = s.world.z();
-        s.velocity = Eigen::Vector3f(80.0f, 30.0f, 0.0f);
-        s.depth_step = 0.0f;
-        s.image_change = 0.6f;
-        s.moving = true;
-        sf.points.push_back(s);
-      }
+    // 95-131 mm beside the palm, 30 mm nearer to cam0
+    addMovingGrid(sf, w + Eigen::Vector3d(95.0, 45.0, -30.0), 10, 16, Eigen::Vector3f(80.0f, 30.0f, 0.0f), 0.0f, 0.6f);
   };
   double error[2];
   for (const bool discount : {true, false}) {
@@ -182,17 +190,8 @@ TEST(Tracker, AHandWithOnlyHaloPointsAroundItIsStillSeen) {
   TrackerFrame f;
   for (int step = 0; step < 6; ++step) {
     SceneFlowFrame sf = frameWithObjects(step, {});
-    for (int i = 0; i < 10; ++i)
-      for (int k = 0; k < 10; ++k) {
-        ScenePoint s;
-        s.world = (start + step * motion + Eigen::Vector3d(-20.0 + 4.0 * k, -20.0 + 4.0 * i, 0.0)).cast<float>();
-        s.depth = s.world.z();
-        s.velocity = (motion * (1000.0 / kFrameMs)).cast<float>();
-        s.depth_step = 0.0f;
-        s.image_change = 0.5f;
-        s.moving = true;
-        sf.points.push_back(s);
-      }
+    addMovingGrid(sf, start + step * motion + Eigen::Vector3d(-20.0, -20.0, 0.0), 10, 10,
+                  (motion * (1000.0 / kFrameMs)).cast<float>(), 0.0f, 0.5f);
     f = tracker.step(sf, images);
   }
   ASSERT_GE(f.hand_track, 0);
@@ -252,17 +251,9 @@ TEST(Tracker, HandMovesInDepthWithTheDepthStepsOfItsPoints) {
 TEST(Tracker, DepthStepsFasterThanAHandDoNotMoveItAndItMovesNoFasterThanOne) {
   const Eigen::Vector3d motion(4.0, 0.0, 0.0);
   auto uncovered = [](SceneFlowFrame& sf, const Eigen::Vector3d& w) {
-    for (int i = 0; i < 20; ++i)
-      for (int k = 0; k < 20; ++k) {  // 1.5 m behind the palm; a step ago the arm was in front
-        ScenePoint s;
-        s.world = (w + Eigen::Vector3d(-40.0 + 4.0 * k, -40.0 + 4.0 * i, 1500.0)).cast<float>();
-        s.depth = s.world.z();
-        s.velocity = Eigen::Vector3f(60.0f, 0.0f, 0.0f);
-        s.depth_step = 1500.0f;
-        s.image_change = 5.0f;
-        s.moving = true;
-        sf.points.push_back(s);
-      }
+    // 1.5 m behind the palm; a step ago the arm was in front
+    addMovingGrid(sf, w + Eigen::Vector3d(-40.0, -40.0, 1500.0), 20, 20, Eigen::Vector3f(60.0f, 0.0f, 0.0f), 1500.0f,
+                  5.0f);
   };
   for (const double max_speed : {3000.0, 1e5}) {
     TrackerOptions o;
