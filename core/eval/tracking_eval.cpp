@@ -101,6 +101,13 @@ TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstim
     const std::string action = labelAt(labels, frame);
     for (auto& a : s.by_action)
       if (a.action == action) ++a.frames, a.mean_error_mm += error;
+    if (g.hasWristAndFingertip() && g.forearm.allFinite() && (g.forearm - g.wrist).norm() > 0.0 &&
+        (g.fingertip - g.wrist).norm() > 0.0) {
+      const Eigen::Vector3d off = it->second->wrist - g.wrist;
+      ++s.arm_frames;
+      s.up_forearm_mm += off.dot((g.forearm - g.wrist).normalized());
+      s.to_fingertip_mm += off.dot((g.fingertip - g.wrist).normalized());
+    }
     if (const auto h = hidden.find(frame); h != hidden.end()) {
       if (h->second)
         ++s.hidden_frames, s.hidden_error_mm += error;
@@ -111,6 +118,7 @@ TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstim
   for (auto& a : s.by_action)
     if (a.frames > 0) a.mean_error_mm /= a.frames;
   if (s.hidden_frames > 0) s.hidden_error_mm /= s.hidden_frames;
+  if (s.arm_frames > 0) s.up_forearm_mm /= s.arm_frames, s.to_fingertip_mm /= s.arm_frames;
   if (s.visible_frames > 0) s.visible_error_mm /= s.visible_frames;
   if (!errors.empty()) {
     double sum = 0.0, sum2 = 0.0;
@@ -138,6 +146,9 @@ nlohmann::json TrackingScore::toJson() const {
     visibility["hidden_error_mm"] = hidden_frames > 0 ? nlohmann::json(hidden_error_mm) : nlohmann::json(nullptr);
     visibility["visible_error_mm"] = visible_frames > 0 ? nlohmann::json(visible_error_mm) : nlohmann::json(nullptr);
   }
+  nlohmann::json along_arm = nullptr;
+  if (arm_frames > 0)
+    along_arm = {{"frames", arm_frames}, {"up_forearm_mm", up_forearm_mm}, {"to_fingertip_mm", to_fingertip_mm}};
   return {{"name", name},
           {"frames", frames},
           {"estimated", estimated},
@@ -151,7 +162,8 @@ nlohmann::json TrackingScore::toJson() const {
           {"far_frames", far_frames},
           {"longest_far", longest},
           {"by_action", actions},
-          {"cam0_visibility", visibility}};
+          {"cam0_visibility", visibility},
+          {"error_along_arm", along_arm}};
 }
 
 namespace {
@@ -205,6 +217,21 @@ std::string visibilityTable(const std::vector<TrackingScore>& scores) {
   return out;
 }
 
+std::string alongArmTable(const std::vector<TrackingScore>& scores) {
+  char line[256];
+  std::string out =
+      "\nwhere the estimates lie from the true wrist (mean of the error's signed component, mm)\n"
+      "sequence    up the forearm  towards the fingertip\n";
+  for (const auto& s : scores) {
+    if (s.arm_frames > 0)
+      std::snprintf(line, sizeof(line), "%-12s %13.1f  %21.1f\n", s.name.c_str(), s.up_forearm_mm, s.to_fingertip_mm);
+    else
+      std::snprintf(line, sizeof(line), "%-12s %13s  %21s\n", s.name.c_str(), "-", "-");
+    out += line;
+  }
+  return out;
+}
+
 }  // namespace
 
 std::string formatTrackingScores(const std::vector<TrackingScore>& scores) {
@@ -234,6 +261,8 @@ std::string formatTrackingScores(const std::vector<TrackingScore>& scores) {
   if (!actions.empty()) out += actionTable(scores, actions);
   if (std::any_of(scores.begin(), scores.end(), [](const TrackingScore& s) { return s.hidden_frames >= 0; }))
     out += visibilityTable(scores);
+  if (std::any_of(scores.begin(), scores.end(), [](const TrackingScore& s) { return s.arm_frames > 0; }))
+    out += alongArmTable(scores);
   return out;
 }
 

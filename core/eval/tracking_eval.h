@@ -52,6 +52,12 @@ struct TrackingScore {
   // those whose true hand cam0 did not see, and the mean error then and otherwise; -1: no depth.
   int hidden_frames = -1, visible_frames = 0;
   double hidden_error_mm = 0.0, visible_error_mm = 0.0;
+  // [ours] Where the estimates lie from the true wrist, over the frames whose ground truth
+  // has the forearm point and the fingertip as well: the mean of the error's component up the
+  // forearm (towards the forearm point) and towards the fingertip, signed. An estimate that
+  // slid up the arm shows as a large positive first figure; one on the fingers, the second.
+  int arm_frames = 0;
+  double up_forearm_mm = 0.0, to_fingertip_mm = 0.0;
   double coverage() const { return frames ? double(estimated) / frames : 0.0; }
   int longestFarFrames() const { return far_frames ? longest_far_end - longest_far_begin + 1 : 0; }
   nlohmann::json toJson() const;

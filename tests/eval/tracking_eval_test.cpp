@@ -101,5 +101,38 @@ TEST(TrackingScore, SplitsTheErrorWhereCam0DidNotSeeTheTrueHand) {
   EXPECT_EQ(formatTrackingScores({none}).find("hidden from cam0"), std::string::npos);
 }
 
+TEST(TrackingScore, SaysWhereAlongTheArmTheEstimatesLie) {
+  // The wrist at the origin, the forearm point up +y, the fingertip along +x (a bent hand).
+  GroundTruth gt;
+  for (int f = 0; f < 3; ++f) {
+    HandGroundTruth g;
+    g.wrist = Eigen::Vector3d::Zero();
+    g.forearm = Eigen::Vector3d(0, 170, 0);
+    g.fingertip = Eigen::Vector3d(180, 0, 0);
+    gt[f] = g;
+  }
+  gt[3].wrist = Eigen::Vector3d::Zero();  // no forearm point or fingertip: not counted
+  // Up the forearm by 60, 90 and 30 mm, and towards the fingertip by 30, 0 and -30 mm.
+  const Eigen::Vector3d offsets[] = {{30, 60, 0}, {0, 90, 5}, {-30, 30, -5}, {500, 500, 500}};
+  std::vector<HandEstimate> hand;
+  for (int f = 0; f < 4; ++f) hand.push_back({f, 1, offsets[f], false});
+  const TrackingScore s = scoreTracking("seq", hand, gt);
+  EXPECT_EQ(s.arm_frames, 3);
+  EXPECT_NEAR(s.up_forearm_mm, 60.0, 1e-9);
+  EXPECT_NEAR(s.to_fingertip_mm, 0.0, 1e-9);
+  EXPECT_EQ(s.toJson()["error_along_arm"]["frames"], 3);
+  EXPECT_NEAR(s.toJson()["error_along_arm"]["up_forearm_mm"].get<double>(), 60.0, 1e-9);
+  const std::string text = formatTrackingScores({s});
+  EXPECT_NE(text.find("up the forearm"), std::string::npos);
+  EXPECT_NE(text.find("60.0"), std::string::npos);
+  // Without the forearm point there is no such figure, and no such table.
+  GroundTruth wrist_only;
+  for (int f = 0; f < 4; ++f) wrist_only[f].wrist = Eigen::Vector3d::Zero();
+  const TrackingScore none = scoreTracking("seq", hand, wrist_only);
+  EXPECT_EQ(none.arm_frames, 0);
+  EXPECT_TRUE(none.toJson()["error_along_arm"].is_null());
+  EXPECT_EQ(formatTrackingScores({none}).find("up the forearm"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace triact
