@@ -12,7 +12,9 @@ namespace triact {
 // before it (the recogniser's flicker is no segment of its own), the first such run the one
 // after it; except a transfer from an unknown segment to a known action, the hand coming back
 // from an interruption (both at least min_frames long), and the last run, which the recording
-// ends in, from 2 frames on. The start-up, the first frames before
+// ends in, from 2 frames on. A transfer never confirmed (in safety mode) that leads into an
+// unknown run of at least min_frames was the way out into that interruption: it is unknown
+// too. The start-up, the first frames before
 // any track has a full window (no relevant track), is no segment: nothing was recognised
 // there. A frame's action is that of the window ending there, whose middle lies `lag` frames
 // earlier: the segments are moved back by that much (the first begins at the first frame, the
