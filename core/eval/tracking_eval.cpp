@@ -101,12 +101,10 @@ TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstim
     const std::string action = labelAt(labels, frame);
     for (auto& a : s.by_action)
       if (a.action == action) ++a.frames, a.mean_error_mm += error;
-    if (g.hasWristAndFingertip() && g.forearm.allFinite() && (g.forearm - g.wrist).norm() > 0.0 &&
-        (g.fingertip - g.wrist).norm() > 0.0) {
-      const Eigen::Vector3d off = it->second->wrist - g.wrist;
+    if (const auto along = g.alongArm(it->second->wrist)) {
       ++s.arm_frames;
-      s.up_forearm_mm += off.dot((g.forearm - g.wrist).normalized());
-      s.to_fingertip_mm += off.dot((g.fingertip - g.wrist).normalized());
+      s.up_forearm_mm += along->up_forearm_mm;
+      s.to_fingertip_mm += along->to_fingertip_mm;
     }
     if (const auto h = hidden.find(frame); h != hidden.end()) {
       if (h->second)

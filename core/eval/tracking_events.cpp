@@ -51,13 +51,19 @@ std::vector<TrackingEvent> trackingEvents(const RunResults& results, const Groun
   struct ErrorRun {
     int frame = 0, frames = 0;
     double max = 0.0;
+    int arm_frames = 0;  // of them, with the forearm point and fingertip: where the estimate lay
+    double up_forearm = 0.0, to_fingertip = 0.0;
   };
   ErrorRun run;
   auto endRun = [&] {
     if (run.frames == 0) return;
+    std::string where;
+    if (run.arm_frames > 0)
+      where = "; on average " + mm(run.up_forearm / run.arm_frames) + " up the forearm, " +
+              mm(run.to_fingertip / run.arm_frames) + " towards the fingertip";
     events.push_back({run.frame, TrackingEventKind::kHandError,
                       "hand error above " + mm(options.error_threshold_mm) + " for " + std::to_string(run.frames) +
-                          (run.frames == 1 ? " frame" : " frames") + " (max " + mm(run.max) + ")"});
+                          (run.frames == 1 ? " frame" : " frames") + " (max " + mm(run.max) + where + ")"});
     run = {};
   };
   int held = 0;  // estimates in a row identical to the one before them
@@ -81,6 +87,11 @@ std::vector<TrackingEvent> trackingEvents(const RunResults& results, const Groun
       if (run.frames == 0) run.frame = h.frame;
       ++run.frames;
       run.max = std::max(run.max, error);
+      if (const auto along = gt->second.alongArm(h.wrist)) {
+        ++run.arm_frames;
+        run.up_forearm += along->up_forearm_mm;
+        run.to_fingertip += along->to_fingertip_mm;
+      }
     } else {
       endRun();
     }

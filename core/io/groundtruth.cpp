@@ -15,6 +15,14 @@ const std::vector<std::string> kHeader = {"frame",   "fingertip_x", "fingertip_y
 
 }  // namespace
 
+std::optional<HandGroundTruth::ArmOffset> HandGroundTruth::alongArm(const Eigen::Vector3d& p) const {
+  if (!hasWristAndFingertip() || !forearm.allFinite()) return std::nullopt;
+  const Eigen::Vector3d up = forearm - wrist, down = fingertip - wrist;
+  if (up.norm() <= 0.0 || down.norm() <= 0.0) return std::nullopt;
+  const Eigen::Vector3d off = p - wrist;
+  return ArmOffset{off.dot(up.normalized()), off.dot(down.normalized())};
+}
+
 GroundTruth readGroundTruth(const std::string& path) {
   GroundTruth gt;
   readCsv(path, kHeader, [&](int line, const std::vector<std::string>& f) {

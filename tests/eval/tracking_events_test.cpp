@@ -75,6 +75,26 @@ TEST(TrackingEventsTest, ARunOfLargeErrorsIsOneEventAtItsFirstFrame) {
   EXPECT_EQ(ofKind(trackingEvents(f.results, f.gt, options), TrackingEventKind::kHandError).size(), 2u);
 }
 
+TEST(TrackingEventsTest, AnErrorRunSaysWhereAlongTheArmTheEstimatesLay) {
+  Fixture f;
+  // Frames 3-5: the true wrist 150 mm along -x, its forearm going up along +x and its hand
+  // bent down (+y): the estimate, at the origin, lies 150 mm up the forearm in frames 3 and
+  // 4; frame 5 has no forearm point and does not count.
+  for (int frame : {3, 4, 5}) {
+    HandGroundTruth& g = f.gt[frame];
+    g.wrist.x() -= 150;
+    if (frame == 5) continue;
+    g.forearm = g.wrist + Eigen::Vector3d(170, 0, 0);
+    g.fingertip = g.wrist + Eigen::Vector3d(0, 180, 0);
+  }
+  f.gt[4].fingertip = f.gt[4].wrist + Eigen::Vector3d(-180, 0, 0);  // a straight hand: 150 mm back from it
+  const auto events = ofKind(trackingEvents(f.results, f.gt), TrackingEventKind::kHandError);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].text,
+            "hand error above 100 mm for 3 frames (max 150 mm; on average 150 mm up the forearm, -75 mm towards the "
+            "fingertip)");
+}
+
 TEST(TrackingEventsTest, AHandHeldWhereItWasForThreeFramesIsUnseen) {
   Fixture f;
   // Held over frames 2-5 (4 estimates like frame 1's), and over 7-8 (2: too short).
