@@ -175,44 +175,40 @@ TEST(Segments, AShortTransferBackFromAnInterruptionIsASegment) {
   EXPECT_EQ(plug[0].action, "unknown");
 }
 
-// The run a recording ends in is the recogniser's present, not flicker: no action follows
-// it to show that it was one. From 2 frames on it is a segment; a single last frame is not.
 // A transfer never confirmed (in safety mode) that leads into an unknown segment was the way
 // out into the interruption: the unknown segment begins where it began. A confirmed transfer,
 // or one followed by unknown flicker only, stays a transfer.
 TEST(Segments, AnUnconfirmedTransferIntoAnInterruptionBelongsToIt) {
+  // The segments of the runs `parts`, frames [unconfirmed_from, unconfirmed_to) in safety
+  // mode, as "action begin-end" joined by ", ".
   auto segmentsOf = [](std::initializer_list<std::vector<std::string>> parts, int unconfirmed_from,
                        int unconfirmed_to) {
     std::vector<std::string> a;
     for (const auto& part : parts) a.insert(a.end(), part.begin(), part.end());
     auto frames = framesOf(a);
     for (int i = unconfirmed_from; i < unconfirmed_to; ++i) frames[i].safety = true;
-    return segmentsFromFrames(frames, 6);
+    std::string out;
+    for (const auto& seg : segmentsFromFrames(frames, 6))
+      out += (out.empty() ? "" : ", ") + seg.action + " " + std::to_string(seg.begin_frame) + "-" +
+             std::to_string(seg.end_frame);
+    return out;
   };
-  const auto out =
-      segmentsOf({repeat("screw", 10), repeat("transfer", 3), repeat("unknown", 10), repeat("clean", 10)}, 10, 13);
-  ASSERT_EQ(out.size(), 3u);
-  EXPECT_EQ(out[0].action, "screw");
-  EXPECT_EQ(out[0].end_frame, 9);
-  EXPECT_EQ(out[1].action, "unknown");
-  EXPECT_EQ(out[1].begin_frame, 10);  // where the way out began, not 13
-  EXPECT_EQ(out[1].end_frame, 22);
+  // The unknown segment begins where the way out began (frame 10), not at 13.
+  EXPECT_EQ(
+      segmentsOf({repeat("screw", 10), repeat("transfer", 3), repeat("unknown", 10), repeat("clean", 10)}, 10, 13),
+      "screw 0-9, unknown 10-22, clean 23-32");
   // Confirmed after its first 3 steps: a transfer, then the interruption.
-  const auto confirmed =
-      segmentsOf({repeat("screw", 10), repeat("transfer", 8), repeat("unknown", 10), repeat("clean", 10)}, 10, 13);
-  ASSERT_EQ(confirmed.size(), 4u);
-  EXPECT_EQ(confirmed[1].action, "transfer");
-  EXPECT_EQ(confirmed[1].begin_frame, 10);
-  EXPECT_EQ(confirmed[2].action, "unknown");
-  EXPECT_EQ(confirmed[2].begin_frame, 18);
+  EXPECT_EQ(
+      segmentsOf({repeat("screw", 10), repeat("transfer", 8), repeat("unknown", 10), repeat("clean", 10)}, 10, 13),
+      "screw 0-9, transfer 10-17, unknown 18-27, clean 28-37");
   // Followed by 2 frames of unknown only (flicker), the 3 unconfirmed frames are not taken for
   // unknown: they and the flicker join the screw, as before.
-  const auto flicker =
-      segmentsOf({repeat("screw", 10), repeat("transfer", 3), repeat("unknown", 2), repeat("screw", 10)}, 10, 13);
-  ASSERT_EQ(flicker.size(), 1u);
-  EXPECT_EQ(flicker[0].action, "screw");
+  EXPECT_EQ(segmentsOf({repeat("screw", 10), repeat("transfer", 3), repeat("unknown", 2), repeat("screw", 10)}, 10, 13),
+            "screw 0-24");
 }
 
+// The run a recording ends in is the recogniser's present, not flicker: no action follows
+// it to show that it was one. From 2 frames on it is a segment; a single last frame is not.
 TEST(Segments, TheRunTheRecordingEndsInIsASegmentFromTwoFramesOn) {
   const auto ends = segmentsFromFrames(framesOf([] {
                                          auto a = repeat("screw", 10);
