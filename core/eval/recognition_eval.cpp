@@ -149,10 +149,13 @@ RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, c
       if (t.action != "unknown") continue;
       UnknownSegmentScore u{in.name, t.begin_frame, t.end_frame};
       for (auto it = in.safety.lower_bound(t.begin_frame); it != in.safety.end() && it->first <= t.end_frame; ++it) {
-        if (!it->second) continue;
-        u.safety = true;
-        u.latency_ms = std::max(0.0, timeOf(in.time_ms, it->first) - timeOf(in.time_ms, t.begin_frame));
-        break;
+        if (!u.safety && it->second) {
+          u.safety = true;
+          u.latency_ms = std::max(0.0, timeOf(in.time_ms, it->first) - timeOf(in.time_ms, t.begin_frame));
+        }
+        if (!u.safety) continue;
+        ++u.frames_after_entry;
+        u.regular_after_entry += !it->second;
       }
       // Held: the first run of frames in safety mode that lasts kSafetyHeldMs or to the
       // segment's end (frames without a result break a run).
@@ -201,6 +204,11 @@ std::vector<double> RecognitionScore::safetyLatenciesMs() const {
   return latenciesWhere(unknowns, &UnknownSegmentScore::safety, &UnknownSegmentScore::latency_ms);
 }
 
+int RecognitionScore::unknownLeftSafety() const {
+  return static_cast<int>(std::count_if(unknowns.begin(), unknowns.end(),
+                                        [](const UnknownSegmentScore& u) { return u.regular_after_entry > 0; }));
+}
+
 int RecognitionScore::unknownHeldInSafety() const { return static_cast<int>(heldSafetyLatenciesMs().size()); }
 
 std::vector<double> RecognitionScore::heldSafetyLatenciesMs() const {
@@ -236,6 +244,11 @@ nlohmann::json RecognitionScore::toJson() const {
   j["unknown_held_in_safety"] = unknownHeldInSafety();
   j["safety_held_ms"] = kSafetyHeldMs;
   j["safety_held_latency_ms"] = {{"mean", meanOf(held)}, {"max", maxOf(held)}};
+  int after_entry = 0, regular_after_entry = 0;
+  for (const auto& u : unknowns) after_entry += u.frames_after_entry, regular_after_entry += u.regular_after_entry;
+  j["unknown_left_safety"] = unknownLeftSafety();
+  j["unknown_frames_after_entry"] = after_entry;
+  j["unknown_regular_frames_after_entry"] = regular_after_entry;
   j["known_frames"] = known_frames;
   j["known_frames_in_safety"] = known_frames_in_safety;
   j["transfer_frames"] = transfer_frames;
@@ -248,7 +261,9 @@ nlohmann::json RecognitionScore::toJson() const {
                             {"safety", u.safety},
                             {"latency_ms", u.safety ? nlohmann::json(u.latency_ms) : nlohmann::json()},
                             {"held", u.held},
-                            {"held_latency_ms", u.held ? nlohmann::json(u.held_latency_ms) : nlohmann::json()}});
+                            {"held_latency_ms", u.held ? nlohmann::json(u.held_latency_ms) : nlohmann::json()},
+                            {"frames_after_entry", u.frames_after_entry},
+                            {"regular_after_entry", u.regular_after_entry}});
   return j;
 }
 
@@ -290,6 +305,14 @@ std::string formatRecognitionScore(const RecognitionScore& s) {
                   "%.1f s: %d\n",
                   kSafetyHeldMs / 1000.0, s.unknownHeldInSafety(), s.unknowns.size(), meanOf(held), maxOf(held),
                   kSoonMs / 1000.0, soon);
+    o << line;
+    int after_entry = 0, regular = 0;
+    for (const auto& u : s.unknowns) after_entry += u.frames_after_entry, regular += u.regular_after_entry;
+    std::snprintf(line, sizeof line,
+                  "  left again before the segment's end: %d of %zu, regular mode in %d of the %d frames after it was "
+                  "entered (%.1f%%)\n",
+                  s.unknownLeftSafety(), s.unknowns.size(), regular, after_entry,
+                  after_entry ? 100.0 * regular / after_entry : 0.0);
     o << line;
   }
   // Where to look first: the unknown segments never held in safety mode, then the slowest to be.

@@ -44,6 +44,10 @@ struct UnknownSegmentScore {
   // segment's end: a safety mode entered for a frame and left again does not stop a robot.
   bool held = false;
   double held_latency_ms = 0.0;
+  // [ours] Once in safety mode, the frames of the segment (with a result) from there to its
+  // end, and of those the ones in regular mode: safety mode left while the interruption
+  // went on (a robot would move again).
+  int frames_after_entry = 0, regular_after_entry = 0;
 };
 
 constexpr double kSafetyHeldMs = 500.0;
@@ -62,6 +66,7 @@ struct RecognitionScore {
   std::vector<double> safetyLatenciesMs() const;  // theirs, in order
   int unknownHeldInSafety() const;                // of `unknowns`, those held in safety mode
   std::vector<double> heldSafetyLatenciesMs() const;  // theirs, in order
+  int unknownLeftSafety() const;  // of `unknowns`, those with regular frames after entering safety mode
   nlohmann::json toJson() const;
 };
 

@@ -160,5 +160,43 @@ TEST(RecognitionScoring, SafetyCountsAsHeldOnlyWhenItLastsAndItsCostOnKnownActio
   EXPECT_EQ(none.find("held for"), std::string::npos) << none;
 }
 
+// Once in safety mode, regular frames before the interruption ends count against it: a robot
+// would move again while the person still does something unknown.
+TEST(RecognitionScoring, SafetyModeLeftDuringAnInterruptionIsCounted) {
+  RecognitionInput a;
+  a.name = "a";
+  a.time_ms = times(100);
+  a.truth = {{0, 39, "screw"}, {40, 69, "unknown"}, {70, 99, "plug"}};
+  a.recognised = a.truth;
+  // Safety at 41, 44-46 and 50-69 (entered at 41; regular at 42, 43, 47, 48, 49), and at 30
+  // (before the segment: not counted).
+  for (int f = 0; f < 100; ++f) a.safety[f] = f == 30 || f == 41 || (f >= 44 && f <= 46) || (f >= 50 && f <= 69);
+  const RecognitionScore s = scoreRecognition({a}, {"unknown", "screw", "plug"});
+  ASSERT_EQ(s.unknowns.size(), 1u);
+  EXPECT_EQ(s.unknowns[0].frames_after_entry, 29);  // 41-69
+  EXPECT_EQ(s.unknowns[0].regular_after_entry, 5);
+  EXPECT_EQ(s.unknownLeftSafety(), 1);
+  const auto j = s.toJson();
+  EXPECT_EQ(j["unknown_left_safety"].get<int>(), 1);
+  EXPECT_EQ(j["unknown_regular_frames_after_entry"].get<int>(), 5);
+  EXPECT_EQ(j["unknown"][0]["regular_after_entry"].get<int>(), 5);
+  const std::string text = formatRecognitionScore(s);
+  EXPECT_NE(text.find("left again before the segment's end: 1 of 1, regular mode in 5 of the 29 frames"),
+            std::string::npos)
+      << text;
+  // Held from its entry to its end: never left. Never entered: nothing after an entry.
+  RecognitionInput b = a;
+  for (int f = 0; f < 100; ++f) b.safety[f] = f >= 45 && f <= 69;
+  const RecognitionScore t = scoreRecognition({b}, {"unknown", "screw", "plug"});
+  EXPECT_EQ(t.unknowns[0].frames_after_entry, 25);
+  EXPECT_EQ(t.unknowns[0].regular_after_entry, 0);
+  EXPECT_EQ(t.unknownLeftSafety(), 0);
+  RecognitionInput c = a;
+  for (int f = 0; f < 100; ++f) c.safety[f] = false;
+  const RecognitionScore u = scoreRecognition({c}, {"unknown", "screw", "plug"});
+  EXPECT_EQ(u.unknowns[0].frames_after_entry, 0);
+  EXPECT_EQ(u.unknownLeftSafety(), 0);
+}
+
 }  // namespace
 }  // namespace triact
