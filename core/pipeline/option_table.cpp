@@ -116,6 +116,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
       TRIACT_FIELD("reach-softness", "Recognition",
                    "... with a soft edge this wide, mm (0: actions are not checked for where they are done)",
                    Kind::kDouble, 0, 1000, recognition.reach_softness_mm),
+      TRIACT_FIELD("regular-after-other-track", "Recognition",
+                   "Steps with evidence before safety mode is left for another track than the one last recognised "
+                   "in regular mode (2 for the same one)",
+                   Kind::kInt, 1, 1000, recognition.regular_after_other_track),
       TRIACT_FIELD("confirm-transfer", "Recognition",
                    "A transfer's first this many steps are in safety mode: it cannot yet be told from the way out "
                    "of an interruption (0: off)",

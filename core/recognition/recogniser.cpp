@@ -27,7 +27,8 @@ void RecognitionOptions::check() const {
     throw Error("recognition options destination_*: expected distances >= 0");
   if (!(reach_margin_mm >= 0.0) || !(reach_softness_mm >= 0.0))
     throw Error("recognition options reach_*: expected distances >= 0");
-  if (regular_after < 1) throw Error("recognition option regular_after: expected >= 1");
+  if (regular_after < 1 || regular_after_other_track < 1)
+    throw Error("recognition options regular_after*: expected >= 1");
   if (confirm_transfer_steps < 0) throw Error("recognition option confirm_transfer_steps: expected >= 0");
   if (max_frame_gap < 1) throw Error("recognition option max_frame_gap: expected >= 1");
 }
@@ -253,14 +254,17 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
     out.likelihood[model_.states[s].class_index] += (1.0 - unknown) * by_state[s] / state_total;
   out.likelihood[0] += unknown;
 
-  // Mode: regular only with evidence for a known action, `regular_after` steps in a row.
+  // Mode: regular only with evidence for a known action, `regular_after` steps in a row
+  // (regular_after_other_track when it is for another track than the working one).
   double state_likelihood = 0.0;  // the best match of the recognised state and track
   for (const auto& p : particles_)
     if (p.state == best && p.track == relevant) state_likelihood = std::max(state_likelihood, p.likelihood);
   const bool evidence =
       !dropped && unknown <= options_.unknown_threshold && state_likelihood >= options_.min_likelihood;
   evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
-  safety_ = evidence_steps_ < options_.regular_after;
+  const bool other_track = safety_ && working_track_ >= 0 && relevant != working_track_;
+  safety_ = evidence_steps_ < (other_track ? options_.regular_after_other_track : options_.regular_after);
+  if (!safety_) working_track_ = relevant;
   // A transfer begun is not yet told from the way out of an interruption (see
   // confirm_transfer_steps): safety mode, the transfer still the recognised action. A transfer
   // of another track, or one after safety mode, has begun anew.

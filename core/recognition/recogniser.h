@@ -60,6 +60,14 @@ struct RecognitionOptions {
   // sooner still and take more short transfers for unknown: 0.15 gives 548 ms, transfer RR 80 %.)
   double min_likelihood = 0.05;
   int regular_after = 2;           // steps with evidence before leaving safety mode
+  // [ours] ... when the evidence is for another track than the one last recognised in regular
+  // mode (the working hand): during an interruption other tracks (the other hand at rest, a
+  // distractor) read as actions for a few steps and took the mode back to regular while the
+  // hand was at the face. 20 test sequences, seeds 1-3, 4 steps instead of 2: frames in
+  // regular mode inside interruptions after safety mode was first entered, tracked 67/67/63 ->
+  // 55/60/51, true hand 67/60/68 -> 56/49/57; tracked S + D + I 45/46/47 -> 43/45/44, edit
+  // score +0.2-0.6; at the cost of safety mode in 0.6 points more of the known actions' frames.
+  int regular_after_other_track = 4;
   // [ours] A transfer just begun cannot be told from the way out of an interruption: both leave
   // the action the same way (0.43 s after an action ends, the true wrist was within 13-28 mm of
   // where a regular transfer from that action takes it in 5 of 18 interruptions). The system
@@ -154,6 +162,7 @@ class Recogniser {
   // The recognised class and relevant track of the last step (class -1 after safety mode for
   // want of evidence), and for how many steps in a row they have been so.
   int last_class_ = -1, last_relevant_ = -1, class_steps_ = 0;
+  int working_track_ = -1;  // the relevant track of the last step in regular mode, -1: none yet
   bool safety_ = true;
 };
 

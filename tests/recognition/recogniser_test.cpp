@@ -271,6 +271,45 @@ TEST(Recogniser, ATransferBegunIsInSafetyModeUntilConfirmed) {
   }
 }
 
+// After safety mode, another track than the working one needs regular_after_other_track steps
+// of evidence to take the mode back to regular; the working hand's own track, regular_after.
+TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
+  const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
+  const TrainingSequence s = test::scriptedSequence(3, -1, 42);
+  // Frames [40, 44) without any track (safety mode); from then on the hand is track `after`.
+  constexpr size_t kGapBegin = 40, kGapEnd = 44;
+  auto run = [&](int other_track_steps, int after) {
+    RecognitionOptions o;
+    o.regular_after_other_track = other_track_steps;
+    Recogniser r(model, model.task, s.up, o);
+    std::vector<RecognitionFrame> out;
+    for (size_t i = 0; i < s.frames.size(); ++i) {
+      std::vector<TrackPosition> tracks;
+      if (i < kGapBegin || i >= kGapEnd) tracks.push_back({i < kGapBegin ? 7 : after, s.points[i]});
+      out.push_back(r.step(s.frames[i], s.times_s[i], tracks));
+    }
+    return out;
+  };
+  auto firstRegularAfterGap = [&](const std::vector<RecognitionFrame>& frames) {
+    for (size_t i = kGapEnd; i < frames.size(); ++i)
+      if (!frames[i].safety) return static_cast<int>(i);
+    return -1;
+  };
+  // The working hand's own track comes back: the option changes nothing.
+  const auto same2 = run(2, 7), same6 = run(6, 7);
+  ASSERT_FALSE(same2[kGapBegin - 1].safety);  // regular before the gap, on track 7
+  for (size_t i = 0; i < same2.size(); ++i) EXPECT_EQ(same2[i].safety, same6[i].safety) << "frame " << i;
+  // Another track: 4 more steps of evidence before regular, and never regular where the
+  // shorter rule is in safety mode.
+  const auto other2 = run(2, 9), other6 = run(6, 9);
+  const int first2 = firstRegularAfterGap(other2), first6 = firstRegularAfterGap(other6);
+  ASSERT_GE(first2, 0);
+  ASSERT_GE(first6, 0);
+  EXPECT_EQ(other6[first6].track_id, 9);
+  EXPECT_GE(first6, first2 + 4);
+  for (size_t i = 0; i < other2.size(); ++i) EXPECT_TRUE(other6[i].safety || !other2[i].safety) << "frame " << i;
+}
+
 TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
   const TrainingSequence s = test::scriptedSequence(1, -1, 5);
