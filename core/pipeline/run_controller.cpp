@@ -161,7 +161,9 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
         << "\n   unknown_threshold: " << o.recognition.unknown_threshold
         << "\n   min_likelihood: " << o.recognition.min_likelihood
         << "\n   confirm_transfer_steps: " << o.recognition.confirm_transfer_steps
-        << "\n   regular_after: " << o.recognition.regular_after << "\n   seed: " << o.recognition.seed << "\n";
+        << "\n   regular_after: " << o.recognition.regular_after
+        << "\n   regular_after_other_track: " << o.recognition.regular_after_other_track
+        << "\n   seed: " << o.recognition.seed << "\n";
   if (!result.classes.empty()) {
     writeRecognitionResult(dir, result.classes, result.recognition, result.window);
   } else {

@@ -245,7 +245,9 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   EXPECT_EQ(tracks.substr(0, tracks.find('\n')), "frame,track_id,cx,cy,cz,theta,a,b,c");
   const auto hand = readHandCsv(seq + "/triact/hand.csv");
   EXPECT_GE(hand.size(), 36u);  // a hand estimate in (almost) every frame
-  EXPECT_NE(test::readText(seq + "/triact/options.yaml").find("dis_finest_scale: -1"), std::string::npos);
+  const std::string options = test::readText(seq + "/triact/options.yaml");
+  EXPECT_NE(options.find("dis_finest_scale: -1"), std::string::npos);
+  EXPECT_NE(options.find("regular_after_other_track: 4"), std::string::npos) << options;
   const auto sequence = Sequence::open(seq);
   const TrackingScore score = scoreTracking("seq", hand, sequence->groundTruth());
   // The tracker makes 38 mm of it (max 60 mm); issue 4's goal is 45 mm on the benchmark set.
