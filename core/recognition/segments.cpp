@@ -30,9 +30,9 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
   std::vector<std::string> actions(frames.size());
   for (size_t i = 0; i < frames.size(); ++i) actions[i] = frames[i].action;
   for (size_t i = start; i < frames.size();) {
-    size_t j = i;
+    size_t j = i;  // [i, j): a run of unconfirmed transfer frames (none when j == i)
     while (j < frames.size() && frames[j].safety && frames[j].action == kTransfer) ++j;
-    size_t k = j;
+    size_t k = j;  // [j, k): the unknown frames after it
     while (k < frames.size() && frames[k].action == kUnknown) ++k;
     if (j > i && k - j >= static_cast<size_t>(std::max(1, min_frames)))
       std::fill(actions.begin() + static_cast<long>(i), actions.begin() + static_cast<long>(j), kUnknown);
