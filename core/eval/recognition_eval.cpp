@@ -209,6 +209,18 @@ int RecognitionScore::unknownLeftSafety() const {
                                         [](const UnknownSegmentScore& u) { return u.regular_after_entry > 0; }));
 }
 
+int RecognitionScore::unknownFramesAfterEntry() const {
+  int n = 0;
+  for (const auto& u : unknowns) n += u.frames_after_entry;
+  return n;
+}
+
+int RecognitionScore::unknownRegularFramesAfterEntry() const {
+  int n = 0;
+  for (const auto& u : unknowns) n += u.regular_after_entry;
+  return n;
+}
+
 int RecognitionScore::unknownHeldInSafety() const { return static_cast<int>(heldSafetyLatenciesMs().size()); }
 
 std::vector<double> RecognitionScore::heldSafetyLatenciesMs() const {
@@ -244,11 +256,9 @@ nlohmann::json RecognitionScore::toJson() const {
   j["unknown_held_in_safety"] = unknownHeldInSafety();
   j["safety_held_ms"] = kSafetyHeldMs;
   j["safety_held_latency_ms"] = {{"mean", meanOf(held)}, {"max", maxOf(held)}};
-  int after_entry = 0, regular_after_entry = 0;
-  for (const auto& u : unknowns) after_entry += u.frames_after_entry, regular_after_entry += u.regular_after_entry;
   j["unknown_left_safety"] = unknownLeftSafety();
-  j["unknown_frames_after_entry"] = after_entry;
-  j["unknown_regular_frames_after_entry"] = regular_after_entry;
+  j["unknown_frames_after_entry"] = unknownFramesAfterEntry();
+  j["unknown_regular_frames_after_entry"] = unknownRegularFramesAfterEntry();
   j["known_frames"] = known_frames;
   j["known_frames_in_safety"] = known_frames_in_safety;
   j["transfer_frames"] = transfer_frames;
@@ -306,8 +316,7 @@ std::string formatRecognitionScore(const RecognitionScore& s) {
                   kSafetyHeldMs / 1000.0, s.unknownHeldInSafety(), s.unknowns.size(), meanOf(held), maxOf(held),
                   kSoonMs / 1000.0, soon);
     o << line;
-    int after_entry = 0, regular = 0;
-    for (const auto& u : s.unknowns) after_entry += u.frames_after_entry, regular += u.regular_after_entry;
+    const int after_entry = s.unknownFramesAfterEntry(), regular = s.unknownRegularFramesAfterEntry();
     std::snprintf(line, sizeof line,
                   "  left again before the segment's end: %d of %zu, regular mode in %d of the %d frames after it was "
                   "entered (%.1f%%)\n",

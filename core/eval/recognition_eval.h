@@ -67,6 +67,9 @@ struct RecognitionScore {
   int unknownHeldInSafety() const;                // of `unknowns`, those held in safety mode
   std::vector<double> heldSafetyLatenciesMs() const;  // theirs, in order
   int unknownLeftSafety() const;  // of `unknowns`, those with regular frames after entering safety mode
+  // Over `unknowns`: their frames_after_entry, and their regular_after_entry.
+  int unknownFramesAfterEntry() const;
+  int unknownRegularFramesAfterEntry() const;
   nlohmann::json toJson() const;
 };
 
