@@ -75,6 +75,16 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    Kind::kDouble, 0, 100, tracker.hand_halo_change),
       TRIACT_FIELD("hand-shift-gain", "Hand", "Fraction of the hand's mean-shift correction applied per step",
                    Kind::kDouble, 0, 1, tracker.hand_shift_gain),
+      TRIACT_FIELD("hand-fine-flow", "Hand",
+                   "The hand's moving points come from an optical flow of its own at full resolution, 27 ms per "
+                   "frame (1/0)",
+                   Kind::kBool, 0, 1, tracker.hand_fine_flow),
+      TRIACT_FIELD("hand-moving-speed", "Hand", "... by which a point faster than this moves, mm/s", Kind::kDouble, 0,
+                   10000, tracker.hand_moving_speed_mm_s),
+      TRIACT_FIELD("hand-velocity-sigma", "Hand",
+                   "The hand's mean shift weights points by how near their velocity is to the palm's flow, mm/s "
+                   "(0: off)",
+                   Kind::kDouble, 0, 10000, tracker.hand_velocity_sigma_mm_s),
       TRIACT_FIELD(
           "hand-still-tolerance", "Hand",
           "A hand without moving points holds still while its cells see a surface within this of their depth, mm",

@@ -21,6 +21,9 @@ void TrackerOptions::check() const {
   if (!(wrist_offset_mm >= 0.0)) throw Error("tracker option wrist_offset_mm: expected a distance >= 0");
   if (cluster_pull < 0.0 || cluster_pull > 1.0) throw Error("tracker option cluster_pull: expected 0 to 1");
   if (hand_shift_gain < 0.0 || hand_shift_gain > 1.0) throw Error("tracker option hand_shift_gain: expected 0 to 1");
+  if (!(hand_moving_speed_mm_s >= 0.0)) throw Error("tracker option hand_moving_speed_mm_s: expected a speed >= 0");
+  if (!(hand_velocity_sigma_mm_s >= 0.0))
+    throw Error("tracker option hand_velocity_sigma_mm_s: expected a speed >= 0 (0: off)");
   if (!(hand_max_speed_mm_s > 0.0)) throw Error("tracker option hand_max_speed_mm_s: expected a speed > 0");
   if (!(hand_axis_rate > 0.0) || hand_axis_rate > 1.0) throw Error("tracker option hand_axis_rate: expected a fraction in (0, 1]");
   if (!(hand_still_tolerance_mm > 0.0) || !(hand_still_grey_tolerance > 0.0) || !(hand_still_fraction > 0.0) ||
@@ -35,7 +38,45 @@ void TrackerOptions::check() const {
     throw Error("tracker option hand_axis_prior: expected a cosine up to 1 (negative: off)");
 }
 
-Tracker::Tracker(const Rig& rig, const TrackerOptions& options) : rig_(rig), options_(options) { options_.check(); }
+Tracker::Tracker(const Rig& rig, const TrackerOptions& options) : rig_(rig), options_(options) {
+  options_.check();
+  if (options_.hand_fine_flow) {
+    OpticalFlowOptions flow;
+    flow.dis_finest_scale = 0;
+    hand_flow_ = std::make_shared<OpticalFlow>(flow);
+  }
+}
+
+void Tracker::addPoint(MovingPoints& moving, const ScenePoint& p, const Eigen::Vector3f& velocity,
+                       const cv::Mat& image) const {
+  moving.points.push_back(p.world);
+  moving.velocities.push_back(velocity);
+  moving.depth_steps.push_back(p.depth_step);
+  moving.halo.push_back(p.image_change < options_.hand_halo_change);
+  const int u = std::clamp(cvRound(p.pixel.x), 0, image.cols - 1);
+  const int v = std::clamp(cvRound(p.pixel.y), 0, image.rows - 1);
+  moving.greys.push_back(image.at<uint8_t>(v, u));
+}
+
+Tracker::MovingPoints Tracker::handPoints(const SceneFlowFrame& sf, const cv::Mat& image, double dt_s) {
+  // As stage 1: the flow from this image back to the previous one, at this image's pixels.
+  const cv::Mat back = hand_flow_->compute(image, previous_image_);
+  const Camera& cam = rig_.cam(0);
+  const Eigen::Matrix3f to_world = cam.R.transpose().cast<float>();
+  const float fx = static_cast<float>(cam.fx()), fy = static_cast<float>(cam.fy());
+  const float per_second = static_cast<float>(1.0 / dt_s);
+  const float threshold2 = static_cast<float>(options_.hand_moving_speed_mm_s * options_.hand_moving_speed_mm_s);
+  MovingPoints moving;
+  for (const auto& p : sf.points) {
+    const int u = std::clamp(cvRound(p.pixel.x), 0, back.cols - 1),
+              v = std::clamp(cvRound(p.pixel.y), 0, back.rows - 1);
+    const cv::Vec2f d = back.at<cv::Vec2f>(v, u);
+    const Eigen::Vector3f velocity =
+        to_world * Eigen::Vector3f(-d[0] * p.depth / fx * per_second, -d[1] * p.depth / fy * per_second, 0.0f);
+    if (velocity.squaredNorm() > threshold2) addPoint(moving, p, velocity, image);
+  }
+  return moving;
+}
 
 int Tracker::nearestTrack(const Eigen::Vector3d& point, double max_distance) const {
   int best = -1;
@@ -47,8 +88,8 @@ int Tracker::nearestTrack(const Eigen::Vector3d& point, double max_distance) con
   return best;
 }
 
-HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel& model,
-                                 const MovingPoints& moving) const {
+HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel& model, const MovingPoints& moving,
+                                 const std::optional<Eigen::Vector3d>& velocity) const {
   // [ours] Equation (1) at the scale of a hand, from the hand's last palm position, with a
   // mild preference for the distal end of the arm: lower in cam0's image and nearer to it, as
   // the hand reaches down and forward to the workpiece. With the ellipsoid of the cluster the
@@ -57,6 +98,7 @@ HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel
   const double sigma = options_.hand_sigma_mm;
   const double limit2 = std::pow(options_.hand_truncation * sigma, 2);
   const Eigen::Vector3d distal = -upTheArm() * (options_.hand_distal_bias / sigma);
+  const double sigma_v = velocity ? options_.hand_velocity_sigma_mm_s : 0.0;
   HandShift result;
   result.palm = start;
   Eigen::Vector3d c = start;
@@ -74,6 +116,8 @@ HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel
       if (d2 > limit2) continue;
       double w = std::exp(-0.5 * d2 / (sigma * sigma) + distal.dot(d));
       if (options_.hand_appearance && !model.empty()) w *= model.probability(moving.greys[n]);
+      if (sigma_v > 0.0)
+        w *= std::exp(-0.5 * (moving.velocities[n].cast<double>() - *velocity).squaredNorm() / (sigma_v * sigma_v));
       ++count;
       sum_all += w * q;
       mass_all += w;
@@ -165,7 +209,7 @@ void Tracker::movePiece(Ellipsoid& e, const TargetModel& model, const SceneFlowF
   }
 }
 
-Eigen::Vector3d Tracker::flowDisplacement(const MovingPoints& moving, double dt_s) const {
+Tracker::FlowStep Tracker::flowDisplacement(const MovingPoints& moving, double dt_s) const {
   // Laterally the weighted mean of the points' steps; in depth (hand_depth_flow) the weighted
   // median of their depth steps, as a point's depth step is a difference of two stereo depths
   // and, at the hand's outline, sometimes one of the background's.
@@ -189,8 +233,11 @@ Eigen::Vector3d Tracker::flowDisplacement(const MovingPoints& moving, double dt_
     mass += w;
     if (in_depth) depth_steps.emplace_back(dz, w);
   }
-  if (mass <= 0.0) return Eigen::Vector3d::Zero();
-  Eigen::Vector3d displacement = sum / mass;
+  FlowStep result;
+  if (mass <= 0.0) return result;
+  Eigen::Vector3d& displacement = result.displacement;
+  displacement = sum / mass;
+  result.lateral_velocity = displacement / dt_s;
   if (!depth_steps.empty()) {
     std::sort(depth_steps.begin(), depth_steps.end());
     double total = 0.0, acc = 0.0;
@@ -203,7 +250,7 @@ Eigen::Vector3d Tracker::flowDisplacement(const MovingPoints& moving, double dt_
       }
     }
   }
-  return displacement;
+  return result;
 }
 
 namespace {
@@ -268,8 +315,10 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
   // where the hand's own point-cloud mean shift converges. Without moving points under the
   // kernel the hand holds still, and its depth is re-measured, or it has gone: it stays.
   const Eigen::Vector3d start = palm_;
-  if (options_.hand_flow && dt_s > 0.0) palm_ += flowDisplacement(moving, dt_s);
-  const HandShift shift = handMeanShift(palm_, model, moving);
+  FlowStep flow;
+  if (options_.hand_flow && dt_s > 0.0) flow = flowDisplacement(moving, dt_s);
+  palm_ += flow.displacement;
+  const HandShift shift = handMeanShift(palm_, model, moving, flow.lateral_velocity);
   bool observed = shift.found;
   if (shift.found) {
     palm_ += options_.hand_shift_gain * (shift.palm - palm_);
@@ -335,19 +384,15 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
   out.frame = sf.frame;
   // The moving points with their grey values, for the point-cloud stage.
   MovingPoints moving;
-  for (const auto& p : sf.points) {
-    if (!p.moving) continue;
-    moving.points.push_back(p.world);
-    moving.velocities.push_back(p.velocity);
-    moving.depth_steps.push_back(p.depth_step);
-    moving.halo.push_back(p.image_change < options_.hand_halo_change);
-    const int u = std::clamp(cvRound(p.pixel.x), 0, images[0].cols - 1);
-    const int v = std::clamp(cvRound(p.pixel.y), 0, images[0].rows - 1);
-    moving.greys.push_back(images[0].at<uint8_t>(v, u));
-  }
+  for (const auto& p : sf.points)
+    if (p.moving) addPoint(moving, p, p.velocity, images[0]);
 
   const double dt_s = last_time_ms_ >= 0.0 && sf.has_velocity ? (sf.time_ms - last_time_ms_) / 1000.0 : 0.0;
   last_time_ms_ = sf.time_ms;
+  std::optional<MovingPoints> hand_moving;
+  if (hand_flow_ && hand_id_ >= 0 && dt_s > 0.0 && previous_image_.size() == images[0].size())
+    hand_moving = handPoints(sf, images[0], dt_s);
+  if (hand_flow_) previous_image_ = images[0].clone();
 
   // 1. Move every track: image stage, then point-cloud stage; update its model. The tracks
   // move independently of each other, in parallel (only the hand's step changes the
@@ -359,7 +404,7 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
       MeanShiftResult first = imageMeanShift(t.ellipsoid, t.model, images, rig_, options_.mean_shift);
       Ellipsoid e = first.ellipsoid;
       if (t.id == hand_id_) {
-        t.observed = moveHand(e, t.model, sf, images[0], moving, dt_s);
+        t.observed = moveHand(e, t.model, sf, images[0], hand_moving ? *hand_moving : moving, dt_s);
       } else {
         movePiece(e, t.model, sf, moving.points, moving.greys);
         t.observed = e.center != before;

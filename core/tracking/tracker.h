@@ -9,6 +9,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <memory>
 #include <optional>
 #include <vector>
 
@@ -49,6 +50,24 @@ struct TrackerOptions {
   // depth. Over the 9 tracking sequences: mean error 79.0 -> 73.7 mm, track_04 108 -> 82 mm.
   bool hand_depth_flow = true;
   double hand_shift_gain = 0.3;
+  // [ours, off by default] The hand's moving points from an optical flow of cam0 of its own, at
+  // full resolution (DIS down to pyramid level 0; stage 1's starts at level 2 for speed): its
+  // points faster than hand_moving_speed_mm_s, with its velocities. At level 2 the flow of a
+  // hand raised fast to the face was a fifth of its motion (track_06: 5-10 of 27-53 mm per
+  // frame) and the palm fell behind. With hand_velocity_sigma_mm_s 400: Fig. 5 mean 56.0 ->
+  // 52.1 mm (7 of 9 sequences better; track_03 44.2 -> 53.6, track_07 53.5 -> 55.3). Off,
+  // because recognition on the 20 test sequences got worse (tracked S + D + I 43 -> 67, edit
+  // score 87.6 -> 82.5; true hand 12 -> 17, as the other tracks change with the hand's), and it
+  // costs a second full-resolution flow, 27-30 ms per frame.
+  bool hand_fine_flow = false;
+  double hand_moving_speed_mm_s = 50.0;
+  // [ours, off by default] The hand's mean shift weights each point by a Gaussian, of this sigma,
+  // of how far its velocity lies from the palm's flow velocity (both lateral to cam0; 0: off).
+  // With hand_fine_flow the leaning torso's moving points drew the palm off the hand during a
+  // transfer, for good (track_04: 240 mm); with sigma 400 points that move otherwise than the
+  // hand no longer pull it (53-57 mm). Sigma 200-250 or 800 lost a hand elsewhere. With stage
+  // 1's flow alone it changes Fig. 5 by less than 2 mm on every sequence (56.0 mm either way).
+  double hand_velocity_sigma_mm_s = 0.0;
   int hand_min_points = 20;          // fewer moving points under the kernel: the hand holds still or is hidden
   double hand_radius_mm = 90.0;      // the hand's own points, for its axis
   // [ours] The axis measured in a frame turns the hand's axis only this fraction of the way
@@ -167,7 +186,13 @@ class Tracker {
     std::vector<float> greys, depth_steps;
     std::vector<char> halo;  // see hand_halo_change
   };
-  HandShift handMeanShift(const Eigen::Vector3d& start, const TargetModel& model, const MovingPoints& moving) const;
+  void addPoint(MovingPoints& moving, const ScenePoint& p, const Eigen::Vector3f& velocity, const cv::Mat& image) const;
+  // The hand's moving points (hand_fine_flow): the points that move by the full-resolution flow
+  // of cam0 from the previous image to `image`, with its velocities.
+  MovingPoints handPoints(const SceneFlowFrame& sf, const cv::Mat& image, double dt_s);
+  // `velocity`: the palm's lateral flow velocity (mm/s), for hand_velocity_sigma_mm_s; none: unknown.
+  HandShift handMeanShift(const Eigen::Vector3d& start, const TargetModel& model, const MovingPoints& moving,
+                          const std::optional<Eigen::Vector3d>& velocity) const;
   std::optional<Eigen::Vector3d> handAxis(const Eigen::Vector3d& palm,
                                           const std::vector<Eigen::Vector3f>& points) const;
   void movePiece(Ellipsoid& e, const TargetModel& model, const SceneFlowFrame& sf,
@@ -179,8 +204,13 @@ class Tracker {
   // since it last moved, or nothing when too few of them still see it.
   std::optional<double> stillHandDepthChange(const SceneFlowFrame& sf, const cv::Mat& image) const;
   void rememberHandCells(const SceneFlowFrame& sf, const cv::Mat& image);
-  // The palm's displacement by the flow of the points that were near it a step ago (none: zero).
-  Eigen::Vector3d flowDisplacement(const MovingPoints& moving, double dt_s) const;
+  // The palm's displacement by the flow of the points that were near it a step ago, and the
+  // lateral part of it over dt_s (none without such points).
+  struct FlowStep {
+    Eigen::Vector3d displacement = Eigen::Vector3d::Zero();
+    std::optional<Eigen::Vector3d> lateral_velocity;  // mm/s
+  };
+  FlowStep flowDisplacement(const MovingPoints& moving, double dt_s) const;
   // A new track on `e`, its model from the frame's images; recorded as born in `out`.
   Track& startTrack(const Ellipsoid& e, const std::array<cv::Mat, 3>& images, int frame, TrackerFrame& out);
   void adoptHand(Track& t, bool reinitialised, TrackerFrame& out);
@@ -215,6 +245,8 @@ class Tracker {
   };
   std::vector<HandCell> hand_cells_;
   double still_change_ = 0.0;
+  std::shared_ptr<OpticalFlow> hand_flow_;  // hand_fine_flow's
+  cv::Mat previous_image_;                  // cam0's, the previous step's
 };
 
 }  // namespace triact

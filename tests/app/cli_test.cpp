@@ -246,7 +246,9 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   const auto hand = readHandCsv(seq + "/triact/hand.csv");
   EXPECT_GE(hand.size(), 36u);  // a hand estimate in (almost) every frame
   const std::string options = test::readText(seq + "/triact/options.yaml");
-  EXPECT_NE(options.find("dis_finest_scale: -1"), std::string::npos);
+  EXPECT_NE(options.find("dis_finest_scale: -1"), std::string::npos) << options;
+  EXPECT_NE(options.find("hand_fine_flow: 0"), std::string::npos) << options;
+  EXPECT_NE(options.find("hand_velocity_sigma_mm_s: 0"), std::string::npos) << options;
   EXPECT_NE(options.find("regular_after_other_track: 4"), std::string::npos) << options;
   const auto sequence = Sequence::open(seq);
   const TrackingScore score = scoreTracking("seq", hand, sequence->groundTruth());

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <functional>
+#include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
 #include "tests/support/tiny_sequence.h"
@@ -178,6 +179,79 @@ TEST(Tracker, PointsOfAStillSurfaceNextToTheHandDoNotPullIt) {
   }
   EXPECT_LT(error[true], 20.0) << "the hand left its own points";
   EXPECT_GT(error[false], 60.0) << "the still surface's points do not pull (is the test still one?)";
+}
+
+// A body beside the hand that moves otherwise (the torso leaning back while the hand reaches
+// out) has moving points of its own, denser than the hand's: with the velocity weights the
+// palm stays on the points that move with it; without them they pull it off.
+TEST(Tracker, PointsMovingOtherwiseThanTheHandDoNotPullIt) {
+  const Eigen::Vector3d wrist(0, 0, 2500), motion(30.0, 0.0, 0.0);  // 420 mm/s
+  const auto images = test::uniformImages(128);
+  double error[2];
+  for (const bool weighted : {true, false}) {
+    TrackerOptions o;
+    o.hand_velocity_sigma_mm_s = weighted ? 150.0 : 0.0;
+    Tracker tracker(idealRig(), o);
+    tracker.setHandSeed(wrist);
+    Eigen::Vector3d w = wrist;
+    TrackerFrame f;
+    for (int step = 0; step <= 12; ++step) {
+      SceneFlowFrame sf = frameWithObjects(step, {});
+      addArm(sf, w, motion);
+      // 45-105 mm beside the hand (which is 60 mm wide), 20 mm nearer to cam0, moving at 400
+      // mm/s the other way (a real motion: image change 3)
+      addMovingGrid(sf, w + Eigen::Vector3d(45.0, 50.0, -20.0), 16, 16, Eigen::Vector3f(-400.0f, 0.0f, 0.0f), 0.0f,
+                    3.0f);
+      f = tracker.step(sf, images);
+      w += motion;
+    }
+    w -= motion;
+    const auto hand =
+        std::find_if(f.tracks.begin(), f.tracks.end(), [&](const Track& t) { return t.id == f.hand_track; });
+    ASSERT_NE(hand, f.tracks.end());
+    // the palm: the hand's middle, 80 mm below the wrist
+    error[weighted] = (hand->ellipsoid.center - (w + Eigen::Vector3d(0.0, 80.0, 0.0))).norm();
+  }
+  EXPECT_LT(error[true], 30.0) << "the palm left the hand's points; without weights " << error[false];
+  EXPECT_GT(error[false], error[true] + 20.0)
+      << "the other body's points do not pull (is the test still one?) " << error[true];
+}
+
+// Stage 1's flow (from a coarse pyramid level) may see a fast hand hardly move; the hand's own
+// flow, at full resolution, sees the arm's texture move and the hand follows it. Here stage 1
+// says every point holds still: without the hand's own flow the hand stays where it was.
+TEST(Tracker, TheHandsOwnFlowMovesItWhereStageOnesFlowDoesNot) {
+  const Rig rig = idealRig();
+  const Eigen::Vector3d wrist(0, 0, 2500), motion(12.5, 0.0, 0.0);  // 4 px per frame at 2.5 m
+  cv::Mat texture(150, 44, CV_8U);
+  cv::RNG rng(7);
+  rng.fill(texture, cv::RNG::UNIFORM, 40, 220);
+  cv::GaussianBlur(texture, texture, cv::Size(3, 3), 0.8);
+  double error[2];
+  for (const bool own_flow : {true, false}) {
+    TrackerOptions o;
+    o.hand_fine_flow = own_flow;
+    Tracker tracker(rig, o);
+    tracker.setHandSeed(wrist);
+    Eigen::Vector3d w = wrist;
+    TrackerFrame f;
+    for (int step = 0; step <= 10; ++step) {
+      // cam0 sees the arm textured, from 95 px up the forearm to 55 px down the hand
+      auto images = test::uniformImages(128);
+      const Eigen::Vector2d px = rig.cam(0).project(w);
+      const cv::Rect arm(cvRound(px.x()) - texture.cols / 2, cvRound(px.y()) - 95, texture.cols, texture.rows);
+      texture.copyTo(images[0](arm));
+      SceneFlowFrame sf = frameWithObjects(step, {});
+      addArm(sf, w, Eigen::Vector3d::Zero(), false);
+      f = tracker.step(sf, images);
+      w += motion;
+    }
+    w -= motion;
+    ASSERT_TRUE(f.hand.has_value());
+    error[own_flow] = (*f.hand - w).norm();
+  }
+  EXPECT_LT(error[true], 25.0) << "the hand did not follow its own flow";
+  EXPECT_GT(error[false], 100.0) << "without its own flow the hand moved (is the test still one?)";
 }
 
 // An untextured hand has no points of its own, only those its flow bled onto around it: then
