@@ -73,16 +73,12 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
     const cv::Mat back = flow_.compute(images[0], previous_);
     out.timings.flow_ms = millisecondsSince(start);
     const Camera& cam0 = rig_.cam(0);
-    const Eigen::Matrix3f R0t = cam0.R.transpose().cast<float>();
-    const float per_second = static_cast<float>(1000.0 / dt_ms);
-    const float fx = static_cast<float>(cam0.fx()), fy = static_cast<float>(cam0.fy());
+    const LateralVelocity velocity(cam0, 1000.0 / dt_ms);
     const float threshold2 = static_cast<float>(options_.moving_speed_mm_s * options_.moving_speed_mm_s);
     for (auto& p : out.points) {
       const int u = std::clamp(cvRound(p.pixel.x), 0, back.cols - 1), v = std::clamp(cvRound(p.pixel.y), 0, back.rows - 1);
       const cv::Vec2f d = back.at<cv::Vec2f>(v, u);
-      // Lateral velocity in cam0's frame (method.md, stage 1, step 3), then in world axes.
-      const Eigen::Vector3f cam_velocity(-d[0] * p.depth / fx * per_second, -d[1] * p.depth / fy * per_second, 0.0f);
-      p.velocity = R0t * cam_velocity;
+      p.velocity = velocity(d, p.depth);
       p.moving = p.velocity.squaredNorm() > threshold2;
       if (previous_depth_.size() == depth_grid.size()) {
         const cv::Point source = matchingCell(cv::Point2f(p.pixel.x + d[0], p.pixel.y + d[1]), ds);

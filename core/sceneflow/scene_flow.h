@@ -74,6 +74,26 @@ struct SceneFlowFrame {
   SceneFlowTimings timings;
 };
 
+// The lateral velocity that cam0's optical flow gives a point (method.md, stage 1, step 3):
+// V_X = -Z u / f_x, V_Y = -Z v / f_y per second in cam0's frame, in world axes, where (u, v) is
+// the flow from this frame back to the previous one at the point's pixel.
+class LateralVelocity {
+ public:
+  LateralVelocity(const Camera& cam0, double per_second)
+      : to_world_(cam0.R.transpose().cast<float>()),
+        fx_(static_cast<float>(cam0.fx())),
+        fy_(static_cast<float>(cam0.fy())),
+        per_second_(static_cast<float>(per_second)) {}
+  Eigen::Vector3f operator()(const cv::Vec2f& back, float depth) const {
+    return to_world_ *
+           Eigen::Vector3f(-back[0] * depth / fx_ * per_second_, -back[1] * depth / fy_ * per_second_, 0.0f);
+  }
+
+ private:
+  Eigen::Matrix3f to_world_;
+  float fx_, fy_, per_second_;
+};
+
 class SceneFlow {
  public:
   SceneFlow(const Rig& rig, const SceneFlowOptions& options);

@@ -61,18 +61,13 @@ void Tracker::addPoint(MovingPoints& moving, const ScenePoint& p, const Eigen::V
 Tracker::MovingPoints Tracker::handPoints(const SceneFlowFrame& sf, const cv::Mat& image, double dt_s) {
   // As stage 1: the flow from this image back to the previous one, at this image's pixels.
   const cv::Mat back = hand_flow_->compute(image, previous_image_);
-  const Camera& cam = rig_.cam(0);
-  const Eigen::Matrix3f to_world = cam.R.transpose().cast<float>();
-  const float fx = static_cast<float>(cam.fx()), fy = static_cast<float>(cam.fy());
-  const float per_second = static_cast<float>(1.0 / dt_s);
+  const LateralVelocity lateral(rig_.cam(0), 1.0 / dt_s);
   const float threshold2 = static_cast<float>(options_.hand_moving_speed_mm_s * options_.hand_moving_speed_mm_s);
   MovingPoints moving;
   for (const auto& p : sf.points) {
     const int u = std::clamp(cvRound(p.pixel.x), 0, back.cols - 1),
               v = std::clamp(cvRound(p.pixel.y), 0, back.rows - 1);
-    const cv::Vec2f d = back.at<cv::Vec2f>(v, u);
-    const Eigen::Vector3f velocity =
-        to_world * Eigen::Vector3f(-d[0] * p.depth / fx * per_second, -d[1] * p.depth / fy * per_second, 0.0f);
+    const Eigen::Vector3f velocity = lateral(back.at<cv::Vec2f>(v, u), p.depth);
     if (velocity.squaredNorm() > threshold2) addPoint(moving, p, velocity, image);
   }
   return moving;
