@@ -249,6 +249,9 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
                                                     "writes recognition.csv and segments.csv");
   recognise->add_option("SEQ", recognise_cmd.sequences, "Sequence folders with results in SEQ/triact/")->required();
   recognise->add_option("--model", recognise_cmd.model, "Recognition model folder (default: resources/model)");
+  recognise->add_option("--results", recognise_cmd.results,
+                        "The results folder inside each SEQ whose tracks it reads and where it writes, e.g. the --out "
+                        "of a run (default: triact)");
   // The recogniser's options, from the same table as run's.
   addTableOptions(recognise, "Recognition", [&recognise_cmd](const PipelineOptionField& f, double v) {
     PipelineOptions o;
@@ -258,7 +261,7 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   });
   recognise->add_flag("--true-hand", recognise_cmd.true_hand,
                       "Recognise from the ground truth's hand instead of the tracked one (stage 3 without the "
-                      "tracking's error); writes SEQ/triact/true-hand/, keeps the run's own results");
+                      "tracking's error); writes SEQ/<results>/true-hand/, keeps the run's own results");
 
   int bench_frames = 40;
   auto* bench = app.add_subcommand("bench", "Speed of each stage on the built-in synthetic scene (ms per frame triple)");

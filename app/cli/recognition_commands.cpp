@@ -54,9 +54,10 @@ int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, 
     const std::string& dir = cmd.sequences[k];
     const auto seq = Sequence::open(dir);
     if (!seq->hasTask()) throw Error(dir + ": recognition needs task.yaml (the task's actions and their locations)");
-    const fs::path results = cmd.results.empty() ? fs::path(dir) / "triact" : fs::path(cmd.results);
+    const fs::path results = fs::path(dir) / (cmd.results.empty() ? "triact" : cmd.results);
     if (!hasRunResults(results.string()))
-      throw Error((results / "tracks.csv").string() + ": is missing; run 'triact run " + dir + "' first");
+      throw Error((results / "tracks.csv").string() + ": is missing; run 'triact run " + dir +
+                  (cmd.results.empty() ? "" : " --out " + results.string()) + "' first");
     Progress p{[&](size_t done, size_t total, const std::string& what) { printer.update(done, total, what); },
                &stopFlag()};
     RunResults tracks = readRunResults(results.string());

@@ -27,7 +27,7 @@ int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ost
 struct RecogniseCommand {
   std::vector<std::string> sequences;
   std::string model;    // default: defaultModelDir()
-  std::string results;  // default SEQ/triact
+  std::string results;  // inside each SEQ; default triact
   RecognitionOptions options;
   // [ours] The ground truth's hand in place of the tracked one (withTrueHand), to judge stage 3
   // alone; the results go to <results>/true-hand, and the run's own are kept.

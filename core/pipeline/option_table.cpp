@@ -85,6 +85,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    "The hand's mean shift weights points by how near their velocity is to the palm's flow, mm/s "
                    "(0: off)",
                    Kind::kDouble, 0, 10000, tracker.hand_velocity_sigma_mm_s),
+      TRIACT_FIELD("hand-start-radius", "Hand",
+                   "Without hand-min-points moving points within this of the palm, a hand whose own cells still see "
+                   "it holds still, mm (0: off)",
+                   Kind::kDouble, 0, 1000, tracker.hand_start_radius_mm),
       TRIACT_FIELD(
           "hand-still-tolerance", "Hand",
           "A hand without moving points holds still while its cells see a surface within this of their depth, mm",

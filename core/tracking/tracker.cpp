@@ -33,6 +33,8 @@ void TrackerOptions::check() const {
   if (!(hand_tip_mm >= 0.0) || !(hand_tip_radius_mm > 0.0) || !(hand_tip_quantile >= 0.0) || hand_tip_quantile > 1.0 ||
       !(hand_tip_gain >= 0.0) || hand_tip_gain > 1.0)
     throw Error("tracker options hand_tip_*: expected distances >= 0 (radius > 0) and fractions in [0, 1]");
+  if (!(hand_start_radius_mm >= 0.0))
+    throw Error("tracker option hand_start_radius_mm: expected a distance >= 0 (0: off)");
   if (!(hand_halo_change >= 0.0)) throw Error("tracker option hand_halo_change: expected a ratio >= 0 (0: off)");
   if (!(hand_axis_prior <= 1.0))
     throw Error("tracker option hand_axis_prior: expected a cosine up to 1 (negative: off)");
@@ -97,18 +99,20 @@ HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel
   HandShift result;
   result.palm = start;
   Eigen::Vector3d c = start;
+  const double start_r2 = options_.hand_start_radius_mm * options_.hand_start_radius_mm;
   for (int it = 0; it < options_.mean_shift.max_iterations; ++it) {
     // Halo points (hand_halo_change) have no weight, unless fewer than hand_min_points others
     // lie under the kernel: an untextured hand has few points of its own, and then the points
     // its flow bled onto are what tells where it moves. One pass sums both ways.
     Eigen::Vector3d sum_all = Eigen::Vector3d::Zero(), sum_own = Eigen::Vector3d::Zero();
     double mass_all = 0.0, mass_own = 0.0;
-    int count = 0, own = 0;
+    int count = 0, own = 0, near_start = 0;
     for (size_t n = 0; n < moving.points.size(); ++n) {
       const Eigen::Vector3d q = moving.points[n].cast<double>();
       const Eigen::Vector3d d = q - c;
       const double d2 = d.squaredNorm();
       if (d2 > limit2) continue;
+      if (d2 < start_r2) ++near_start;
       double w = std::exp(-0.5 * d2 / (sigma * sigma) + distal.dot(d));
       if (options_.hand_appearance && !model.empty()) w *= model.probability(moving.greys[n]);
       if (sigma_v > 0.0)
@@ -125,6 +129,7 @@ HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel
     const Eigen::Vector3d& sum = with_halo ? sum_all : sum_own;
     const double mass = with_halo ? mass_all : mass_own;
     if (count < options_.hand_min_points || mass <= 0.0) return result;
+    if (it == 0) result.near_start = near_start;
     const Eigen::Vector3d next = sum / mass;
     const double moved = (next - c).norm();
     c = next;
@@ -284,6 +289,12 @@ void Tracker::rememberHandCells(const SceneFlowFrame& sf, const cv::Mat& image) 
   });
   hand_cells_.clear();
   for (const auto& [key, depth] : cells) hand_cells_.push_back({key, depth, cellGrey(image, key)});
+  std::unordered_set<int> own;  // cells of points whose image changed: not halo (hand_halo_change)
+  for (const auto& p : sf.points)
+    if (p.moving && !(p.image_change < options_.hand_halo_change) &&
+        (p.world.cast<double>() - palm_).squaredNorm() < r2)
+      own.insert(cellKey(p.pixel));
+  hand_own_cells_ = own.size();
   still_change_ = 0.0;
 }
 
@@ -313,7 +324,19 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
   FlowStep flow;
   if (options_.hand_flow && dt_s > 0.0) flow = flowDisplacement(moving, dt_s);
   palm_ += flow.displacement;
-  const HandShift shift = handMeanShift(palm_, model, moving, flow.lateral_velocity);
+  HandShift shift = handMeanShift(palm_, model, moving, flow.lateral_velocity);
+  // A shift that starts without the hand's points around the palm (hand_start_radius_mm) came
+  // from the edge of the kernel, as did the flow step: when the hand's own cells still see it,
+  // it holds still.
+  std::optional<double> still_change;
+  if (shift.found && options_.hand_start_radius_mm > 0.0 && shift.near_start < options_.hand_min_points &&
+      hand_own_cells_ >= static_cast<size_t>(options_.hand_min_points)) {
+    still_change = stillHandDepthChange(sf, image);
+    if (still_change) {
+      shift.found = false;
+      palm_ = start;
+    }
+  }
   bool observed = shift.found;
   if (shift.found) {
     palm_ += options_.hand_shift_gain * (shift.palm - palm_);
@@ -321,7 +344,7 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
     if (const auto axis = handAxis(palm_, moving.points)) updateHandAxis(*axis);
     if (options_.hand_tip_mm > 0.0) palm_ += options_.hand_tip_gain * palmBeyondTip(moving.points) * hand_axis_;
     rememberHandCells(sf, image);
-  } else if (const auto change = stillHandDepthChange(sf, image)) {
+  } else if (const auto change = still_change ? still_change : stillHandDepthChange(sf, image)) {
     palm_ += (*change - still_change_) * rig_.cam(0).opticalAxis();
     still_change_ = *change;
     hidden_steps_ = 0;
@@ -370,6 +393,7 @@ void Tracker::adoptHand(Track& t, bool reinitialised, TrackerFrame& out) {
   palm_ = t.ellipsoid.center;
   hidden_steps_ = 0;
   hand_cells_.clear();
+  hand_own_cells_ = 0;
   axis_reversed_steps_ = 0;
   out.hand_reinitialised = reinitialised;
 }

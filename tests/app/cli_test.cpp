@@ -249,6 +249,7 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   EXPECT_NE(options.find("dis_finest_scale: -1"), std::string::npos) << options;
   EXPECT_NE(options.find("hand_fine_flow: 0"), std::string::npos) << options;
   EXPECT_NE(options.find("hand_velocity_sigma_mm_s: 0"), std::string::npos) << options;
+  EXPECT_NE(options.find("hand_start_radius_mm: 90"), std::string::npos) << options;
   EXPECT_NE(options.find("regular_after_other_track: 4"), std::string::npos) << options;
   const auto sequence = Sequence::open(seq);
   const TrackingScore score = scoreTracking("seq", hand, sequence->groundTruth());
@@ -341,6 +342,15 @@ TEST(Cli, TrainRecogniseAndEvalTheRecognition) {
   EXPECT_EQ(lines(run_rec), 21);
   ASSERT_EQ(run({"recognise", seq, "--model", model}).status, 0);
   EXPECT_EQ(test::readText(seq + "/triact/recognition.csv"), run_rec);
+  // ... and over another results folder of the sequence (a run's --out), read and written there.
+  ASSERT_EQ(run({"run", seq, "--model", "none", "--max-frames", "20", "--out", seq + "/r_other"}).status, 0);
+  const Result other = run({"recognise", seq, "--model", model, "--results", "r_other"});
+  ASSERT_EQ(other.status, 0) << other.err;
+  EXPECT_EQ(test::readText(seq + "/r_other/recognition.csv"), run_rec);
+  EXPECT_EQ(test::readText(seq + "/triact/recognition.csv"), run_rec);
+  const Result no_results = run({"recognise", seq, "--model", model, "--results", "r_none"});
+  EXPECT_EQ(no_results.status, 1);
+  EXPECT_NE(no_results.err.find("r_none/tracks.csv"), std::string::npos) << no_results.err;
   // Training from that run learns from its 20 frames only, and says so (here too few for every state).
   const Result partial = run({"train", seq, "--model", dir.file("model20")});
   EXPECT_NE(partial.out.find("tracked 20 of 330 frames"), std::string::npos) << partial.out;

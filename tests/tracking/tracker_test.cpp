@@ -312,6 +312,7 @@ TEST(Tracker, HandMovesInDepthWithTheDepthStepsOfItsPoints) {
     TrackerOptions o;
     o.hand_depth_flow = depth_flow;
     o.hand_shift_gain = 0.0;
+    o.hand_start_radius_mm = 0.0;  // else, 90 mm behind its points, the hand's cells move it in depth
     const auto [first, last] = followArm(o, motion, 6, outline);
     EXPECT_NEAR(last.z() - first.z(), depth_flow ? 6 * motion.z() : 0.0, depth_flow ? 3.0 : 10.0)
         << "depth flow " << depth_flow;
@@ -483,6 +484,42 @@ const Track& handTrack(const TrackerFrame& f) {
   for (const auto& t : f.tracks)
     if (t.id == f.hand_track) return t;
   throw std::runtime_error("no hand track");
+}
+
+// A hand that stops has no moving points of its own, and an arm swinging past 100-150 mm from
+// its palm is all that moves under its kernel: the mean shift would follow it from the
+// kernel's edge. With hand_start_radius_mm the hand's own cells, which still see it, hold it.
+TEST(Tracker, AHandThatStopsIsNotTakenByAnArmSwingingPast) {
+  const Eigen::Vector3d wrist(0, 0, 2500), motion(6.0, 0.0, 0.0), none = Eigen::Vector3d::Zero();
+  const auto images = test::uniformImages(128);
+  double error[2];
+  for (const bool radius : {true, false}) {
+    TrackerOptions o;
+    if (!radius) o.hand_start_radius_mm = 0.0;
+    Tracker tracker(idealRig(), o);
+    tracker.setHandSeed(wrist);
+    Eigen::Vector3d w = wrist;
+    TrackerFrame f;
+    int frame = 0;
+    for (; frame < 6; ++frame, w += motion) {
+      SceneFlowFrame sf = frameWithObjects(frame, {});
+      addArm(sf, w, motion);
+      f = tracker.step(sf, images);
+    }
+    w -= motion;
+    const Eigen::Vector3d stopped = handTrack(f).ellipsoid.center;
+    for (int swing = 0; swing < 8; ++swing, ++frame) {
+      SceneFlowFrame sf = frameWithObjects(frame, {});
+      addArm(sf, w, none, false);
+      // the other arm: 100-140 mm to the side of the palm, going down at 280 mm/s
+      addMovingGrid(sf, stopped + Eigen::Vector3d(100.0, -60.0 + 20.0 * swing, 0.0), 11, 16,
+                    Eigen::Vector3f(0.0f, 280.0f, 0.0f), 0.0f, 3.0f);
+      f = tracker.step(sf, images);
+    }
+    error[radius] = (handTrack(f).ellipsoid.center - stopped).norm();
+  }
+  EXPECT_LT(error[true], 10.0) << "the stopped hand followed the other arm; without the radius " << error[false];
+  EXPECT_GT(error[false], 40.0) << "the other arm does not pull (is the test still one?) " << error[true];
 }
 
 // A textured sleeve and untextured skin: the forearm's points are dense, the hand has points
