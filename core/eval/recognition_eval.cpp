@@ -112,12 +112,18 @@ RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, c
   int tp[3] = {0, 0, 0}, fp[3] = {0, 0, 0}, fn[3] = {0, 0, 0};
   for (const auto& in : inputs) {
     const int edits = alignSegments(in.truth, in.recognised, in.time_ms, s.per_class);
+    SequenceRecognitionScore& seq = s.sequences.emplace_back();
+    seq.name = in.name;
+    seq.edits = edits;
+    seq.true_segments = static_cast<int>(in.truth.size());
     // Frame accuracy over the frames the truth labels; and what safety costs: the frames of
     // known actions in safety mode (of those with a result; the start-up has one: safety).
     for (const auto& t : in.truth)
       for (int f = t.begin_frame; f <= t.end_frame; ++f) {
-        ++s.frames;
-        s.frames_correct += labelAt(in.recognised, f) == t.action;
+        const bool correct = labelAt(in.recognised, f) == t.action;
+        ++s.frames, ++seq.frames;
+        s.frames_correct += correct;
+        seq.frames_correct += correct;
         const auto it = in.safety.find(f);
         if (t.action == "unknown" || it == in.safety.end()) continue;
         ++s.known_frames;
@@ -263,6 +269,12 @@ nlohmann::json RecognitionScore::toJson() const {
   j["known_frames_in_safety"] = known_frames_in_safety;
   j["transfer_frames"] = transfer_frames;
   j["transfer_frames_in_safety"] = transfer_frames_in_safety;
+  j["sequences"] = nlohmann::json::array();
+  for (const auto& q : sequences)
+    j["sequences"].push_back({{"sequence", q.name},
+                              {"edits", q.edits},
+                              {"true_segments", q.true_segments},
+                              {"frame_accuracy", q.frameAccuracy()}});
   j["unknown"] = nlohmann::json::array();
   for (const auto& u : unknowns)
     j["unknown"].push_back({{"sequence", u.sequence},
@@ -355,6 +367,21 @@ std::string formatRecognitionScore(const RecognitionScore& s) {
   }
   if (!cut.empty())
     o << "deletions of a sequence's last segment (the recording may end before a window of it): " << cut << "\n";
+  // Where the errors are: the sequences with the most edits (JSON `sequences`: all of them).
+  std::vector<const SequenceRecognitionScore*> most;
+  for (const auto& q : s.sequences)
+    if (q.edits > 0) most.push_back(&q);
+  std::stable_sort(most.begin(), most.end(), [](const auto* a, const auto* b) { return a->edits > b->edits; });
+  if (s.sequences.size() > 1 && !most.empty()) {
+    if (most.size() > 3) most.resize(3);
+    o << "most edits (S + D + I):";
+    for (const auto* q : most) {
+      std::snprintf(line, sizeof line, " %s %d of %d segments (frame accuracy %.1f%%)%s", q->name.c_str(), q->edits,
+                    q->true_segments, 100.0 * q->frameAccuracy(), q == most.back() ? "" : ",");
+      o << line;
+    }
+    o << "\n";
+  }
   return o.str();
 }
 

@@ -52,6 +52,15 @@ struct UnknownSegmentScore {
 
 constexpr double kSafetyHeldMs = 500.0;
 
+// [ours] One sequence's share of the score: where the errors are.
+struct SequenceRecognitionScore {
+  std::string name;
+  int edits = 0;          // S + D + I of its alignment, duplicates included
+  int true_segments = 0;  // of the truth
+  int frames = 0, frames_correct = 0;
+  double frameAccuracy() const { return frames ? double(frames_correct) / frames : 0.0; }
+};
+
 struct RecognitionScore {
   std::vector<std::string> classes;  // in the order of the rows
   std::map<std::string, ClassScore> per_class;
@@ -59,6 +68,7 @@ struct RecognitionScore {
   double edit_score = 0.0;          // mean over sequences, 0-100
   double f1[3] = {0, 0, 0};         // @10, @25, @50, 0-100
   std::vector<UnknownSegmentScore> unknowns;  // every true unknown segment, in input order
+  std::vector<SequenceRecognitionScore> sequences;  // in input order
   // Frames of true known actions (transfer and the task's), and of transfers, in all / in safety mode.
   int known_frames = 0, known_frames_in_safety = 0, transfer_frames = 0, transfer_frames_in_safety = 0;
   double frameAccuracy() const { return frames ? double(frames_correct) / frames : 0.0; }

@@ -104,9 +104,24 @@ TEST(RecognitionScoring, ListsEveryUnknownSegmentAndTheDeletedLastSegments) {
   EXPECT_EQ(j["unknown"][0]["latency_ms"].get<double>(), 300.0);
   EXPECT_TRUE(j["unknown"][1]["latency_ms"].is_null());
   EXPECT_EQ(j["classes"][2]["last_segment_deletions"].get<int>(), 1);
+  // Each sequence's share: a has no edit and 3 of its 100 frames wrong (50-52); b 3 edits
+  // (its 4 true segments against 1) and its 25 unknown and plug frames wrong.
+  ASSERT_EQ(s.sequences.size(), 2u);
+  EXPECT_EQ(s.sequences[0].name, "a");
+  EXPECT_EQ(s.sequences[0].edits, 0);
+  EXPECT_DOUBLE_EQ(s.sequences[0].frameAccuracy(), 0.97);
+  EXPECT_EQ(s.sequences[1].edits, 3);
+  EXPECT_EQ(s.sequences[1].true_segments, 4);
+  EXPECT_DOUBLE_EQ(s.sequences[1].frameAccuracy(), 0.75);
+  ASSERT_EQ(j["sequences"].size(), 2u);
+  EXPECT_EQ(j["sequences"][1]["sequence"], "b");
+  EXPECT_EQ(j["sequences"][1]["edits"].get<int>(), 3);
+  EXPECT_DOUBLE_EQ(j["sequences"][0]["frame_accuracy"].get<double>(), 0.97);
   // The text names the one never put into safety mode first, then the slowest.
   const std::string text = formatRecognitionScore(s);
   EXPECT_NE(text.find("slowest: b frames 40-59 never, a frames 50-69 300 ms"), std::string::npos) << text;
+  // ... and the sequences with edits, the most first (a has none).
+  EXPECT_NE(text.find("most edits (S + D + I): b 3 of 4 segments (frame accuracy 75.0%)\n"), std::string::npos) << text;
   EXPECT_NE(text.find("deletions of a sequence's last segment (the recording may end before a window of it): plug 1"),
             std::string::npos)
       << text;
