@@ -89,6 +89,9 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    "Without hand-min-points moving points within this of the palm, a hand whose own cells still see "
                    "it holds still, mm (0: off)",
                    Kind::kDouble, 0, 1000, tracker.hand_start_radius_mm),
+      TRIACT_FIELD("hand-start-settled", "Hand",
+                   "... only while its recent mean shifts converged within this of their start, mm", Kind::kDouble, 0,
+                   1000, tracker.hand_start_settled_mm),
       TRIACT_FIELD(
           "hand-still-tolerance", "Hand",
           "A hand without moving points holds still while its cells see a surface within this of their depth, mm",

@@ -33,6 +33,7 @@ void TrackerOptions::check() const {
   if (!(hand_tip_mm >= 0.0) || !(hand_tip_radius_mm > 0.0) || !(hand_tip_quantile >= 0.0) || hand_tip_quantile > 1.0 ||
       !(hand_tip_gain >= 0.0) || hand_tip_gain > 1.0)
     throw Error("tracker options hand_tip_*: expected distances >= 0 (radius > 0) and fractions in [0, 1]");
+  if (!(hand_start_settled_mm >= 0.0)) throw Error("tracker option hand_start_settled_mm: expected a distance >= 0");
   if (!(hand_start_radius_mm >= 0.0))
     throw Error("tracker option hand_start_radius_mm: expected a distance >= 0 (0: off)");
   if (!(hand_halo_change >= 0.0)) throw Error("tracker option hand_halo_change: expected a ratio >= 0 (0: off)");
@@ -330,7 +331,8 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
   // it holds still.
   std::optional<double> still_change;
   if (shift.found && options_.hand_start_radius_mm > 0.0 && shift.near_start < options_.hand_min_points &&
-      hand_own_cells_ >= static_cast<size_t>(options_.hand_min_points)) {
+      hand_own_cells_ >= static_cast<size_t>(options_.hand_min_points) &&
+      shift_residual_mm_ < options_.hand_start_settled_mm) {
     still_change = stillHandDepthChange(sf, image);
     if (still_change) {
       shift.found = false;
@@ -338,6 +340,7 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
     }
   }
   bool observed = shift.found;
+  if (shift.found) shift_residual_mm_ = 0.5 * shift_residual_mm_ + 0.5 * (shift.palm - palm_).norm();
   if (shift.found) {
     palm_ += options_.hand_shift_gain * (shift.palm - palm_);
     hidden_steps_ = 0;
@@ -394,6 +397,7 @@ void Tracker::adoptHand(Track& t, bool reinitialised, TrackerFrame& out) {
   hidden_steps_ = 0;
   hand_cells_.clear();
   hand_own_cells_ = 0;
+  shift_residual_mm_ = 0.0;
   axis_reversed_steps_ = 0;
   out.hand_reinitialised = reinitialised;
 }

@@ -488,14 +488,13 @@ const Track& handTrack(const TrackerFrame& f) {
 
 // A hand that stops has no moving points of its own, and an arm swinging past 100-150 mm from
 // its palm is all that moves under its kernel: the mean shift would follow it from the
-// kernel's edge. With hand_start_radius_mm the hand's own cells, which still see it, hold it.
+// kernel's edge. With hand_start_radius_mm the hand's own cells, which still see it, hold it,
+// as its mean shifts had settled on its points (hand_start_settled_mm); a hand whose shifts
+// had not is not held (here: a limit no shift is under).
 TEST(Tracker, AHandThatStopsIsNotTakenByAnArmSwingingPast) {
   const Eigen::Vector3d wrist(0, 0, 2500), motion(6.0, 0.0, 0.0), none = Eigen::Vector3d::Zero();
   const auto images = test::uniformImages(128);
-  double error[2];
-  for (const bool radius : {true, false}) {
-    TrackerOptions o;
-    if (!radius) o.hand_start_radius_mm = 0.0;
+  auto drift = [&](const TrackerOptions& o) {
     Tracker tracker(idealRig(), o);
     tracker.setHandSeed(wrist);
     Eigen::Vector3d w = wrist;
@@ -516,10 +515,15 @@ TEST(Tracker, AHandThatStopsIsNotTakenByAnArmSwingingPast) {
                     Eigen::Vector3f(0.0f, 280.0f, 0.0f), 0.0f, 3.0f);
       f = tracker.step(sf, images);
     }
-    error[radius] = (handTrack(f).ellipsoid.center - stopped).norm();
-  }
-  EXPECT_LT(error[true], 10.0) << "the stopped hand followed the other arm; without the radius " << error[false];
-  EXPECT_GT(error[false], 40.0) << "the other arm does not pull (is the test still one?) " << error[true];
+    return (handTrack(f).ellipsoid.center - stopped).norm();
+  };
+  TrackerOptions held, off, unsettled;
+  off.hand_start_radius_mm = 0.0;
+  unsettled.hand_start_settled_mm = 0.0;
+  const double with_radius = drift(held), without = drift(off);
+  EXPECT_LT(with_radius, 10.0) << "the stopped hand followed the other arm; without the radius " << without;
+  EXPECT_GT(without, 40.0) << "the other arm does not pull (is the test still one?) " << with_radius;
+  EXPECT_GT(drift(unsettled), 40.0) << "a hand whose shifts had not settled was held";
 }
 
 // A textured sleeve and untextured skin: the forearm's points are dense, the hand has points
