@@ -76,8 +76,7 @@ SceneFlowFrame SceneFlow::process(int frame, double time_ms, const std::array<cv
     const LateralVelocity velocity(cam0, 1000.0 / dt_ms);
     const float threshold2 = static_cast<float>(options_.moving_speed_mm_s * options_.moving_speed_mm_s);
     for (auto& p : out.points) {
-      const int u = std::clamp(cvRound(p.pixel.x), 0, back.cols - 1), v = std::clamp(cvRound(p.pixel.y), 0, back.rows - 1);
-      const cv::Vec2f d = back.at<cv::Vec2f>(v, u);
+      const cv::Vec2f d = back.at<cv::Vec2f>(p.pixelIn(back));
       p.velocity = velocity(d, p.depth);
       p.moving = p.velocity.squaredNorm() > threshold2;
       if (previous_depth_.size() == depth_grid.size()) {

@@ -8,6 +8,7 @@
 // clustering of the moving points gives the objects, each approximated by an ellipsoid.
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <array>
 #include <limits>
 #include <memory>
@@ -52,6 +53,10 @@ struct ScenePoint {
   float image_change = std::numeric_limits<float>::quiet_NaN();
   int cluster = -1;                                     // index into SceneFlowFrame::objects, -1: none
   bool moving = false;
+  // The point's pixel in an image of cam0 (or a map over it, such as a flow field), clamped to it.
+  cv::Point pixelIn(const cv::Mat& m) const {
+    return {std::clamp(cvRound(pixel.x), 0, m.cols - 1), std::clamp(cvRound(pixel.y), 0, m.rows - 1)};
+  }
 };
 
 struct SceneObject {

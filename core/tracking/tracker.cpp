@@ -55,10 +55,8 @@ void Tracker::addPoint(MovingPoints& moving, const ScenePoint& p, const Eigen::V
   moving.points.push_back(p.world);
   moving.velocities.push_back(velocity);
   moving.depth_steps.push_back(p.depth_step);
-  moving.halo.push_back(p.image_change < options_.hand_halo_change);
-  const int u = std::clamp(cvRound(p.pixel.x), 0, image.cols - 1);
-  const int v = std::clamp(cvRound(p.pixel.y), 0, image.rows - 1);
-  moving.greys.push_back(image.at<uint8_t>(v, u));
+  moving.halo.push_back(isHalo(p));
+  moving.greys.push_back(image.at<uint8_t>(p.pixelIn(image)));
 }
 
 Tracker::MovingPoints Tracker::handPoints(const SceneFlowFrame& sf, const cv::Mat& image, double dt_s) {
@@ -68,9 +66,7 @@ Tracker::MovingPoints Tracker::handPoints(const SceneFlowFrame& sf, const cv::Ma
   const float threshold2 = static_cast<float>(options_.hand_moving_speed_mm_s * options_.hand_moving_speed_mm_s);
   MovingPoints moving;
   for (const auto& p : sf.points) {
-    const int u = std::clamp(cvRound(p.pixel.x), 0, back.cols - 1),
-              v = std::clamp(cvRound(p.pixel.y), 0, back.rows - 1);
-    const Eigen::Vector3f velocity = lateral(back.at<cv::Vec2f>(v, u), p.depth);
+    const Eigen::Vector3f velocity = lateral(back.at<cv::Vec2f>(p.pixelIn(back)), p.depth);
     if (velocity.squaredNorm() > threshold2) addPoint(moving, p, velocity, image);
   }
   return moving;
@@ -113,7 +109,7 @@ HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel
       const Eigen::Vector3d d = q - c;
       const double d2 = d.squaredNorm();
       if (d2 > limit2) continue;
-      if (d2 < start_r2) ++near_start;
+      if (it == 0 && d2 < start_r2) ++near_start;
       double w = std::exp(-0.5 * d2 / (sigma * sigma) + distal.dot(d));
       if (options_.hand_appearance && !model.empty()) w *= model.probability(moving.greys[n]);
       if (sigma_v > 0.0)
@@ -285,16 +281,14 @@ std::unordered_map<int, float> nearestDepthByCell(const std::vector<ScenePoint>&
 
 void Tracker::rememberHandCells(const SceneFlowFrame& sf, const cv::Mat& image) {
   const double r2 = options_.hand_radius_mm * options_.hand_radius_mm;
+  std::unordered_set<int> own;  // the cells of those that are not halo, in the same pass
   const auto cells = nearestDepthByCell(sf.points, [&](const ScenePoint& p) {
-    return p.moving && (p.world.cast<double>() - palm_).squaredNorm() < r2;
+    const bool near = p.moving && (p.world.cast<double>() - palm_).squaredNorm() < r2;
+    if (near && !isHalo(p)) own.insert(cellKey(p.pixel));
+    return near;
   });
   hand_cells_.clear();
   for (const auto& [key, depth] : cells) hand_cells_.push_back({key, depth, cellGrey(image, key)});
-  std::unordered_set<int> own;  // cells of points whose image changed: not halo (hand_halo_change)
-  for (const auto& p : sf.points)
-    if (p.moving && !(p.image_change < options_.hand_halo_change) &&
-        (p.world.cast<double>() - palm_).squaredNorm() < r2)
-      own.insert(cellKey(p.pixel));
   hand_own_cells_ = own.size();
   still_change_ = 0.0;
 }
@@ -340,8 +334,8 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
     }
   }
   bool observed = shift.found;
-  if (shift.found) shift_residual_mm_ = 0.5 * shift_residual_mm_ + 0.5 * (shift.palm - palm_).norm();
   if (shift.found) {
+    shift_residual_mm_ = 0.5 * shift_residual_mm_ + 0.5 * (shift.palm - palm_).norm();
     palm_ += options_.hand_shift_gain * (shift.palm - palm_);
     hidden_steps_ = 0;
     if (const auto axis = handAxis(palm_, moving.points)) updateHandAxis(*axis);

@@ -212,6 +212,8 @@ class Tracker {
     std::vector<char> halo;  // see hand_halo_change
   };
   void addPoint(MovingPoints& moving, const ScenePoint& p, const Eigen::Vector3f& velocity, const cv::Mat& image) const;
+  // A moving point on a still surface the flow bled onto (see hand_halo_change).
+  bool isHalo(const ScenePoint& p) const { return p.image_change < options_.hand_halo_change; }
   // The hand's moving points (hand_fine_flow): the points that move by the full-resolution flow
   // of cam0 from the previous image to `image`, with its velocities.
   MovingPoints handPoints(const SceneFlowFrame& sf, const cv::Mat& image, double dt_s);
