@@ -92,6 +92,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
       TRIACT_FIELD("hand-start-settled", "Hand",
                    "... only while its recent mean shifts converged within this of their start, mm", Kind::kDouble, 0,
                    1000, tracker.hand_start_settled_mm),
+      TRIACT_FIELD("hand-probe", "Hand",
+                   "The hand's mean shift runs again from this far down the hand's axis; the palm goes there when "
+                   "that converged further down the hand, mm (0: off)",
+                   Kind::kDouble, 0, 1000, tracker.hand_probe_mm),
       TRIACT_FIELD(
           "hand-still-tolerance", "Hand",
           "A hand without moving points holds still while its cells see a surface within this of their depth, mm",

@@ -146,7 +146,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   hand_velocity_sigma_mm_s: " << o.tracker.hand_velocity_sigma_mm_s
       << "\n   hand_start_radius_mm: " << o.tracker.hand_start_radius_mm
       << "\n   hand_start_settled_mm: " << o.tracker.hand_start_settled_mm
-      << "\n   hand_axis_rate: " << o.tracker.hand_axis_rate
+      << "\n   hand_probe_mm: " << o.tracker.hand_probe_mm << "\n   hand_axis_rate: " << o.tracker.hand_axis_rate
       << "\n   hand_axis_flip_steps: " << o.tracker.hand_axis_flip_steps
       << "\n   hand_axis_prior: " << o.tracker.hand_axis_prior << "\n   hand_tip_mm: " << o.tracker.hand_tip_mm
       << "\n   hand_tip_gain: " << o.tracker.hand_tip_gain << "\n   hand_halo_change: " << o.tracker.hand_halo_change

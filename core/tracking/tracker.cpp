@@ -34,6 +34,7 @@ void TrackerOptions::check() const {
       !(hand_tip_gain >= 0.0) || hand_tip_gain > 1.0)
     throw Error("tracker options hand_tip_*: expected distances >= 0 (radius > 0) and fractions in [0, 1]");
   if (!(hand_start_settled_mm >= 0.0)) throw Error("tracker option hand_start_settled_mm: expected a distance >= 0");
+  if (!(hand_probe_mm >= 0.0)) throw Error("tracker option hand_probe_mm: expected a distance >= 0 (0: off)");
   if (!(hand_start_radius_mm >= 0.0))
     throw Error("tracker option hand_start_radius_mm: expected a distance >= 0 (0: off)");
   if (!(hand_halo_change >= 0.0)) throw Error("tracker option hand_halo_change: expected a ratio >= 0 (0: off)");
@@ -279,6 +280,41 @@ std::unordered_map<int, float> nearestDepthByCell(const std::vector<ScenePoint>&
 
 }  // namespace
 
+namespace {
+
+// Whether moving points that are not halo (at least 3 within 30 mm) lie all along the segment
+// from a to b, at its quarters.
+bool joinedByPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const std::vector<Eigen::Vector3f>& points,
+                    const std::vector<char>& halo) {
+  constexpr double kRadius2 = 30.0 * 30.0;
+  constexpr int kPoints = 3;
+  for (const double f : {0.25, 0.5, 0.75}) {
+    const Eigen::Vector3f q = (a + f * (b - a)).cast<float>();
+    int n = 0;
+    for (size_t k = 0; k < points.size() && n < kPoints; ++k)
+      if (!halo[k] && (points[k] - q).squaredNorm() < kRadius2) ++n;
+    if (n < kPoints) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+std::optional<Eigen::Vector3d> Tracker::distalProbe(const Eigen::Vector3d& found, const TargetModel& model,
+                                                    const MovingPoints& moving,
+                                                    const std::optional<Eigen::Vector3d>& velocity) const {
+  constexpr double kMinGainMm = 40.0, kMaxGainMm = 150.0, kMaxLateralMm = 50.0;
+  const Eigen::Vector3d distal = -hand_axis_;
+  const HandShift probe = handMeanShift(palm_ + options_.hand_probe_mm * distal, model, moving, velocity);
+  if (!probe.found || probe.near_start < options_.hand_min_points) return std::nullopt;
+  const Eigen::Vector3d d = probe.palm - found;
+  const double along = d.dot(distal), lateral = (d - along * distal).norm();
+  if (along <= kMinGainMm || along >= kMaxGainMm || lateral >= kMaxLateralMm || d.dot(upTheArm()) >= 0.0)
+    return std::nullopt;
+  if (!joinedByPoints(found, probe.palm, moving.points, moving.halo)) return std::nullopt;
+  return probe.palm;
+}
+
 void Tracker::rememberHandCells(const SceneFlowFrame& sf, const cv::Mat& image) {
   const double r2 = options_.hand_radius_mm * options_.hand_radius_mm;
   std::unordered_set<int> own;  // the cells of those that are not halo, in the same pass
@@ -333,6 +369,9 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
       palm_ = start;
     }
   }
+  // A palm left on the forearm: the hand may lie further down (hand_probe_mm).
+  if (shift.found && options_.hand_probe_mm > 0.0)
+    if (const auto further = distalProbe(shift.palm, model, moving, flow.lateral_velocity)) shift.palm = *further;
   bool observed = shift.found;
   if (shift.found) {
     shift_residual_mm_ = 0.5 * shift_residual_mm_ + 0.5 * (shift.palm - palm_).norm();

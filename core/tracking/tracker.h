@@ -147,6 +147,22 @@ struct TrackerOptions {
   // (track_03 45.6 -> 44.6, track_08 65.1 -> 69.2), tracked S + D + I 52 -> 46, frame accuracy
   // 80.8 -> 82.0 %, edit score 85.9 -> 87.6. 30 mm: test_15 lost again; 70 mm: test_04 lost.
   double hand_start_settled_mm = 50.0;
+  // [ours] A hand whose own points go (hidden behind the workpiece, untextured skin, holding
+  // still) leaves its mean shift on the forearm's points, and nothing brought it back: in 23 %
+  // of track_02's and track_08's frames the palm sat 50-90 mm up the forearm from the wrist (the
+  // wrist estimate 120 mm off), for up to 90 frames after the hand had come back into view. So
+  // the mean shift is run a second time, from this far down the hand's axis (towards its
+  // distal end; 0: off), and the palm goes where that one converged when it lies 40-150 mm
+  // further down the axis than the first (150 mm is about a hand's length), within 50 mm of
+  // the axis, lower in cam0's image (as hand_distal_bias assumes), with hand_min_points moving
+  // points within hand_start_radius_mm of where it started, and moving points (not halo) all
+  // along the way from the first: a probe that converged on the other arm below the hand or
+  // beside it (track_04, test_17: 60 -> 260 and 50 -> 240 mm without these two checks) is
+  // not taken. Fig. 5 mean 56.0 -> 53.4 mm (track_02 61.2 -> 53.5, track_08 69.2 -> 58.8; none
+  // worse by more than 0.4 mm), the 20 test sequences 83.0 -> 80.2 mm (test_05 103 -> 63;
+  // test_10, lost either way, 234 -> 281); tracked S + D + I over seeds 1-3 43.7 -> 43.3.
+  // From 90 mm: Fig. 5 54.0 mm, from 150 mm: 53.1 mm.
+  double hand_probe_mm = 120.0;
   // [ours] A hand moves at most this fast (the benchmark's wrists: at most 1.24 m/s; people
   // reach at up to about 3 m/s). A moving point whose depth changed by more than a step at this
   // speed since the previous frame sees a surface that was hidden or has just come in front (an
@@ -231,6 +247,11 @@ class Tracker {
   // since it last moved, or nothing when too few of them still see it.
   std::optional<double> stillHandDepthChange(const SceneFlowFrame& sf, const cv::Mat& image) const;
   void rememberHandCells(const SceneFlowFrame& sf, const cv::Mat& image);
+  // Where the hand's mean shift converges from hand_probe_mm down its axis, when that is
+  // further down the hand than `found` (see hand_probe_mm); nothing otherwise.
+  std::optional<Eigen::Vector3d> distalProbe(const Eigen::Vector3d& found, const TargetModel& model,
+                                             const MovingPoints& moving,
+                                             const std::optional<Eigen::Vector3d>& velocity) const;
   // The palm's displacement by the flow of the points that were near it a step ago, and the
   // lateral part of it over dt_s (none without such points).
   struct FlowStep {

@@ -251,6 +251,7 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   EXPECT_NE(options.find("hand_velocity_sigma_mm_s: 0"), std::string::npos) << options;
   EXPECT_NE(options.find("hand_start_radius_mm: 90"), std::string::npos) << options;
   EXPECT_NE(options.find("hand_start_settled_mm: 50"), std::string::npos) << options;
+  EXPECT_NE(options.find("hand_probe_mm: 120"), std::string::npos) << options;
   EXPECT_NE(options.find("regular_after_other_track: 4"), std::string::npos) << options;
   const auto sequence = Sequence::open(seq);
   const TrackingScore score = scoreTracking("seq", hand, sequence->groundTruth());

@@ -526,37 +526,48 @@ TEST(Tracker, AHandThatStopsIsNotTakenByAnArmSwingingPast) {
   EXPECT_GT(drift(unsettled), 40.0) << "a hand whose shifts had not settled was held";
 }
 
-// A textured sleeve and untextured skin: the forearm's points are dense, the hand has points
-// only at its outlines (150 mm down from the wrist; its middle, the palm, is 80 mm down).
-// Seeded on the forearm, 60 mm up from the wrist, the hand's track centre (the palm) is held
-// there by its mean shift; the hand's distal end brings it back down.
-TEST(Tracker, ThePalmComesBackDownFromADenseForearmTowardsTheHandsEnd) {
+// A textured sleeve and less textured skin: the forearm's points are dense (260 mm up from the
+// wrist at (0, 0, 2500), 3 across), the hand's lie in `columns` lines, `width` mm wide, every
+// 10 mm from `gap` + 10 mm to `gap` + 150 mm below the wrist. The hand's track centre (the palm) after 30 steps from
+// `palm`; nothing moves, so only the mean shifts and the rules move it.
+Eigen::Vector3d palmOnAnArmWithADenseForearm(const TrackerOptions& o, const Eigen::Vector3d& palm, int columns,
+                                             double width, double gap = 0.0) {
   const Rig rig = idealRig();
   const Eigen::Vector3d wrist(0, 0, 2500);
-  auto palmAfter = [&](const TrackerOptions& o, const Eigen::Vector3d& palm) {
-    Tracker tracker(rig, o);
-    tracker.setHandSeed(palm - Eigen::Vector3d(0, o.wrist_offset_mm, 0));  // its wrist
-    const auto images = test::uniformImages(128);
-    TrackerFrame f;
-    for (int step = 0; step < 30; ++step) {
-      SceneFlowFrame sf = frameWithObjects(step, {});
-      auto add = [&](const Eigen::Vector3d& p) {
-        ScenePoint s;
-        s.world = p.cast<float>();
-        const Eigen::Vector2d pixel = rig.cam(0).project(p);
-        s.pixel = cv::Point2f(static_cast<float>(pixel.x()), static_cast<float>(pixel.y()));
-        s.depth = static_cast<float>(p.z());
-        s.depth_step = 0.0f;
-        s.moving = true;
-        sf.points.push_back(s);
-      };
-      for (int i = 0; i < 60; ++i)  // forearm: 260 mm up from the wrist, 3 points across
-        for (int k = 0; k < 3; ++k) add(wrist + Eigen::Vector3d(-20.0 + 20.0 * k, -260.0 + 4.33 * i, 0.0));
-      for (int i = 0; i < 15; ++i)  // hand: its two outlines
-        for (double x : {-30.0, 30.0}) add(wrist + Eigen::Vector3d(x, 10.0 * (i + 1), 0.0));
-      f = tracker.step(sf, images);
-    }
-    return handTrack(f).ellipsoid.center;
+  Tracker tracker(rig, o);
+  tracker.setHandSeed(palm - Eigen::Vector3d(0, o.wrist_offset_mm, 0));  // its wrist
+  const auto images = test::uniformImages(128);
+  TrackerFrame f;
+  for (int step = 0; step < 30; ++step) {
+    SceneFlowFrame sf = frameWithObjects(step, {});
+    auto add = [&](const Eigen::Vector3d& p) {
+      ScenePoint s;
+      s.world = p.cast<float>();
+      const Eigen::Vector2d pixel = rig.cam(0).project(p);
+      s.pixel = cv::Point2f(static_cast<float>(pixel.x()), static_cast<float>(pixel.y()));
+      s.depth = static_cast<float>(p.z());
+      s.depth_step = 0.0f;
+      s.moving = true;
+      sf.points.push_back(s);
+    };
+    for (int i = 0; i < 60; ++i)  // forearm
+      for (int k = 0; k < 3; ++k) add(wrist + Eigen::Vector3d(-20.0 + 20.0 * k, -260.0 + 4.33 * i, 0.0));
+    for (int i = 0; i < 15; ++i)  // hand
+      for (int k = 0; k < columns; ++k)
+        add(wrist +
+            Eigen::Vector3d(columns > 1 ? -width / 2 + width * k / (columns - 1) : 0.0, gap + 10.0 * (i + 1), 0.0));
+    f = tracker.step(sf, images);
+  }
+  return handTrack(f).ellipsoid.center;
+}
+
+// Untextured skin: the hand has points only at its outlines (its middle, the palm, is 80 mm
+// down). Seeded on the forearm, 60 mm up from the wrist, the palm is held there by its mean
+// shift; the hand's distal end brings it back down.
+TEST(Tracker, ThePalmComesBackDownFromADenseForearmTowardsTheHandsEnd) {
+  const Eigen::Vector3d wrist(0, 0, 2500);
+  auto palmAfter = [](const TrackerOptions& o, const Eigen::Vector3d& palm) {
+    return palmOnAnArmWithADenseForearm(o, palm, 2, 60.0);
   };
   const Eigen::Vector3d on_forearm = wrist + Eigen::Vector3d(0, -60, 0), on_hand = wrist + Eigen::Vector3d(0, 80, 0);
   // The rule alone (no mean-shift correction, and the arm does not move): the palm comes down
@@ -577,6 +588,24 @@ TEST(Tracker, ThePalmComesBackDownFromADenseForearmTowardsTheHandsEnd) {
   const double up = palmAfter(shift_only, on_forearm).y(), down = palmAfter(TrackerOptions{}, on_forearm).y();
   EXPECT_LT(up, -60.0);
   EXPECT_GT(down, up + 40.0);
+}
+
+// A palm left on the forearm (hand_probe_mm): the hand's points, sparser than the forearm's, lie
+// beyond the reach of its mean shift's mode there. Run again from down the hand's axis, the mean
+// shift converges on the hand, and the palm goes there; without the probe it stays up the
+// forearm. Points cut off from the palm by a gap with nothing moving in it (another arm below
+// the hand) do not take it.
+TEST(Tracker, TheProbeDownTheHandsAxisFindsTheHandBelowAPalmLeftOnTheForearm) {
+  const Eigen::Vector3d on_forearm(0, -60, 2500);
+  TrackerOptions probe, none;
+  probe.hand_tip_mm = none.hand_tip_mm = 0.0;  // the other rule that brings it down
+  none.hand_probe_mm = 0.0;
+  const double with_probe = palmOnAnArmWithADenseForearm(probe, on_forearm, 5, 40.0).y();
+  const double without = palmOnAnArmWithADenseForearm(none, on_forearm, 5, 40.0).y();
+  EXPECT_LT(without, -40.0) << "the mean shift alone came down (is the test still one?)";
+  EXPECT_GT(with_probe, 40.0) << "without the probe " << without;
+  const double across_a_gap = palmOnAnArmWithADenseForearm(probe, on_forearm, 5, 40.0, 60.0).y();
+  EXPECT_LT(across_a_gap, -40.0);
 }
 
 // A hand that stops moving holds still, observed, while its cells still see it at its depth and
