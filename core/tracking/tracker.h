@@ -161,7 +161,8 @@ struct TrackerOptions {
   // not taken. Fig. 5 mean 56.0 -> 53.4 mm (track_02 61.2 -> 53.5, track_08 69.2 -> 58.8; none
   // worse by more than 0.4 mm), the 20 test sequences 83.0 -> 80.2 mm (test_05 103 -> 63;
   // test_10, lost either way, 234 -> 281); tracked S + D + I over seeds 1-3 43.7 -> 43.3.
-  // From 90 mm: Fig. 5 54.0 mm, from 150 mm: 53.1 mm.
+  // From 90 mm: Fig. 5 54.0 mm; from 150 mm: 53.1 mm, but the 20 test sequences 88.1 mm (test_17
+  // lost again).
   double hand_probe_mm = 120.0;
   // [ours] A hand moves at most this fast (the benchmark's wrists: at most 1.24 m/s; people
   // reach at up to about 3 m/s). A moving point whose depth changed by more than a step at this
