@@ -280,10 +280,6 @@ std::unordered_map<int, float> nearestDepthByCell(const std::vector<ScenePoint>&
 
 }  // namespace
 
-namespace {
-
-// Whether moving points that are not halo (at least 3 within 30 mm) lie all along the segment
-// from a to b, at its quarters.
 bool joinedByPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const std::vector<Eigen::Vector3f>& points,
                     const std::vector<char>& halo) {
   constexpr double kRadius2 = 30.0 * 30.0;
@@ -297,8 +293,6 @@ bool joinedByPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const st
   }
   return true;
 }
-
-}  // namespace
 
 std::optional<Eigen::Vector3d> Tracker::distalProbe(const Eigen::Vector3d& found, const TargetModel& model,
                                                     const MovingPoints& moving,

@@ -193,6 +193,11 @@ struct Track {
   bool observed = true;  // this step measured it (false: it holds its last position, unseen)
 };
 
+// Whether points that are not halo (halo[k] false) lie all along the segment from a to b: at
+// least 3 within 30 mm of each of its quarters (see TrackerOptions::hand_probe_mm).
+bool joinedByPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const std::vector<Eigen::Vector3f>& points,
+                    const std::vector<char>& halo);
+
 // What the tracker reports for one frame.
 struct TrackerFrame {
   int frame = 0;

@@ -76,20 +76,25 @@ TEST(Tracker, DuplicatesMergeAndExplainedClustersStartNoTrack) {
 // forearm from the elbow down to the wrist, then a denser hand below it.
 // `step`: how far the arm moved since the last frame (the points' scene flow).
 // As stage 1 gives them: the velocity is lateral (x, y in this rig), the depth step along z.
+// A point of stage 1 at world point p of idealRig(), which moved by `step` (lateral: its
+// velocity; in z: its depth step) since the previous frame.
+ScenePoint pointAt(const Eigen::Vector3d& p, const Eigen::Vector3d& step = Eigen::Vector3d::Zero(),
+                   bool moving = true) {
+  static const Rig rig = idealRig();
+  ScenePoint s;
+  s.world = p.cast<float>();
+  const Eigen::Vector2d pixel = rig.cam(0).project(p);
+  s.pixel = cv::Point2f(static_cast<float>(pixel.x()), static_cast<float>(pixel.y()));
+  s.velocity = (Eigen::Vector3d(step.x(), step.y(), 0.0) * (1000.0 / kFrameMs)).cast<float>();
+  s.depth = static_cast<float>(p.z());
+  s.depth_step = static_cast<float>(step.z());
+  s.moving = moving;
+  return s;
+}
+
 void addArm(SceneFlowFrame& f, const Eigen::Vector3d& wrist, const Eigen::Vector3d& step = Eigen::Vector3d::Zero(),
             bool moving = true) {
-  static const Rig rig = idealRig();
-  auto add = [&](const Eigen::Vector3d& p) {
-    ScenePoint s;
-    s.world = p.cast<float>();
-    const Eigen::Vector2d pixel = rig.cam(0).project(p);
-    s.pixel = cv::Point2f(static_cast<float>(pixel.x()), static_cast<float>(pixel.y()));
-    s.velocity = (Eigen::Vector3d(step.x(), step.y(), 0.0) * (1000.0 / kFrameMs)).cast<float>();
-    s.depth = static_cast<float>(p.z());
-    s.depth_step = static_cast<float>(step.z());
-    s.moving = moving;
-    f.points.push_back(s);
-  };
+  auto add = [&](const Eigen::Vector3d& p) { f.points.push_back(pointAt(p, step, moving)); };
   for (int i = 0; i < 40; ++i)  // forearm: 260 mm up from the wrist, 30 mm thick
     for (int k = 0; k < 3; ++k) add(wrist + Eigen::Vector3d(-15.0 + 15.0 * k, -260.0 + 6.5 * i, 0.0));
   for (int i = 0; i < 30; ++i)  // hand: 150 mm down from the wrist, 60 mm wide
@@ -532,24 +537,14 @@ TEST(Tracker, AHandThatStopsIsNotTakenByAnArmSwingingPast) {
 // `palm`; nothing moves, so only the mean shifts and the rules move it.
 Eigen::Vector3d palmOnAnArmWithADenseForearm(const TrackerOptions& o, const Eigen::Vector3d& palm, int columns,
                                              double width, double gap = 0.0) {
-  const Rig rig = idealRig();
   const Eigen::Vector3d wrist(0, 0, 2500);
-  Tracker tracker(rig, o);
+  Tracker tracker(idealRig(), o);
   tracker.setHandSeed(palm - Eigen::Vector3d(0, o.wrist_offset_mm, 0));  // its wrist
   const auto images = test::uniformImages(128);
   TrackerFrame f;
   for (int step = 0; step < 30; ++step) {
     SceneFlowFrame sf = frameWithObjects(step, {});
-    auto add = [&](const Eigen::Vector3d& p) {
-      ScenePoint s;
-      s.world = p.cast<float>();
-      const Eigen::Vector2d pixel = rig.cam(0).project(p);
-      s.pixel = cv::Point2f(static_cast<float>(pixel.x()), static_cast<float>(pixel.y()));
-      s.depth = static_cast<float>(p.z());
-      s.depth_step = 0.0f;
-      s.moving = true;
-      sf.points.push_back(s);
-    };
+    auto add = [&](const Eigen::Vector3d& p) { sf.points.push_back(pointAt(p)); };
     for (int i = 0; i < 60; ++i)  // forearm
       for (int k = 0; k < 3; ++k) add(wrist + Eigen::Vector3d(-20.0 + 20.0 * k, -260.0 + 4.33 * i, 0.0));
     for (int i = 0; i < 15; ++i)  // hand
@@ -593,8 +588,8 @@ TEST(Tracker, ThePalmComesBackDownFromADenseForearmTowardsTheHandsEnd) {
 // A palm left on the forearm (hand_probe_mm): the hand's points, sparser than the forearm's, lie
 // beyond the reach of its mean shift's mode there. Run again from down the hand's axis, the mean
 // shift converges on the hand, and the palm goes there; without the probe it stays up the
-// forearm. Points cut off from the palm by a gap with nothing moving in it (another arm below
-// the hand) do not take it.
+// forearm. Points that begin 70 mm below the wrist, where the probe converges more than a
+// hand's length (150 mm) below the palm, do not take it.
 TEST(Tracker, TheProbeDownTheHandsAxisFindsTheHandBelowAPalmLeftOnTheForearm) {
   const Eigen::Vector3d on_forearm(0, -60, 2500);
   TrackerOptions probe, none;
@@ -604,8 +599,31 @@ TEST(Tracker, TheProbeDownTheHandsAxisFindsTheHandBelowAPalmLeftOnTheForearm) {
   const double without = palmOnAnArmWithADenseForearm(none, on_forearm, 5, 40.0).y();
   EXPECT_LT(without, -40.0) << "the mean shift alone came down (is the test still one?)";
   EXPECT_GT(with_probe, 40.0) << "without the probe " << without;
-  const double across_a_gap = palmOnAnArmWithADenseForearm(probe, on_forearm, 5, 40.0, 60.0).y();
-  EXPECT_LT(across_a_gap, -40.0);
+  const double too_far_down = palmOnAnArmWithADenseForearm(probe, on_forearm, 5, 40.0, 60.0).y();
+  EXPECT_LT(too_far_down, -40.0);
+}
+
+// The probe's way from the palm must be covered by moving points that are not halo: a line of
+// points 10 mm apart covers it; with 70 mm of it empty, or only halo there, it does not.
+TEST(Tracker, JoinedByPointsNeedsPointsThatAreNotHaloAllAlongTheWay) {
+  const Eigen::Vector3d a(0, 0, 2500), b(0, 160, 2500);
+  auto line = [&](double gap_from, double gap_to, bool halo_in_gap) {
+    std::vector<Eigen::Vector3f> points;
+    std::vector<char> halo;
+    for (double y = 0.0; y <= 160.0; y += 10.0) {
+      const bool in_gap = y >= gap_from && y <= gap_to;
+      if (in_gap && !halo_in_gap) continue;
+      for (double x : {-5.0, 0.0, 5.0}) {
+        points.push_back(Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), 2500.0f));
+        halo.push_back(in_gap);
+      }
+    }
+    return joinedByPoints(a, b, points, halo);
+  };
+  EXPECT_TRUE(line(1.0, 0.0, false));      // no gap
+  EXPECT_FALSE(line(50.0, 110.0, false));  // nothing within 30 mm of the middle (80 mm)
+  EXPECT_FALSE(line(50.0, 110.0, true));   // only halo there
+  EXPECT_TRUE(line(70.0, 90.0, false));    // a 30 mm gap: points within 20 mm of the middle
 }
 
 // A hand that stops moving holds still, observed, while its cells still see it at its depth and
