@@ -143,8 +143,8 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    Kind::kInt, 1, 1000, recognition.regular_after_other_track),
       TRIACT_FIELD("confirm-transfer", "Recognition",
                    "A transfer's first this many steps are in safety mode: it cannot yet be told from the way out "
-                   "of an interruption (0: off)",
-                   Kind::kInt, 0, 1000, recognition.confirm_transfer_steps),
+                   "of an interruption (-1: all of it, until the next action; 0: off)",
+                   Kind::kInt, -1, 1000, recognition.confirm_transfer_steps),
       TRIACT_FIELD("seed", "Recognition",
                    "Seed of the particle filter's random numbers: one seed, one result; runs with other seeds show how "
                    "much of a figure is chance",

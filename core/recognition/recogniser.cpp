@@ -29,7 +29,8 @@ void RecognitionOptions::check() const {
     throw Error("recognition options reach_*: expected distances >= 0");
   if (regular_after < 1 || regular_after_other_track < 1)
     throw Error("recognition options regular_after*: expected >= 1");
-  if (confirm_transfer_steps < 0) throw Error("recognition option confirm_transfer_steps: expected >= 0");
+  if (confirm_transfer_steps < -1)
+    throw Error("recognition option confirm_transfer_steps: expected >= 0, or -1 (the whole transfer)");
   if (max_frame_gap < 1) throw Error("recognition option max_frame_gap: expected >= 1");
 }
 
@@ -273,7 +274,8 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   class_steps_ = same ? class_steps_ + 1 : 1;
   last_class_ = safety_ ? -1 : recognised_class;
   last_relevant_ = relevant;
-  const bool unconfirmed = recognised_class == transfer_class_ && class_steps_ <= options_.confirm_transfer_steps;
+  const bool unconfirmed = recognised_class == transfer_class_ &&
+                           (options_.confirm_transfer_steps < 0 || class_steps_ <= options_.confirm_transfer_steps);
   out.safety = safety_ || unconfirmed;
   out.track_id = relevant;
   out.action = safety_ ? kUnknown : classes[recognised_class];

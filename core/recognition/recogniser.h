@@ -70,15 +70,23 @@ struct RecognitionOptions {
   int regular_after_other_track = 4;
   // [ours] A transfer just begun cannot be told from the way out of an interruption: both leave
   // the action the same way (0.43 s after an action ends, the true wrist was within 13-28 mm of
-  // where a regular transfer from that action takes it in 5 of 18 interruptions). The system
-  // cannot decide, so its first confirm_transfer_steps steps are in safety mode, the transfer
-  // still the recognised action (0: off); a transfer of another track, or after safety mode,
-  // is confirmed anew. 20 test sequences, true hand: safety mode held for 0.5 s from within
-  // 0.5 s of an interruption's start in 8 -> 15 of 20 (tracked: 6 -> 13), at the cost of
-  // safety mode in 5.8 -> 12.3 % of the known actions' frames (transfers' 19.5 -> 41.2 %;
-  // tracked 11.7 -> 20.3 %). Segments and frame accuracy are as without. (Confirmed once per
-  // run of the class, whatever the track: 13 of 20, tracked 10, at 11.0 and 18.1 %.)
-  int confirm_transfer_steps = 3;
+  // where a regular transfer from that action takes it in 5 of 18 interruptions), and the way
+  // to the toolbox runs along the bench past the other actions' locations, as a transfer does
+  // (test_15: it read as transfers clean > plug, then plug > screw1, for 1.1 s). The system
+  // cannot decide until the hand arrives, so the transfer's steps are in safety mode, the
+  // transfer still the recognised action: the first confirm_transfer_steps of them, or all
+  // (-1; 0: off); a transfer of another track, or after safety mode, is confirmed anew. A
+  // transfer never confirmed that leads into an unknown segment was the way out into it (see
+  // segmentsFromFrames). 20 test sequences, seeds 1-3, all of it instead of 3 steps: safety
+  // mode held for 0.5 s from within 0.5 s of an interruption's start in 15.3 -> 18.7 of 20
+  // (tracked 12.0 -> 17.0), the unknown segments' begin offset std 741 -> 306 ms (tracked 622 ->
+  // 485), S + D + I 13.0 -> 10.3 (tracked 43.3 -> 43.0), unknown insertions 2.0 -> 0.7; at the
+  // cost of safety mode in 12.5 -> 27.3 % of the known actions' frames (seed 1; tracked 18.2 ->
+  // 32.9 %): the transfers' 42 -> 76 %, and the first frames of the action after a transfer,
+  // which the recogniser still reads as the transfer. (3 steps instead of none: held in 8 -> 15
+  // of 20, known frames in safety 5.8 -> 12.3 %; seed 1, 10 or 15 steps: 19 of 20 as with all,
+  // S + D + I 12 instead of 9.)
+  int confirm_transfer_steps = -1;
   int max_frame_gap = 1;           // a larger jump of the frame index is a dropped frame: safety
   unsigned seed = 1;
   void check() const;

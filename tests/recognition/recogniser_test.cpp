@@ -235,8 +235,8 @@ TEST(Segments, TheRunTheRecordingEndsInIsASegmentFromTwoFramesOn) {
 }
 
 // A transfer just begun cannot be told from an interruption's way out: its first
-// confirm_transfer_steps steps are in safety mode, with the transfer still recognised. The
-// recognised actions are the same as without.
+// confirm_transfer_steps steps (-1: all) are in safety mode, with the transfer still recognised.
+// The recognised actions are the same as without.
 TEST(Recogniser, ATransferBegunIsInSafetyModeUntilConfirmed) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
   // Without an interruption, and with one: the transfer back from it, after safety mode, is
@@ -251,8 +251,18 @@ TEST(Recogniser, ATransferBegunIsInSafetyModeUntilConfirmed) {
       for (size_t i = 0; i < s.frames.size(); ++i) out.push_back(r.step(s.frames[i], s.times_s[i], {{7, s.points[i]}}));
       return out;
     };
-    const auto plain = run(0), confirmed = run(3);
+    const auto plain = run(0), confirmed = run(3), whole = run(-1);
     ASSERT_EQ(plain.size(), confirmed.size());
+    ASSERT_EQ(plain.size(), whole.size());
+    // -1: every step of every transfer.
+    for (size_t i = 0; i < plain.size(); ++i) {
+      EXPECT_EQ(plain[i].action, whole[i].action) << "frame " << i;
+      if (plain[i].action == "transfer") {
+        EXPECT_TRUE(whole[i].safety) << "frame " << i;
+      } else {
+        EXPECT_EQ(plain[i].safety, whole[i].safety) << "frame " << i;
+      }
+    }
     int transfers = 0;
     for (size_t i = 1; i < plain.size(); ++i) {
       EXPECT_EQ(plain[i].action, confirmed[i].action) << "frame " << i;
@@ -281,6 +291,7 @@ TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
   auto run = [&](int other_track_steps, int after) {
     RecognitionOptions o;
     o.regular_after_other_track = other_track_steps;
+    o.confirm_transfer_steps = 0;  // the transfers' own safety mode is another test's
     Recogniser r(model, model.task, s.up, o);
     std::vector<RecognitionFrame> out;
     for (size_t i = 0; i < s.frames.size(); ++i) {
@@ -352,6 +363,7 @@ TEST(Recogniser, APoorMatchOfTheRecognisedStateIsSafetyEvenWithoutTheUnknownClas
   const TrainingSequence s = test::scriptedSequence(3, 1, 42);
   RecognitionOptions o;
   o.unknown_threshold = 1.0;
+  o.confirm_transfer_steps = 0;  // the transfers' own safety mode is another test's
   Recogniser r(model, model.task, s.up, o);
   const Segment& interruption = s.labels[7];
   ASSERT_EQ(interruption.action, "unknown");
