@@ -1,5 +1,8 @@
 // Stage 2 speed: one tracker step on the default synthetic scene (the stage-1 result is
-// computed in the set-up), reported per frame and per tracked ellipsoid.
+// computed in the set-up), reported per frame and per tracked ellipsoid. BM_TrackerStep/1
+// tracks the working hand as well, seeded at frame 0's true wrist as `triact run --hand auto`
+// does: the hand's own step (its flow, mean shift and probe down its axis, the still check)
+// is what /1 adds to /0.
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -27,10 +30,12 @@ const Prepared& prepared() {
 
 void BM_TrackerStep(benchmark::State& state) {
   const Prepared& p = prepared();
-  double tracks = 0, steps = 0, ms = 0;
+  const bool with_hand = state.range(0) != 0;
+  double tracks = 0, steps = 0, ms = 0, hand_frames = 0;
   for (auto _ : state) {
     state.PauseTiming();
     triact::Tracker tracker(p.scene->rig, triact::TrackerOptions{});
+    if (with_hand) tracker.setHandSeed(p.scene->triples[0].hand.wrist);
     // Warm up to a steady population of tracks (not timed).
     for (int i = 1; i < 30; ++i) tracker.step(p.sceneflow[i], p.scene->triples[i].images);
     state.ResumeTiming();
@@ -39,13 +44,15 @@ void BM_TrackerStep(benchmark::State& state) {
       const auto f = tracker.step(p.sceneflow[i], p.scene->triples[i].images);
       tracks += f.tracks.size();
       steps += 1;
+      hand_frames += f.hand.has_value();
     }
     ms += std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   }
   state.counters["tracks"] = tracks / steps;
   state.counters["ms_per_frame"] = ms / steps;
   state.counters["ms_per_ellipsoid"] = ms / tracks;
+  if (with_hand) state.counters["hand_frames"] = hand_frames / steps;  // 1: a hand estimate in every frame
 }
-BENCHMARK(BM_TrackerStep)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+BENCHMARK(BM_TrackerStep)->ArgName("hand")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
 
 }  // namespace

@@ -46,7 +46,11 @@ int runBench(int frames, const PipelineOptions& options, std::ostream& out, std:
 
   SceneFlow sceneflow(seq.rig(), options.sceneflow);
   Tracker tracker(seq.rig(), options.tracker);
+  // The working hand as `triact run --hand auto` chooses it: its own step (flow, mean shift,
+  // the probe down its axis, the still check) is part of stage 2.
+  if (triples.front().hand.hasWrist()) tracker.setHandSeed(triples.front().hand.wrist);
   double stage1_ms = 0.0, stage2_ms = 0.0, tracks = 0.0;
+  int hand_frames = 0;
   for (const auto& t : triples) {
     start = Clock::now();
     const SceneFlowFrame sf = sceneflow.process(t.frame, t.time_ms, t.images);
@@ -55,6 +59,7 @@ int runBench(int frames, const PipelineOptions& options, std::ostream& out, std:
     const TrackerFrame tf = tracker.step(sf, t.images);
     stage2_ms += msSince(start);
     tracks += static_cast<double>(tf.tracks.size());
+    hand_frames += tf.hand.has_value();
   }
   char line[256];
   auto row = [&](const char* what, double ms) {
@@ -70,6 +75,9 @@ int runBench(int frames, const PipelineOptions& options, std::ostream& out, std:
                 tracks > 0 ? stage2_ms / tracks : 0.0, tracks / frames);
   out << line;
   std::snprintf(line, sizeof(line), "%-44s %8.1f fps\n", "stages 1-2", 1000.0 * frames / (stage1_ms + stage2_ms));
+  out << line;
+  std::snprintf(line, sizeof(line), "%-44s %8d of %d frames\n", "the working hand estimated (stage 2)", hand_frames,
+                frames);
   out << line;
   return 0;
 }

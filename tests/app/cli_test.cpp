@@ -150,6 +150,10 @@ TEST(Cli, BenchTimesEveryStage) {
   for (const char* row : {"render a frame triple", "stereo, both pairs", "optical flow", "stage 1 per frame",
                           "stage 2 per tracked ellipsoid", "stages 1-2"})
     EXPECT_NE(r.out.find(row), std::string::npos) << row << " missing from:\n" << r.out;
+  // Stage 2 tracks the working hand too, seeded at the true wrist: an estimate in every frame.
+  const auto hand = r.out.find("the working hand estimated (stage 2)");
+  ASSERT_NE(hand, std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("4 of 4 frames", hand), std::string::npos) << r.out;
   EXPECT_EQ(run({"bench", "--frames", "1"}).status, 1);
 }
 
