@@ -1,8 +1,8 @@
 // Stage 2 speed: one tracker step on the default synthetic scene (the stage-1 result is
-// computed in the set-up), reported per frame and per tracked ellipsoid. BM_TrackerStep/1
+// computed in the set-up), reported per frame and per tracked ellipsoid. BM_TrackerStep/hand:1
 // tracks the working hand as well, seeded at frame 0's true wrist as `triact run --hand auto`
 // does: the hand's own step (its flow, mean shift and probe down its axis, the still check)
-// is what /1 adds to /0.
+// is what /hand:1 adds to /hand:0.
 #include <benchmark/benchmark.h>
 
 #include <chrono>

@@ -77,11 +77,12 @@ struct RecognitionOptions {
   // transfer still the recognised action: the first confirm_transfer_steps of them, or all
   // (-1; 0: off); a transfer of another track, or after safety mode, is confirmed anew. A
   // transfer never confirmed that leads into an unknown segment was the way out into it (see
-  // segmentsFromFrames). 20 test sequences, seeds 1-3, all of it instead of 3 steps: safety
-  // mode held for 0.5 s from within 0.5 s of an interruption's start in 15.3 -> 18.7 of 20
-  // (tracked 12.0 -> 17.0), the unknown segments' begin offset std 741 -> 306 ms (tracked 622 ->
-  // 485), S + D + I 13.0 -> 10.3 (tracked 43.3 -> 43.0), unknown insertions 2.0 -> 0.7; at the
-  // cost of safety mode in 12.5 -> 27.3 % of the known actions' frames (seed 1; tracked 18.2 ->
+  // segmentsFromFrames). 20 test sequences, seeds 1-5, all of it instead of 3 steps: safety
+  // mode held for 0.5 s from within 0.5 s of an interruption's start in 15.2 -> 18.6 of 20
+  // (tracked 12.0 -> 17.0), S + D + I 12.2 -> 10.2 (tracked 44.8 -> 44.4); seeds 1, 4, 5: left
+  // again before the interruption ended in 8-10 -> 5-6 of 20; seeds 1-3: the unknown segments' begin
+  // offset std 741 -> 306 ms (tracked 622 -> 485), unknown insertions 2.0 -> 0.7. At the cost
+  // of safety mode in 12.5 -> 27.3 % of the known actions' frames (seed 1; tracked 18.2 ->
   // 32.9 %): the transfers' 42 -> 76 %, and the first frames of the action after a transfer,
   // which the recogniser still reads as the transfer. (3 steps instead of none: held in 8 -> 15
   // of 20, known frames in safety 5.8 -> 12.3 %; seed 1, 10 or 15 steps: 19 of 20 as with all,
