@@ -154,7 +154,8 @@ struct TrackerOptions {
   // the mean shift is run a second time, from this far down the hand's axis (towards its
   // distal end; 0: off), and the palm goes where that one converged when it lies 40-150 mm
   // further down the axis than the first (150 mm is about a hand's length), within 50 mm of
-  // the axis, lower in cam0's image (as hand_distal_bias assumes), with hand_min_points moving
+  // the axis, further down the arm as upTheArm() puts it (lower in cam0's image and nearer to
+  // it, as hand_distal_bias assumes), with hand_min_points moving
   // points within hand_start_radius_mm of where it started, and moving points (not halo) all
   // along the way from the first: a probe that converged on the other arm below the hand or
   // beside it (track_04, test_17: 60 -> 260 and 50 -> 240 mm without these two checks) is
@@ -194,7 +195,8 @@ struct Track {
 };
 
 // Whether points that are not halo (halo[k] false) lie all along the segment from a to b: at
-// least 3 within 30 mm of each of its quarters (see TrackerOptions::hand_probe_mm).
+// least 3 within 30 mm of each of the points at 1/4, 1/2 and 3/4 of the way (see
+// TrackerOptions::hand_probe_mm).
 bool joinedByPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const std::vector<Eigen::Vector3f>& points,
                     const std::vector<char>& halo);
 

@@ -72,12 +72,9 @@ TEST(Tracker, DuplicatesMergeAndExplainedClustersStartNoTrack) {
   EXPECT_EQ(tracker.tracks().size(), 1u);
 }
 
-// Moving points on a synthetic arm in the ideal rig (world = cam0: y down, z depth): a
-// forearm from the elbow down to the wrist, then a denser hand below it.
-// `step`: how far the arm moved since the last frame (the points' scene flow).
-// As stage 1 gives them: the velocity is lateral (x, y in this rig), the depth step along z.
-// A point of stage 1 at world point p of idealRig(), which moved by `step` (lateral: its
-// velocity; in z: its depth step) since the previous frame.
+// A point of stage 1 at world point p of the ideal rig (world = cam0: y down, z depth), which
+// moved by `step` since the previous frame. As stage 1 gives them: its velocity is the lateral
+// part of the step (x, y in this rig), its depth step the part along z.
 ScenePoint pointAt(const Eigen::Vector3d& p, const Eigen::Vector3d& step = Eigen::Vector3d::Zero(),
                    bool moving = true) {
   static const Rig rig = idealRig();
@@ -92,6 +89,9 @@ ScenePoint pointAt(const Eigen::Vector3d& p, const Eigen::Vector3d& step = Eigen
   return s;
 }
 
+// Moving points on a synthetic arm in the ideal rig: a forearm from the elbow down to the
+// wrist, then a denser hand below it. `step`: how far the arm moved since the last frame (the
+// points' scene flow).
 void addArm(SceneFlowFrame& f, const Eigen::Vector3d& wrist, const Eigen::Vector3d& step = Eigen::Vector3d::Zero(),
             bool moving = true) {
   auto add = [&](const Eigen::Vector3d& p) { f.points.push_back(pointAt(p, step, moving)); };
@@ -533,8 +533,9 @@ TEST(Tracker, AHandThatStopsIsNotTakenByAnArmSwingingPast) {
 
 // A textured sleeve and less textured skin: the forearm's points are dense (260 mm up from the
 // wrist at (0, 0, 2500), 3 across), the hand's lie in `columns` lines, `width` mm wide, every
-// 10 mm from `gap` + 10 mm to `gap` + 150 mm below the wrist. The hand's track centre (the palm) after 30 steps from
-// `palm`; nothing moves, so only the mean shifts and the rules move it.
+// 10 mm from `gap` + 10 mm to `gap` + 150 mm below the wrist. Returns the hand's track centre
+// (the palm) after 30 steps from `palm`; nothing moves, so only the mean shifts and the rules
+// move it.
 Eigen::Vector3d palmOnAnArmWithADenseForearm(const TrackerOptions& o, const Eigen::Vector3d& palm, int columns,
                                              double width, double gap = 0.0) {
   const Eigen::Vector3d wrist(0, 0, 2500);
