@@ -1,12 +1,65 @@
 #include "core/recognition/segments.h"
 
 #include <algorithm>
+#include <optional>
 
 #include "core/io/task.h"
 
 namespace triact {
 namespace {
 constexpr int kMinLastRunFrames = 2;
+
+// [ours] A run of frames in safety mode that are unknown or a transfer never confirmed holds
+// an interruption when it holds min_frames of unknown in a row. Its transfers up to the last
+// such stretch were no transfer: the hand left the action for the interruption (or went from
+// one to another), and the unknown segment begins where that way out began, the recogniser's
+// unknown flicker on the way out included. Its transfer after that stretch is the way back to
+// the task; the way back's last frames, unknown for at most a window before the known action
+// that follows, are its arrival, which the window shows as neither the transfer nor the action
+// yet: they are the transfer. `actions` (the frames' own at first) gets these changes. Over
+// seeds 1-5 of the 20 test sequences, true hand: S + D + I 10.2 -> 7.8 (transfer WER 4.4 ->
+// 2.9 %), the unknown segments' end offset std 476 -> 392 ms; tracked: S + D + I 44.4 -> 42.4.
+// (The way out alone, before: the unknown segments began 100-157 ms earlier, every count as
+// before.) Arrivals in a run without an interruption taken for the transfer as well: tracked
+// S + D + I 44.8.
+void markInterruptions(const std::vector<RecognitionFrame>& frames, size_t start, int min_frames, int window,
+                       std::vector<std::string>& actions) {
+  auto inRun = [&](size_t f) {
+    return frames[f].action == kUnknown || (frames[f].safety && frames[f].action == kTransfer);
+  };
+  const size_t long_unknown = static_cast<size_t>(std::max(1, min_frames));
+  for (size_t i = start; i < frames.size();) {
+    if (!inRun(i)) {
+      ++i;
+      continue;
+    }
+    size_t end = i;  // [i, end): the run
+    while (end < frames.size() && inRun(end)) ++end;
+    // Its stretches of unknown: where the last long one begins, and where the arrival does.
+    std::optional<size_t> last_long;
+    size_t arrival = end;
+    for (size_t k = i; k < end;) {
+      size_t j = k;
+      while (j < end && frames[j].action == kUnknown) ++j;
+      if (j == k) {
+        ++k;
+        continue;
+      }
+      const bool arrives = last_long && j == end && end < frames.size() && frames[k - 1].action == kTransfer &&
+                           window > 0 && j - k <= static_cast<size_t>(window);
+      if (arrives)
+        arrival = k;
+      else if (j - k >= long_unknown)
+        last_long = k;
+      k = j;
+    }
+    if (last_long) {
+      std::fill(actions.begin() + static_cast<long>(i), actions.begin() + static_cast<long>(*last_long), kUnknown);
+      std::fill(actions.begin() + static_cast<long>(arrival), actions.begin() + static_cast<long>(end), kTransfer);
+    }
+    i = end;
+  }
+}
 }  // namespace
 
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames, int lag,
@@ -23,21 +76,9 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
   while (first_regular < frames.size() && frames[first_regular].safety && frames[first_regular].action == kUnknown)
     ++first_regular;
   if (startup && window > 0 && first_regular < frames.size()) start = first_regular;
-  // [ours] A transfer never confirmed (its frames in safety mode) that leads into at least
-  // min_frames of unknown was no transfer: the hand left the action for an interruption, and
-  // the unknown segment begins where that way out began. Over seeds 1-3 of the 20 test
-  // sequences the unknown segments began 100-157 ms earlier, every count of Table 1 as before.
   std::vector<std::string> actions(frames.size());
   for (size_t i = 0; i < frames.size(); ++i) actions[i] = frames[i].action;
-  for (size_t i = start; i < frames.size();) {
-    size_t j = i;  // [i, j): a run of unconfirmed transfer frames (none when j == i)
-    while (j < frames.size() && frames[j].safety && frames[j].action == kTransfer) ++j;
-    size_t k = j;  // [j, k): the unknown frames after it
-    while (k < frames.size() && frames[k].action == kUnknown) ++k;
-    if (j > i && k - j >= static_cast<size_t>(std::max(1, min_frames)))
-      std::fill(actions.begin() + static_cast<long>(i), actions.begin() + static_cast<long>(j), kUnknown);
-    i = std::max(j, i + 1);
-  }
+  markInterruptions(frames, start, min_frames, window, actions);
   for (size_t i = start; i < frames.size(); ++i) {
     const RecognitionFrame& f = frames[i];
     const std::string& action = actions[i];

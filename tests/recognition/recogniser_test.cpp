@@ -177,34 +177,58 @@ TEST(Segments, AShortTransferBackFromAnInterruptionIsASegment) {
 
 // A transfer never confirmed (in safety mode) that leads into an unknown segment was the way
 // out into the interruption: the unknown segment begins where it began. A confirmed transfer,
-// or one followed by unknown flicker only, stays a transfer.
+// or one followed by unknown flicker only, stays a transfer. The way back from the
+// interruption is a transfer, its arrival too: unknown for at most a window before the action.
 TEST(Segments, AnUnconfirmedTransferIntoAnInterruptionBelongsToIt) {
-  // The segments of the runs `parts`, frames [unconfirmed_from, unconfirmed_to) in safety
-  // mode, as "action begin-end" joined by ", ".
-  auto segmentsOf = [](std::initializer_list<std::vector<std::string>> parts, int unconfirmed_from,
-                       int unconfirmed_to) {
+  // The segments of the runs `parts`, the frames [from, to) of each of `unconfirmed` in
+  // safety mode, as "action begin-end" joined by ", ".
+  auto segmentsOf = [](std::initializer_list<std::vector<std::string>> parts,
+                       std::vector<std::pair<int, int>> unconfirmed, int window = 0) {
     std::vector<std::string> a;
     for (const auto& part : parts) a.insert(a.end(), part.begin(), part.end());
     auto frames = framesOf(a);
-    for (int i = unconfirmed_from; i < unconfirmed_to; ++i) frames[i].safety = true;
+    for (const auto& [from, to] : unconfirmed)
+      for (int i = from; i < to; ++i) frames[i].safety = true;
     std::string out;
-    for (const auto& seg : segmentsFromFrames(frames, 6))
+    for (const auto& seg : segmentsFromFrames(frames, 6, 0, window))
       out += (out.empty() ? "" : ", ") + seg.action + " " + std::to_string(seg.begin_frame) + "-" +
              std::to_string(seg.end_frame);
     return out;
   };
   // The unknown segment begins where the way out began (frame 10), not at 13.
   EXPECT_EQ(
-      segmentsOf({repeat("screw", 10), repeat("transfer", 3), repeat("unknown", 10), repeat("clean", 10)}, 10, 13),
+      segmentsOf({repeat("screw", 10), repeat("transfer", 3), repeat("unknown", 10), repeat("clean", 10)}, {{10, 13}}),
       "screw 0-9, unknown 10-22, clean 23-32");
+  // ... also when the way out is broken by unknown flicker.
+  EXPECT_EQ(segmentsOf({repeat("screw", 10), repeat("transfer", 3), repeat("unknown", 2), repeat("transfer", 2),
+                        repeat("unknown", 10), repeat("clean", 10)},
+                       {{10, 13}, {15, 17}}),
+            "screw 0-9, unknown 10-26, clean 27-36");
   // Confirmed after its first 3 steps: a transfer, then the interruption.
   EXPECT_EQ(
-      segmentsOf({repeat("screw", 10), repeat("transfer", 8), repeat("unknown", 10), repeat("clean", 10)}, 10, 13),
+      segmentsOf({repeat("screw", 10), repeat("transfer", 8), repeat("unknown", 10), repeat("clean", 10)}, {{10, 13}}),
       "screw 0-9, transfer 10-17, unknown 18-27, clean 28-37");
   // Followed by 2 frames of unknown only (flicker), the 3 unconfirmed frames are not taken for
   // unknown: they and the flicker join the screw, as before.
-  EXPECT_EQ(segmentsOf({repeat("screw", 10), repeat("transfer", 3), repeat("unknown", 2), repeat("screw", 10)}, 10, 13),
-            "screw 0-24");
+  EXPECT_EQ(
+      segmentsOf({repeat("screw", 10), repeat("transfer", 3), repeat("unknown", 2), repeat("screw", 10)}, {{10, 13}}),
+      "screw 0-24");
+  // The way back, never confirmed, then 6 frames of unknown as it arrives (a window: 8): a
+  // transfer up to the clean. 9 frames of unknown are more than a window: another
+  // interruption, which the way between the two belongs to.
+  EXPECT_EQ(segmentsOf({repeat("screw", 10), repeat("unknown", 10), repeat("transfer", 7), repeat("unknown", 6),
+                        repeat("clean", 10)},
+                       {{20, 27}}, 8),
+            "screw 0-9, unknown 10-19, transfer 20-32, clean 33-42");
+  EXPECT_EQ(segmentsOf({repeat("screw", 10), repeat("unknown", 10), repeat("transfer", 7), repeat("unknown", 9),
+                        repeat("clean", 10)},
+                       {{20, 27}}, 8),
+            "screw 0-9, unknown 10-35, clean 36-45");
+  // Without a window the arrival is not told from an interruption either.
+  EXPECT_EQ(segmentsOf({repeat("screw", 10), repeat("unknown", 10), repeat("transfer", 7), repeat("unknown", 6),
+                        repeat("clean", 10)},
+                       {{20, 27}}),
+            "screw 0-9, unknown 10-32, clean 33-42");
 }
 
 // The run a recording ends in is the recogniser's present, not flicker: no action follows
