@@ -138,9 +138,12 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    "... with a soft edge this wide, mm (0: actions are not checked for where they are done)",
                    Kind::kDouble, 0, 1000, recognition.reach_softness_mm),
       TRIACT_FIELD("regular-after-other-track", "Recognition",
-                   "Steps with evidence before safety mode is left for another track than the one last recognised "
-                   "in regular mode (2 for the same one)",
+                   "Steps with evidence before safety mode is left for another track than the working hand's (the "
+                   "track of the last working action in regular mode; 2 for that one), while that one is still seen",
                    Kind::kInt, 1, 1000, recognition.regular_after_other_track),
+      TRIACT_FIELD("regular-after-lost-track", "Recognition",
+                   "... when the working hand's track is gone or has not been seen over a window", Kind::kInt, 1, 1000,
+                   recognition.regular_after_lost_track),
       TRIACT_FIELD("confirm-transfer", "Recognition",
                    "A transfer's first this many steps are in safety mode: it cannot yet be told from the way out "
                    "of an interruption (-1: all of it, until the next action; 0: off)",

@@ -169,6 +169,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
         << "\n   confirm_transfer_steps: " << o.recognition.confirm_transfer_steps
         << "\n   regular_after: " << o.recognition.regular_after
         << "\n   regular_after_other_track: " << o.recognition.regular_after_other_track
+        << "\n   regular_after_lost_track: " << o.recognition.regular_after_lost_track
         << "\n   seed: " << o.recognition.seed << "\n";
   if (!result.classes.empty()) {
     writeRecognitionResult(dir, result.classes, result.recognition, result.window);

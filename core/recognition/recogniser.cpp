@@ -27,7 +27,7 @@ void RecognitionOptions::check() const {
     throw Error("recognition options destination_*: expected distances >= 0");
   if (!(reach_margin_mm >= 0.0) || !(reach_softness_mm >= 0.0))
     throw Error("recognition options reach_*: expected distances >= 0");
-  if (regular_after < 1 || regular_after_other_track < 1)
+  if (regular_after < 1 || regular_after_other_track < 1 || regular_after_lost_track < 1)
     throw Error("recognition options regular_after*: expected >= 1");
   if (confirm_transfer_steps < -1)
     throw Error("recognition option confirm_transfer_steps: expected >= 0, or -1 (the whole transfer)");
@@ -256,20 +256,25 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   out.likelihood[0] += unknown;
 
   // Mode: regular only with evidence for a known action, `regular_after` steps in a row
-  // (regular_after_other_track when it is for another track than the working one).
+  // (regular_after_other_track or regular_after_lost_track when it is for another track than
+  // the working hand's).
   double state_likelihood = 0.0;  // the best match of the recognised state and track
   for (const auto& p : particles_)
     if (p.state == best && p.track == relevant) state_likelihood = std::max(state_likelihood, p.likelihood);
   const bool evidence =
       !dropped && unknown <= options_.unknown_threshold && state_likelihood >= options_.min_likelihood;
   evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
-  const bool other_track = safety_ && working_track_ >= 0 && relevant != working_track_;
-  safety_ = evidence_steps_ < (other_track ? options_.regular_after_other_track : options_.regular_after);
-  if (!safety_) working_track_ = relevant;
+  int needed = options_.regular_after;
+  if (safety_ && working_track_ >= 0 && relevant != working_track_) {
+    const bool working_seen = std::find(candidates.begin(), candidates.end(), working_track_) != candidates.end();
+    needed = working_seen ? options_.regular_after_other_track : options_.regular_after_lost_track;
+  }
+  safety_ = evidence_steps_ < needed;
+  const int recognised_class = model_.states[best].class_index;
+  if (!safety_ && recognised_class != transfer_class_) working_track_ = relevant;
   // A transfer begun is not yet told from the way out of an interruption (see
   // confirm_transfer_steps): safety mode, the transfer still the recognised action. A transfer
   // of another track, or one after safety mode, has begun anew.
-  const int recognised_class = model_.states[best].class_index;
   const bool same = recognised_class == last_class_ && relevant == last_relevant_;
   class_steps_ = same ? class_steps_ + 1 : 1;
   last_class_ = safety_ ? -1 : recognised_class;

@@ -60,14 +60,24 @@ struct RecognitionOptions {
   // sooner still and take more short transfers for unknown: 0.15 gives 548 ms, transfer RR 80 %.)
   double min_likelihood = 0.05;
   int regular_after = 2;           // steps with evidence before leaving safety mode
-  // [ours] ... when the evidence is for another track than the one last recognised in regular
-  // mode (the working hand): during an interruption other tracks (the other hand at rest, a
-  // distractor) read as actions for a few steps and took the mode back to regular while the
-  // hand was at the face. 20 test sequences, seeds 1-3, 4 steps instead of 2: frames in
-  // regular mode inside interruptions after safety mode was first entered, tracked 67/67/63 ->
-  // 55/60/51, true hand 67/60/68 -> 56/49/57; tracked S + D + I 45/46/47 -> 43/45/44, edit
-  // score +0.2-0.6; at the cost of safety mode in 0.6 points more of the known actions' frames.
-  int regular_after_other_track = 4;
+  // [ours] ... when the evidence is for another track than the working hand's (the track of the
+  // last working action recognised in regular mode; a transfer does not make a track the
+  // working one): during an interruption other tracks (the other hand at rest near an action's
+  // location, a distractor) read as actions for a few steps and took the mode back to regular
+  // while the hand was at the face, and the hand coming back was then the other track.
+  // regular_after_other_track while the working hand's track is still a candidate (tracked,
+  // seen over its window), regular_after_lost_track when it is not (deleted, or unseen: a
+  // hand holding still, a re-initialised one). 20 test sequences, seeds 1-3, 4 steps in both
+  // instead of 2: frames in regular mode inside interruptions after safety mode was first
+  // entered, tracked 67/67/63 -> 55/60/51, true hand 67/60/68 -> 56/49/57; tracked S + D + I
+  // 45/46/47 -> 43/45/44. Seeds 1-5, 8 steps while the working track is a candidate, and a
+  // transfer no longer making its track the working one: true hand S + D + I 7.8 -> 5.4
+  // (unknown WER 5 -> 1 %, clean 2.8 -> 0.6 %), the unknown segments' end offset std 392 ->
+  // 391 ms; tracked 42.4 -> 37.8 (unknown WER 34 -> 24 %), frame accuracy 82.0 -> 82.1 %, edit
+  // score 88.4 -> 89.4. (16 steps: true 5.0, tracked 38.0; 8 steps in both cases: true 7.2,
+  // tracked 39.6; 8 steps with transfers making the working track: true 6.8 with 16 steps.)
+  int regular_after_other_track = 8;
+  int regular_after_lost_track = 4;
   // [ours] A transfer just begun cannot be told from the way out of an interruption: both leave
   // the action the same way (0.43 s after an action ends, the true wrist was within 13-28 mm of
   // where a regular transfer from that action takes it in 5 of 18 interruptions), and the way
@@ -171,7 +181,7 @@ class Recogniser {
   // The recognised class and relevant track of the last step (class -1 after safety mode for
   // want of evidence), and for how many steps in a row they have been so.
   int last_class_ = -1, last_relevant_ = -1, class_steps_ = 0;
-  int working_track_ = -1;  // the relevant track of the last step in regular mode, -1: none yet
+  int working_track_ = -1;  // the working hand's: see regular_after_other_track; -1: none yet
   bool safety_ = true;
 };
 

@@ -305,22 +305,27 @@ TEST(Recogniser, ATransferBegunIsInSafetyModeUntilConfirmed) {
   }
 }
 
-// After safety mode, another track than the working one needs regular_after_other_track steps
-// of evidence to take the mode back to regular; the working hand's own track, regular_after.
+// After safety mode, another track than the working hand's needs regular_after_other_track
+// steps of evidence to take the mode back to regular while the working hand's track is still
+// seen, regular_after_lost_track when it is gone; the working hand's own track, regular_after.
 TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
   const TrainingSequence s = test::scriptedSequence(3, -1, 42);
-  // Frames [40, 44) without any track (safety mode); from then on the hand is track `after`.
+  // Until frame 40 the hand is track 7; from 44 on it is track `after`. Frames [40, 44) have no
+  // track, unless track 7 stays: then it moves about elsewhere from frame 40 on.
   constexpr size_t kGapBegin = 40, kGapEnd = 44;
-  auto run = [&](int other_track_steps, int after) {
+  auto run = [&](int other_track_steps, int lost_track_steps, int after, bool stays) {
     RecognitionOptions o;
     o.regular_after_other_track = other_track_steps;
+    o.regular_after_lost_track = lost_track_steps;
     o.confirm_transfer_steps = 0;  // the transfers' own safety mode is another test's
     Recogniser r(model, model.task, s.up, o);
     std::vector<RecognitionFrame> out;
     for (size_t i = 0; i < s.frames.size(); ++i) {
       std::vector<TrackPosition> tracks;
       if (i < kGapBegin || i >= kGapEnd) tracks.push_back({i < kGapBegin ? 7 : after, s.points[i]});
+      if (stays && i >= kGapBegin)
+        tracks.push_back({7, Eigen::Vector3d(800 + 100 * std::sin(s.times_s[i]), -300, 3200)});
       out.push_back(r.step(s.frames[i], s.times_s[i], tracks));
     }
     return out;
@@ -330,19 +335,31 @@ TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
       if (!frames[i].safety) return static_cast<int>(i);
     return -1;
   };
-  // The working hand's own track comes back: the option changes nothing.
-  const auto same2 = run(2, 7), same6 = run(6, 7);
+  auto sameModes = [](const std::vector<RecognitionFrame>& a, const std::vector<RecognitionFrame>& b) {
+    for (size_t i = 0; i < a.size(); ++i) EXPECT_EQ(a[i].safety, b[i].safety) << "frame " << i;
+  };
+  // Another track takes over: 4 more steps of evidence before regular with 6 steps than with
+  // 2, and never regular where the shorter rule is in safety mode.
+  auto expectLater = [&](const std::vector<RecognitionFrame>& shorter, const std::vector<RecognitionFrame>& longer) {
+    const int first_short = firstRegularAfterGap(shorter), first_long = firstRegularAfterGap(longer);
+    ASSERT_GE(first_short, 0);
+    ASSERT_GE(first_long, 0);
+    EXPECT_EQ(longer[first_long].track_id, 9);
+    EXPECT_GE(first_long, first_short + 4);
+    for (size_t i = 0; i < shorter.size(); ++i) EXPECT_TRUE(longer[i].safety || !shorter[i].safety) << "frame " << i;
+  };
+  // The working hand's own track comes back: the options change nothing.
+  const auto same2 = run(2, 2, 7, false);
   ASSERT_FALSE(same2[kGapBegin - 1].safety);  // regular before the gap, on track 7
-  for (size_t i = 0; i < same2.size(); ++i) EXPECT_EQ(same2[i].safety, same6[i].safety) << "frame " << i;
-  // Another track: 4 more steps of evidence before regular, and never regular where the
-  // shorter rule is in safety mode.
-  const auto other2 = run(2, 9), other6 = run(6, 9);
-  const int first2 = firstRegularAfterGap(other2), first6 = firstRegularAfterGap(other6);
-  ASSERT_GE(first2, 0);
-  ASSERT_GE(first6, 0);
-  EXPECT_EQ(other6[first6].track_id, 9);
-  EXPECT_GE(first6, first2 + 4);
-  for (size_t i = 0; i < other2.size(); ++i) EXPECT_TRUE(other6[i].safety || !other2[i].safety) << "frame " << i;
+  sameModes(same2, run(6, 6, 7, false));
+  // Track 7 gone: regular_after_lost_track counts, regular_after_other_track does not.
+  const auto lost6 = run(2, 6, 9, false);
+  expectLater(run(2, 2, 9, false), lost6);
+  sameModes(lost6, run(6, 6, 9, false));
+  // Track 7 still seen, elsewhere: the other way round.
+  const auto seen6 = run(6, 2, 9, true);
+  expectLater(run(2, 2, 9, true), seen6);
+  sameModes(seen6, run(6, 6, 9, true));
 }
 
 TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
