@@ -123,6 +123,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
       TRIACT_FIELD("min-likelihood", "Recognition",
                    "Safety mode when the recognised state matches the relevant track with less likelihood than this",
                    Kind::kDouble, 0, 1, recognition.min_likelihood),
+      TRIACT_FIELD("min-class-share", "Recognition",
+                   "Safety mode while the recognised class has less than this share of the class likelihoods: the "
+                   "system cannot decide (the action is still recognised; 0: off)",
+                   Kind::kDouble, 0, 1, recognition.min_class_share),
       TRIACT_FIELD("fresh-weight", "Recognition", "How much the M new particles' likelihood counts", Kind::kDouble, 0,
                    1, recognition.fresh_weight),
       TRIACT_FIELD("destination-tolerance", "Recognition",

@@ -166,6 +166,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
         << "\n   reach_softness_mm: " << o.recognition.reach_softness_mm
         << "\n   unknown_threshold: " << o.recognition.unknown_threshold
         << "\n   min_likelihood: " << o.recognition.min_likelihood
+        << "\n   min_class_share: " << o.recognition.min_class_share
         << "\n   confirm_transfer_steps: " << o.recognition.confirm_transfer_steps
         << "\n   regular_after: " << o.recognition.regular_after
         << "\n   regular_after_other_track: " << o.recognition.regular_after_other_track

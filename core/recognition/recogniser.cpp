@@ -21,6 +21,8 @@ void RecognitionOptions::check() const {
   if (particles < 1 || fresh < 0 || fresh > particles)
     throw Error("recognition options: expected particles >= 1 and 0 <= fresh <= particles");
   if (fresh_weight < 0.0 || fresh_weight > 1.0) throw Error("recognition option fresh_weight: expected 0 to 1");
+  if (!(min_class_share >= 0.0) || min_class_share > 1.0)
+    throw Error("recognition option min_class_share: expected 0 to 1");
   if (!(epsilon_mm > 0.0)) throw Error("recognition option epsilon_mm: expected a distance > 0");
   if (phase_offsets < 0) throw Error("recognition option phase_offsets: expected >= 0");
   if (!(destination_tolerance_mm >= 0.0) || !(destination_softness_mm >= 0.0))
@@ -281,7 +283,8 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   last_relevant_ = relevant;
   const bool unconfirmed = recognised_class == transfer_class_ &&
                            (options_.confirm_transfer_steps < 0 || class_steps_ <= options_.confirm_transfer_steps);
-  out.safety = safety_ || unconfirmed;
+  const bool undecided = out.likelihood[recognised_class] < options_.min_class_share;
+  out.safety = safety_ || unconfirmed || undecided;
   out.track_id = relevant;
   out.action = safety_ ? kUnknown : classes[recognised_class];
   return out;

@@ -9,8 +9,8 @@
 //           sub-trajectories at the phase, times the level-1 discriminant of the state's class
 //           ([ours] and, for a transfer, how well the window heads for the action it leads to).
 // Safety mode whenever the motion is unknown or nothing can be decided (no track with a full
-// window, a dropped frame, poor matches); regular mode only after `regular_after` steps in a
-// row with evidence for a known action.
+// window, a dropped frame, poor matches, no class clearly ahead); regular mode only after
+// `regular_after` steps in a row with evidence for a known action.
 
 #include <Eigen/Core>
 #include <map>
@@ -59,6 +59,19 @@ struct RecognitionOptions {
   // after 820 -> 663 ms on average, with the true hand 813 -> 682 ms. Higher values enter it
   // sooner still and take more short transfers for unknown: 0.15 gives 548 ms, transfer RR 80 %.)
   double min_likelihood = 0.05;
+  // [ours] Safety mode while the recognised class has less than this share of the class
+  // likelihoods (the system cannot decide between it and another, or unknown), the recognised
+  // action as it is (0: off). An interruption begins as the action's motion ends and the hand
+  // starts out slowly: the window reads as the action with a falling share, then as a
+  // transfer or unknown (test_15: clean 0.99 -> 0.57 at 189, safety at 190, 568 ms after the
+  // interruption began). 20 test sequences, seeds 1-5, 0.8 instead of off: safety held for
+  // 0.5 s from within 0.5 s of an interruption's start in 18.6 -> 20.0 of 20 (tracked 17.0
+  // -> 19.2), after 382 -> 288 ms on average (tracked 441 -> 328), left again before the
+  // interruption ended in 4.2 -> 3.6 of 20; every count of Table 1 as before; at the cost of
+  // safety mode in 27.1 -> 31.6 % of the known actions' frames (tracked 33.2 -> 39.9 %). (0.5:
+  // 19.2 / 17.6 of 20, 27.3 / 33.6 %; 0.6: 19.8 / 18.0, 28.2 / 35.0 %; 0.7: 19.8 / 19.2, 29.3
+  // / 36.8 %. Counted as no evidence instead, 0.6: S + D + I 5.4 -> 12.6, tracked 37.8 -> 47.8.)
+  double min_class_share = 0.8;
   int regular_after = 2;           // steps with evidence before leaving safety mode
   // [ours] ... when the evidence is for another track than the working hand's (the track of the
   // last working action recognised in regular mode; a transfer does not make a track the

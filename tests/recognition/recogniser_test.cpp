@@ -270,6 +270,7 @@ TEST(Recogniser, ATransferBegunIsInSafetyModeUntilConfirmed) {
     auto run = [&](int confirm) {
       RecognitionOptions o;
       o.confirm_transfer_steps = confirm;
+      o.min_class_share = 0.0;  // safety while it cannot decide is another test's
       Recogniser r(model, model.task, s.up, o);
       std::vector<RecognitionFrame> out;
       for (size_t i = 0; i < s.frames.size(); ++i) out.push_back(r.step(s.frames[i], s.times_s[i], {{7, s.points[i]}}));
@@ -319,6 +320,7 @@ TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
     o.regular_after_other_track = other_track_steps;
     o.regular_after_lost_track = lost_track_steps;
     o.confirm_transfer_steps = 0;  // the transfers' own safety mode is another test's
+    o.min_class_share = 0.0;       // and safety while it cannot decide
     Recogniser r(model, model.task, s.up, o);
     std::vector<RecognitionFrame> out;
     for (size_t i = 0; i < s.frames.size(); ++i) {
@@ -362,10 +364,48 @@ TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
   sameModes(seen6, run(6, 6, 9, true));
 }
 
+// While the recognised class has less than min_class_share of the class likelihoods the system
+// cannot decide: safety mode, the recognised actions and tracks as without.
+TEST(Recogniser, IsInSafetyModeWhileItCannotDecide) {
+  const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
+  const TrainingSequence s = test::scriptedSequence(3, 1, 42);
+  const auto classes = model.classNames();
+  auto run = [&](double share) {
+    RecognitionOptions o;
+    o.min_class_share = share;
+    o.confirm_transfer_steps = 0;  // the transfers' own safety mode is another test's
+    Recogniser r(model, model.task, s.up, o);
+    std::vector<RecognitionFrame> out;
+    for (size_t i = 0; i < s.frames.size(); ++i) out.push_back(r.step(s.frames[i], s.times_s[i], {{7, s.points[i]}}));
+    return out;
+  };
+  const auto off = run(0.0), on = run(0.9);
+  int undecided = 0;
+  for (size_t i = 0; i < off.size(); ++i) {
+    EXPECT_EQ(on[i].action, off[i].action) << "frame " << i;
+    EXPECT_EQ(on[i].track_id, off[i].track_id) << "frame " << i;
+    if (on[i].safety == off[i].safety) continue;
+    EXPECT_TRUE(on[i].safety) << "frame " << i;
+    const auto k = std::find(classes.begin(), classes.end(), on[i].action) - classes.begin();
+    EXPECT_LT(on[i].likelihood[k], 0.9) << "frame " << i;
+    ++undecided;
+  }
+  EXPECT_GT(undecided, 0);
+  // Where the recognised class has the share, the mode is as without.
+  for (size_t i = 0; i < off.size(); ++i) {
+    const auto k = std::find(classes.begin(), classes.end(), on[i].action) - classes.begin();
+    if (on[i].likelihood[k] >= 0.9) {
+      EXPECT_EQ(on[i].safety, off[i].safety) << "frame " << i;
+    }
+  }
+}
+
 TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
   const TrainingSequence s = test::scriptedSequence(1, -1, 5);
-  Recogniser r(model, model.task, s.up, RecognitionOptions{});
+  RecognitionOptions decided;
+  decided.min_class_share = 0.0;  // safety while it cannot decide is another test's
+  Recogniser r(model, model.task, s.up, decided);
   RecognitionFrame f;
   for (int i = 0; i < 30; ++i) f = r.step(s.frames[i], s.times_s[i], {{1, s.points[i]}});
   EXPECT_FALSE(f.safety);
@@ -377,7 +417,7 @@ TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
   // safety once its window holds no observation, even with the classifiers' unknown and the
   // matching's minimum switched off (no other test could send it to safety). The same still
   // position observed (a hand holding still at the plug) stays evidence.
-  RecognitionOptions trusting;
+  RecognitionOptions trusting = decided;
   trusting.unknown_threshold = 1.0;
   trusting.min_likelihood = 0.0;
   for (const bool observed : {false, true}) {
@@ -390,7 +430,7 @@ TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
       EXPECT_EQ(f.action, "unknown");
     }
   }
-  Recogniser r2(model, model.task, s.up, RecognitionOptions{});
+  Recogniser r2(model, model.task, s.up, decided);
   for (int i = 0; i < 30; ++i) f = r2.step(s.frames[i], s.times_s[i], {{1, s.points[i]}});
   f = r2.step(35, s.times_s[35], {{1, s.points[35]}});  // frames 30-34 dropped
   EXPECT_TRUE(f.safety);
@@ -405,6 +445,7 @@ TEST(Recogniser, APoorMatchOfTheRecognisedStateIsSafetyEvenWithoutTheUnknownClas
   RecognitionOptions o;
   o.unknown_threshold = 1.0;
   o.confirm_transfer_steps = 0;  // the transfers' own safety mode is another test's
+  o.min_class_share = 0.0;       // and safety while it cannot decide
   Recogniser r(model, model.task, s.up, o);
   const Segment& interruption = s.labels[7];
   ASSERT_EQ(interruption.action, "unknown");
