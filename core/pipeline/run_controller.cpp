@@ -158,6 +158,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm << "\n";
   if (!result.classes.empty())
     opt << "recognition:\n   particles: " << o.recognition.particles << "\n   fresh: " << o.recognition.fresh
+        << "\n   fresh_on_working: " << o.recognition.fresh_on_working
         << "\n   epsilon_mm: " << o.recognition.epsilon_mm << "\n   phase_offsets: " << o.recognition.phase_offsets
         << "\n   phase_noise: " << o.recognition.phase_noise << "\n   sharpness: " << o.recognition.sharpness
         << "\n   destination_tolerance_mm: " << o.recognition.destination_tolerance_mm

@@ -21,6 +21,8 @@ void RecognitionOptions::check() const {
   if (particles < 1 || fresh < 0 || fresh > particles)
     throw Error("recognition options: expected particles >= 1 and 0 <= fresh <= particles");
   if (fresh_weight < 0.0 || fresh_weight > 1.0) throw Error("recognition option fresh_weight: expected 0 to 1");
+  if (!(fresh_on_working >= 0.0) || fresh_on_working > 1.0)
+    throw Error("recognition option fresh_on_working: expected 0 to 1");
   if (!(min_class_share >= 0.0) || min_class_share > 1.0)
     throw Error("recognition option min_class_share: expected 0 to 1");
   if (!(epsilon_mm > 0.0)) throw Error("recognition option epsilon_mm: expected a distance > 0");
@@ -182,7 +184,12 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
     return out;
   }
 
-  // Select: N - M by weight (systematic resampling), M spread over states and tracks.
+  // The working hand's track (see regular_after_other_track), when it is a candidate.
+  const bool working_seen =
+      working_track_ >= 0 && std::find(candidates.begin(), candidates.end(), working_track_) != candidates.end();
+
+  // Select: N - M by weight (systematic resampling), M spread over states and tracks
+  // (fresh_on_working of them on the working hand's track).
   const int n = options_.particles, keep = n - options_.fresh;
   std::vector<Particle> next;
   next.reserve(n);
@@ -202,6 +209,8 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   while (static_cast<int>(next.size()) < n) {
     Particle p;
     spread(p, candidates);
+    if (working_seen && std::uniform_real_distribution<double>(0.0, 1.0)(rng_) < options_.fresh_on_working)
+      p.track = working_track_;
     p.fresh = true;
     next.push_back(p);
   }
@@ -267,10 +276,8 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
       !dropped && unknown <= options_.unknown_threshold && state_likelihood >= options_.min_likelihood;
   evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
   int needed = options_.regular_after;
-  if (safety_ && working_track_ >= 0 && relevant != working_track_) {
-    const bool working_seen = std::find(candidates.begin(), candidates.end(), working_track_) != candidates.end();
+  if (safety_ && working_track_ >= 0 && relevant != working_track_)
     needed = working_seen ? options_.regular_after_other_track : options_.regular_after_lost_track;
-  }
   safety_ = evidence_steps_ < needed;
   const int recognised_class = model_.states[best].class_index;
   if (!safety_ && recognised_class != transfer_class_) working_track_ = relevant;

@@ -400,6 +400,46 @@ TEST(Recogniser, IsInSafetyModeWhileItCannotDecide) {
   }
 }
 
+// New particles go to the working hand's track (fresh_on_working). What that gains shows on the
+// benchmark (see the option); on the script, among many other tracks, the filter changes and
+// still follows the script as well, back to regular on the hand's track as soon after the
+// interruption (within 3 frames).
+TEST(Recogniser, NewParticlesFavourTheWorkingHandsTrack) {
+  const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
+  const TrainingSequence s = test::scriptedSequence(3, 1, 42);
+  const Segment& interruption = s.labels[7];
+  ASSERT_EQ(interruption.action, "unknown");
+  struct Outcome {
+    int back = -1, agree = 0;
+    std::vector<double> likelihoods;
+  };
+  auto run = [&](double on_working) {
+    RecognitionOptions o;
+    o.fresh_on_working = on_working;
+    Recogniser r(model, model.task, s.up, o);
+    Outcome out;
+    for (size_t i = 0; i < s.frames.size(); ++i) {
+      std::vector<TrackPosition> tracks{{7, s.points[i]}};
+      for (int k = 0; k < 12; ++k)  // others moving about elsewhere
+        tracks.push_back({20 + k, Eigen::Vector3d(700 + 60 * k + 80 * std::sin(s.times_s[i] + k), -300, 3200)});
+      const RecognitionFrame f = r.step(s.frames[i], s.times_s[i], tracks);
+      if (out.back < 0 && s.frames[i] > interruption.end_frame && !f.safety && f.track_id == 7) out.back = s.frames[i];
+      out.agree += s.frames[i] >= 2 * model.window && f.action == labelAt(s.labels, s.frames[i]);
+      out.likelihoods.insert(out.likelihoods.end(), f.likelihood.begin(), f.likelihood.end());
+    }
+    return out;
+  };
+  const Outcome spread = run(0.0), working = run(1.0);
+  EXPECT_NE(spread.likelihoods, working.likelihoods);
+  ASSERT_GE(spread.back, 0);
+  ASSERT_GE(working.back, 0);
+  EXPECT_LE(std::abs(working.back - spread.back), 3);
+  EXPECT_GE(working.agree, 0.98 * spread.agree);
+  RecognitionOptions bad;
+  bad.fresh_on_working = 1.5;
+  EXPECT_THROW(bad.check(), triact::Error);
+}
+
 TEST(Recogniser, IsInSafetyModeWithoutTracksAndAfterADroppedFrame) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
   const TrainingSequence s = test::scriptedSequence(1, -1, 5);
