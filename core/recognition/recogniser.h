@@ -96,8 +96,9 @@ struct RecognitionOptions {
   // transfer no longer making its track the working one: true hand S + D + I 7.8 -> 5.4
   // (unknown WER 5 -> 1 %, clean 2.8 -> 0.6 %), the unknown segments' end offset std 392 ->
   // 391 ms; tracked 42.4 -> 37.8 (unknown WER 34 -> 24 %), frame accuracy 82.0 -> 82.1 %, edit
-  // score 88.4 -> 89.4. (16 steps: true 5.0, tracked 38.0; 8 steps in both cases: true 7.2,
-  // tracked 39.6; 8 steps with transfers making the working track: true 6.8 with 16 steps.)
+  // score 88.4 -> 89.4. (16 steps while seen: true 5.0, tracked 38.0; 8 steps in both cases:
+  // true 7.2, tracked 39.6. With transfers still making their track the working one: 16 steps
+  // while seen, true 6.8, tracked 37.8; 8 steps in both cases, true 8.4, tracked 39.8.)
   int regular_after_other_track = 8;
   int regular_after_lost_track = 4;
   // [ours] A transfer just begun cannot be told from the way out of an interruption: both leave

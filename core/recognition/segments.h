@@ -15,9 +15,9 @@ namespace triact {
 // ends in, from 2 frames on. A transfer never confirmed (in safety mode) that leads into an
 // unknown run of at least min_frames was the way out into that interruption: it is unknown
 // too, unknown flicker on the way included; the way back is a transfer, up to the known action
-// it arrives at when it is unknown for at most `window` frames before it. The start-up, the first frames before
-// any track has a full window (no relevant track), is no segment: nothing was recognised
-// there. A frame's action is that of the window ending there, whose middle lies `lag` frames
+// it arrives at when it is unknown for at most `window` frames before it. The start-up, the
+// first frames before any track has a full window (no relevant track), is no segment: nothing
+// was recognised there. A frame's action is that of the window ending there, whose middle lies `lag` frames
 // earlier: the segments are moved back by that much (the first begins at the first frame, the
 // last ends at the last). With the recogniser's `window` (> 0), the safety mode at the start-up
 // before the first regular frame, while evidence builds up (frames in safety mode that
