@@ -40,4 +40,5 @@ triact_test(recognition_test SOURCES recognition/ldt_test.cpp recognition/classi
             recognition/recogniser_test.cpp recognition/recognition_eval_test.cpp recognition/training_test.cpp
             LIBS triact_recognition triact_eval triact_test_support)
 triact_test(pipeline_test SOURCES pipeline/project_test.cpp pipeline/recognition_run_test.cpp pipeline/option_table_test.cpp
+            pipeline/hand_handover_test.cpp
             LIBS triact_pipeline triact_test_support)

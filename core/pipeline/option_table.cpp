@@ -22,6 +22,10 @@ using Kind = PipelineOptionField::Kind;
 const std::vector<PipelineOptionField>& pipelineOptionFields() {
   static const std::vector<PipelineOptionField> fields = {
       TRIACT_FIELD("max-frames", "Run", "Process at most this many frames (0: all)", Kind::kInt, 0, 1e6, max_frames),
+      TRIACT_FIELD("hand-handover-steps", "Hand",
+                   "The hand is handed over to the track on which recognition found a working action in regular "
+                   "mode for this many steps in a row (a re-initialisation; 0: off)",
+                   Kind::kInt, 0, 10000, hand_handover_steps),
       TRIACT_FIELD("cluster-min-change", "Scene flow",
                    "Moving points whose cam0 image changed less than this (times the noise) lie on a still surface "
                    "the flow bled onto: they form no objects (0: off)",

@@ -159,20 +159,37 @@ Eigen::Vector3d truePalm(const HandGroundTruth& truth) { return truth.wrist + 0.
 
 RunResults withTrueHand(const Sequence& seq, RunResults results) {
   const GroundTruth& truth = seq.groundTruth();
-  std::map<std::pair<int, int>, const HandGroundTruth*> hand_track;  // (frame, the hand's track) -> truth
+  // The true hand is one object: it keeps the first hand track's id through re-initialisations
+  // and hand-overs (else stage 3 would see it change tracks there, and need evidence anew).
+  // Where another track is the hand, that track's row takes the id, and the row of the track
+  // that had it takes a new one.
+  const int true_id = results.hand.empty() ? -1 : results.hand.front().track_id;
+  int renamed_id = 0;
+  for (const auto& t : results.tracks) renamed_id = std::max(renamed_id, t.track_id + 1);
+  std::map<int, int> hand_of_frame;                 // frame -> the hand's track
+  std::map<int, const HandGroundTruth*> true_palm;  // frame -> truth
   for (auto& h : results.hand) {
+    hand_of_frame[h.frame] = h.track_id;
+    h.track_id = true_id;
     const auto it = truth.find(h.frame);
     if (it == truth.end() || !it->second.hasWristAndFingertip()) continue;
     h.wrist = it->second.wrist;
-    hand_track[{h.frame, h.track_id}] = &it->second;
+    true_palm[h.frame] = &it->second;
   }
-  if (hand_track.empty())
+  if (true_palm.empty())
     throw Error(seq.path() +
                 ": has no ground-truth wrist and fingertip in the frames of the run's hand; the true hand "
                 "needs groundtruth.csv");
   for (auto& t : results.tracks) {
-    const auto it = hand_track.find({t.frame, t.track_id});
-    if (it != hand_track.end()) t.ellipsoid.center = truePalm(*it->second);
+    const auto hand = hand_of_frame.find(t.frame);
+    if (hand == hand_of_frame.end()) continue;
+    if (t.track_id == hand->second) {
+      t.track_id = true_id;
+      const auto it = true_palm.find(t.frame);
+      if (it != true_palm.end()) t.ellipsoid.center = truePalm(*it->second);
+    } else if (t.track_id == true_id) {
+      t.track_id = renamed_id;
+    }
   }
   return results;
 }

@@ -67,7 +67,10 @@ Eigen::Vector3d truePalm(const HandGroundTruth& truth);
 // `results` with the tracked hand replaced by the ground truth's, to judge stage 3 without
 // the tracking's error: in every frame with a hand estimate and a true wrist and fingertip,
 // the hand's track is moved to the true palm (truePalm) and the estimate to the true wrist;
-// the other tracks stay. Throws triact::Error when the sequence has no such ground truth.
+// the other tracks stay. The true hand keeps the id of the run's first hand track throughout:
+// after a re-initialisation or hand-over the new hand track's rows take that id, and the old
+// track's rows an id no track has. Throws triact::Error when the sequence has no such ground
+// truth.
 RunResults withTrueHand(const Sequence& sequence, RunResults results);
 
 // Stage 3 over every frame of `sequence` that the run of `results` processed (all, when it

@@ -19,6 +19,24 @@ RunController::RunController(std::shared_ptr<const Sequence> sequence, const Pip
   options_.check();
 }
 
+std::optional<int> HandHandover::update(const RecognitionFrame& frame, int hand_track) {
+  const bool working = !frame.safety && frame.track_id >= 0 && frame.track_id != hand_track &&
+                       frame.action != kTransfer && frame.action != kUnknown;
+  if (!working || steps_ <= 0) {
+    track_ = -1;
+    count_ = 0;
+    return std::nullopt;
+  }
+  if (frame.track_id != track_) {
+    track_ = frame.track_id;
+    count_ = 0;
+  }
+  if (++count_ < steps_) return std::nullopt;
+  track_ = -1;
+  count_ = 0;
+  return frame.track_id;
+}
+
 RunResult RunController::run(const Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   const Sequence& seq = *sequence_;
@@ -36,6 +54,7 @@ RunResult RunController::run(const Progress& progress) {
   RunResult result;
   std::unique_ptr<Recogniser> recogniser;
   TrackPositionFeed feed;
+  HandHandover handover(options_.hand_handover_steps);
   if (model_) {
     if (!seq.hasTask()) throw Error(seq.path() + ": recognition needs task.yaml (the task's actions and their locations)");
     const Eigen::Vector3d up = -seq.rig().cam(0).R.row(1).transpose();  // cam0's image up, world
@@ -67,6 +86,7 @@ RunResult RunController::run(const Progress& progress) {
       const TrackRecord* rows = result.tracks.data();
       const std::vector<TrackPosition> positions = feed.next(rows + first_row, rows + result.tracks.size());
       result.recognition.push_back(recogniser->step(frame, seq.timeMs(frame) / 1000.0, positions));
+      if (const auto to = handover.update(result.recognition.back(), tf.hand_track)) tracker.handOver(*to);
     }
     ++result.frames;
     if (frame_callback_) frame_callback_(result);
@@ -155,7 +175,8 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   hand_still_fraction: " << o.tracker.hand_still_fraction
       << "\n   hand_max_speed_mm_s: " << o.tracker.hand_max_speed_mm_s
       << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
-      << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm << "\n";
+      << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm
+      << "\n   hand_handover_steps: " << o.hand_handover_steps << "\n";
   if (!result.classes.empty())
     opt << "recognition:\n   particles: " << o.recognition.particles << "\n   fresh: " << o.recognition.fresh
         << "\n   fresh_on_working: " << o.recognition.fresh_on_working

@@ -530,6 +530,14 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
       out.deleted.push_back(old_id);
     }
   }
+  if (pending_handover_ >= 0 && pending_handover_ != hand_id_) {
+    for (auto& t : tracks_)
+      if (t.id == pending_handover_) {
+        adoptHand(t, true, out);
+        break;
+      }
+  }
+  pending_handover_ = -1;
   if (hand_id_ >= 0) {
     out.hand_track = hand_id_;
     out.hand = palm_ + options_.wrist_offset_mm * hand_axis_;

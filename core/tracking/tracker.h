@@ -5,7 +5,7 @@
 // explains start new tracks; duplicates are merged; a track that has not moved for more
 // than `max_static_steps` steps is deleted. The hand is one of the tracks: chosen at the
 // start by a point, and re-initialised with the track nearest its last position when its
-// track is lost.
+// track is lost, or with a track the caller names (handOver: stage 3 found the hand there).
 
 #include <Eigen/Core>
 #include <array>
@@ -227,6 +227,8 @@ class Tracker {
   // One time step with the frame's images and stage-1 result.
   TrackerFrame step(const SceneFlowFrame& sceneflow, const std::array<cv::Mat, 3>& images);
   const std::vector<Track>& tracks() const { return tracks_; }
+  // The hand is this track from the next step on (recorded as a re-initialisation there).
+  void handOver(int track_id) { pending_handover_ = track_id; }
 
  private:
   // The frame's moving points, what the hand's step needs of them.
@@ -288,6 +290,7 @@ class Tracker {
   int next_id_ = 1;
   std::optional<Eigen::Vector3d> hand_seed_;
   int hand_id_ = -1;
+  int pending_handover_ = -1;
   Eigen::Vector3d palm_ = Eigen::Vector3d::Zero();                // the hand's position
   Eigen::Vector3d hand_axis_ = Eigen::Vector3d(0.0, -1.0, 0.0);  // unit, palm towards wrist
   double last_time_ms_ = -1.0;

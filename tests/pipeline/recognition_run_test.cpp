@@ -121,16 +121,21 @@ TEST(RecognitionRun, TheTrueHandReplacesTheHandsTrackAndEstimateOnly) {
     EXPECT_TRUE(h.wrist.isApprox(g.wrist)) << "frame " << h.frame;
   }
   EXPECT_TRUE(t.hand[3].reinit);
+  for (const auto& h : t.hand) EXPECT_EQ(h.track_id, 7) << "frame " << h.frame;  // one true hand
   for (size_t i = 0; i < t.tracks.size(); ++i) {
     const TrackRecord& a = r.tracks[i];
     const TrackRecord& b = t.tracks[i];
     const bool hand = a.frame < 4 && a.track_id == (a.frame < 3 ? 7 : 8);
     const HandGroundTruth& g = seq->groundTruth().at(a.frame);
-    if (hand)
+    if (hand) {
       EXPECT_TRUE(b.ellipsoid.center.isApprox(g.wrist + 0.42 * (g.fingertip - g.wrist)))
           << a.frame << " " << a.track_id;
-    else
+      EXPECT_EQ(b.track_id, 7) << a.frame << " " << a.track_id;
+    } else {
       EXPECT_EQ(b.ellipsoid.center, a.ellipsoid.center) << a.frame << " " << a.track_id;
+      // Frame 3: track 7, no longer the hand, takes an id no track has; the others keep theirs.
+      EXPECT_EQ(b.track_id, a.frame == 3 && a.track_id == 7 ? 9 : a.track_id) << a.frame << " " << a.track_id;
+    }
   }
   // Without ground truth there is no true hand.
   std::filesystem::remove(path + "/groundtruth.csv");

@@ -484,6 +484,34 @@ TEST(Tracker, HandHoldsStillWithoutPointsAndIsReinitialisedFromAMovingTrackNearI
   }
 }
 
+// Stage 3 may find the hand on another track (see PipelineOptions::hand_handover_steps): the
+// hand is that track from the next step on, recorded as a re-initialisation there; the old
+// hand's track stays as an ordinary track. A track that no longer exists changes nothing.
+TEST(Tracker, TheHandIsHandedOverToAnotherTrackOnRequest) {
+  Tracker tracker(idealRig(), TrackerOptions{});
+  tracker.setHandSeed(Eigen::Vector3d(410, 0, 2500));
+  const auto images = test::uniformImages(128);
+  TrackerFrame f = tracker.step(frameWithObjects(0, {{0, 0, 2500}, {400, 0, 2500}}), images);
+  const int hand_id = f.hand_track;
+  ASSERT_GE(hand_id, 0);
+  int other = -1;
+  for (const auto& t : f.tracks)
+    if (t.id != hand_id) other = t.id;
+  ASSERT_GE(other, 0);
+  tracker.handOver(other);
+  f = tracker.step(frameWithObjects(1, {}), images);
+  EXPECT_EQ(f.hand_track, other);
+  EXPECT_TRUE(f.hand_reinitialised);
+  EXPECT_EQ(f.tracks.size(), 2u);  // the old hand's track is kept
+  ASSERT_TRUE(f.hand.has_value());
+  EXPECT_LT((*f.hand - Eigen::Vector3d(0, 0, 2500)).norm(), 100.0);  // the wrist estimate moved with it
+  // Once: the next step reports no re-initialisation; an unknown track changes nothing.
+  tracker.handOver(9999);
+  f = tracker.step(frameWithObjects(2, {}), images);
+  EXPECT_EQ(f.hand_track, other);
+  EXPECT_FALSE(f.hand_reinitialised);
+}
+
 // The hand's track in a tracker frame.
 const Track& handTrack(const TrackerFrame& f) {
   for (const auto& t : f.tracks)
