@@ -26,6 +26,9 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    "The hand is handed over to the track on which recognition found a working action in regular "
                    "mode for this many steps in a row (a re-initialisation; 0: off)",
                    Kind::kInt, 0, 10000, hand_handover_steps),
+      TRIACT_FIELD("handover-min-distance", "Hand",
+                   "... only to a track farther than this from the palm (nearer: a piece of the same arm), mm",
+                   Kind::kDouble, 0, 10000, tracker.handover_min_distance_mm),
       TRIACT_FIELD("cluster-min-change", "Scene flow",
                    "Moving points whose cam0 image changed less than this (times the noise) lie on a still surface "
                    "the flow bled onto: they form no objects (0: off)",

@@ -176,7 +176,8 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   hand_max_speed_mm_s: " << o.tracker.hand_max_speed_mm_s
       << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm
-      << "\n   hand_handover_steps: " << o.hand_handover_steps << "\n";
+      << "\n   hand_handover_steps: " << o.hand_handover_steps
+      << "\n   handover_min_distance_mm: " << o.tracker.handover_min_distance_mm << "\n";
   if (!result.classes.empty())
     opt << "recognition:\n   particles: " << o.recognition.particles << "\n   fresh: " << o.recognition.fresh
         << "\n   fresh_on_working: " << o.recognition.fresh_on_working

@@ -33,12 +33,12 @@ struct PipelineOptions {
   // re-initialisation (0: off). A hand lost to the other arm or to a body part keeps moving,
   // so it is never re-initialised for being hidden: on test_10 and test_11 the tracked wrist
   // stayed 330-700 mm off for the last 190-250 frames, while stage 3 already worked on a track
-  // on the hand. With 8 steps, on the 20 test sequences: 4 hand-overs, mean wrist error 80.2 ->
-  // 70.3 mm (test_10 281 -> 141, test_11 222 -> 161; test_19 68 -> 72, handed to a track at the
-  // plug while the hand was elsewhere); tracked S + D + I over seeds 1-5 35.0 -> 27.4, frame
-  // accuracy 82.5 -> 84.4 %, edit score 90.1 -> 92.2; the true hand unchanged (4.8 -> 4.6). 5
-  // steps: 28 at seed 1 (8: 26), 20 steps: 32. The 9 tracking sequences have no hand-over. See
-  // HandHandover.
+  // on the hand. With 8 steps (and TrackerOptions::handover_min_distance_mm), on the 20 test
+  // sequences: 3 hand-overs, mean wrist error 80.2 -> 70.1 mm (test_10 281 -> 141, test_11 222
+  // -> 161); tracked S + D + I over seeds 1-5 35.0 -> 27.0, frame accuracy 82.5 -> 84.4 %, edit
+  // score 90.1 -> 92.3; the true hand unchanged (4.8). At seed 1: 35 -> 25; 5 steps: 28, 20
+  // steps: 32 (both without the distance; 8 steps without it: 26). The 9 tracking sequences have
+  // no hand-over. See HandHandover.
   int hand_handover_steps = 8;
   void check() const {
     sceneflow.check();

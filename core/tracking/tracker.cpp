@@ -40,6 +40,8 @@ void TrackerOptions::check() const {
   if (!(hand_halo_change >= 0.0)) throw Error("tracker option hand_halo_change: expected a ratio >= 0 (0: off)");
   if (!(hand_axis_prior <= 1.0))
     throw Error("tracker option hand_axis_prior: expected a cosine up to 1 (negative: off)");
+  if (!(handover_min_distance_mm >= 0.0))
+    throw Error("tracker option handover_min_distance_mm: expected a distance >= 0");
 }
 
 Tracker::Tracker(const Rig& rig, const TrackerOptions& options) : rig_(rig), options_(options) {
@@ -533,7 +535,7 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
   if (pending_handover_ >= 0 && pending_handover_ != hand_id_) {
     for (auto& t : tracks_)
       if (t.id == pending_handover_) {
-        adoptHand(t, true, out);
+        if ((t.ellipsoid.center - palm_).norm() > options_.handover_min_distance_mm) adoptHand(t, true, out);
         break;
       }
   }

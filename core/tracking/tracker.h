@@ -178,6 +178,12 @@ struct TrackerOptions {
   int max_hand_hidden_steps = 28;    // hidden for longer (2 s at 14 fps) it is re-initialised; with 5 steps a hand
                                      // holding still at the plug was handed to the other arm (track_05: 166 -> 53 mm)
   double reinit_distance_mm = 300.0; // ... from a moving track within this of its last position
+  // [ours] handOver() names a track for the hand: taken only when it lies farther than this from
+  // the palm. Nearer, it is a piece of the same arm (the forearm, the fingers), where the hand's
+  // own mean shift is the better measurement: on test_19 stage 3 read a plug for 8 steps on a
+  // track 137 mm from a palm 45 mm from the wrist, and the hand handed over to it was 100-200 mm
+  // off. The hand-overs that found a lost hand were 271-539 mm from it.
+  double handover_min_distance_mm = 200.0;
   double cluster_pull = 0.5;         // [ours] after the mean shifts, a track moves this fraction of the
                                      // way to the nearest detected object within pull_distance_mm (0: off)
   double pull_distance_mm = 90.0;    // see cluster_pull
@@ -227,7 +233,8 @@ class Tracker {
   // One time step with the frame's images and stage-1 result.
   TrackerFrame step(const SceneFlowFrame& sceneflow, const std::array<cv::Mat, 3>& images);
   const std::vector<Track>& tracks() const { return tracks_; }
-  // The hand is this track from the next step on (recorded as a re-initialisation there).
+  // The hand is this track from the next step on (recorded as a re-initialisation there), if
+  // it then lies farther than handover_min_distance_mm from the palm.
   void handOver(int track_id) { pending_handover_ = track_id; }
 
  private:

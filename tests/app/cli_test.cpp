@@ -259,6 +259,7 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   EXPECT_NE(options.find("regular_after_other_track: 8"), std::string::npos) << options;
   EXPECT_NE(options.find("regular_after_lost_track: 4"), std::string::npos) << options;
   EXPECT_NE(options.find("hand_handover_steps: 8"), std::string::npos) << options;
+  EXPECT_NE(options.find("handover_min_distance_mm: 200"), std::string::npos) << options;
   const auto sequence = Sequence::open(seq);
   const TrackingScore score = scoreTracking("seq", hand, sequence->groundTruth());
   // The tracker makes 38 mm of it (max 60 mm); issue 4's goal is 45 mm on the benchmark set.

@@ -486,28 +486,38 @@ TEST(Tracker, HandHoldsStillWithoutPointsAndIsReinitialisedFromAMovingTrackNearI
 
 // Stage 3 may find the hand on another track (see PipelineOptions::hand_handover_steps): the
 // hand is that track from the next step on, recorded as a re-initialisation there; the old
-// hand's track stays as an ordinary track. A track that no longer exists changes nothing.
+// hand's track stays as an ordinary track. Not a track within handover_min_distance_mm of
+// the palm (a piece of the same arm), and a track that no longer exists changes nothing.
 TEST(Tracker, TheHandIsHandedOverToAnotherTrackOnRequest) {
-  Tracker tracker(idealRig(), TrackerOptions{});
+  const TrackerOptions o;
+  ASSERT_EQ(o.handover_min_distance_mm, 200.0);
+  Tracker tracker(idealRig(), o);
   tracker.setHandSeed(Eigen::Vector3d(410, 0, 2500));
   const auto images = test::uniformImages(128);
-  TrackerFrame f = tracker.step(frameWithObjects(0, {{0, 0, 2500}, {400, 0, 2500}}), images);
+  TrackerFrame f = tracker.step(frameWithObjects(0, {{0, 0, 2500}, {400, 0, 2500}, {580, 0, 2500}}), images);
   const int hand_id = f.hand_track;
   ASSERT_GE(hand_id, 0);
-  int other = -1;
-  for (const auto& t : f.tracks)
-    if (t.id != hand_id) other = t.id;
+  int other = -1, near = -1;
+  for (const auto& t : f.tracks) {
+    if (t.id == hand_id) continue;
+    (t.ellipsoid.center.x() < 100.0 ? other : near) = t.id;
+  }
   ASSERT_GE(other, 0);
-  tracker.handOver(other);
+  ASSERT_GE(near, 0);
+  tracker.handOver(near);  // 180 mm from the palm
   f = tracker.step(frameWithObjects(1, {}), images);
+  EXPECT_EQ(f.hand_track, hand_id);
+  EXPECT_FALSE(f.hand_reinitialised);
+  tracker.handOver(other);  // 400 mm from it
+  f = tracker.step(frameWithObjects(2, {}), images);
   EXPECT_EQ(f.hand_track, other);
   EXPECT_TRUE(f.hand_reinitialised);
-  EXPECT_EQ(f.tracks.size(), 2u);  // the old hand's track is kept
+  EXPECT_EQ(f.tracks.size(), 3u);  // the old hand's track is kept
   ASSERT_TRUE(f.hand.has_value());
   EXPECT_LT((*f.hand - Eigen::Vector3d(0, 0, 2500)).norm(), 100.0);  // the wrist estimate moved with it
   // Once: the next step reports no re-initialisation; an unknown track changes nothing.
   tracker.handOver(9999);
-  f = tracker.step(frameWithObjects(2, {}), images);
+  f = tracker.step(frameWithObjects(3, {}), images);
   EXPECT_EQ(f.hand_track, other);
   EXPECT_FALSE(f.hand_reinitialised);
 }
