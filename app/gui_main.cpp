@@ -4,12 +4,14 @@
 
 #include <QApplication>
 #include <QStringList>
-#include <QTimer>
 #include <QSurfaceFormat>
+#include <QTimer>
 #include <cstdio>
 #include <cstring>
 
 #include "app/cli/recognition_commands.h"
+#include "app/cli/tracking_commands.h"
+#include "core/util/error.h"
 #include "ui/main_window.h"
 
 namespace {
@@ -75,6 +77,14 @@ int main(int argc, char** argv) {
   triact::MainWindow window;
   // Run > Run pipeline uses the built-in model where it fits, as `triact run` does.
   window.setModelDir(QString::fromStdString(triact::cli::defaultModelDir()));
+  // ... and the built-in wrist model.
+  try {
+    triact::PipelineOptions options = window.pipelineOptions();
+    triact::cli::setWristModel(options, "");
+    window.setPipelineOptions(options);
+  } catch (const triact::Error& e) {
+    std::fprintf(stderr, "triact-gui: warning: %s; the wrist estimate is not corrected\n", e.what());
+  }
   window.resize(1280, 900);
   // A screenshot shows the default layout, not the one a person left.
   if (screenshot.isEmpty()) window.restoreLayout();

@@ -6,9 +6,10 @@
 #include <benchmark/benchmark.h>
 
 #include <chrono>
+#include <filesystem>
 
-#include "core/sceneflow/scene_flow.h"
 #include "bench/bench_scene.h"
+#include "core/sceneflow/scene_flow.h"
 #include "core/tracking/tracker.h"
 
 namespace {
@@ -54,5 +55,32 @@ void BM_TrackerStep(benchmark::State& state) {
   if (with_hand) state.counters["hand_frames"] = hand_frames / steps;  // 1: a hand estimate in every frame
 }
 BENCHMARK(BM_TrackerStep)->ArgName("hand")->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(3);
+
+// The wrist model's correction of one frame's hand estimate (what it adds to a tracker step
+// with the hand): the features of the frame's moving points around the palm, and the three
+// forests of the built-in model, resources/hand/wrist_model.yaml.
+void BM_WristCorrection(benchmark::State& state) {
+  const std::string path = std::string(TRIACT_SOURCE_DIR) + "/resources/hand/wrist_model.yaml";
+  if (!std::filesystem::exists(path)) {
+    state.SkipWithError("no resources/hand/wrist_model.yaml");
+    return;
+  }
+  const triact::WristModel model = triact::WristModel::load(path);
+  const Prepared& p = prepared();
+  const auto& sf = p.sceneflow[40];
+  std::vector<Eigen::Vector3f> moving;
+  for (const auto& q : sf.points)
+    if (q.moving) moving.push_back(q.world);
+  const Eigen::Vector3d palm = p.scene->triples[40].hand.wrist, axis(0.0, -1.0, 0.0);
+  const Eigen::Matrix3d& R = p.scene->rig.cam(0).R;
+  double sum = 0.0;
+  for (auto _ : state) {
+    const Eigen::VectorXd f = triact::wristFeatures(model.grid(), palm, axis, moving, R);
+    sum += model.correction(f).norm();
+  }
+  benchmark::DoNotOptimize(sum);
+  state.counters["moving_points"] = static_cast<double>(moving.size());
+}
+BENCHMARK(BM_WristCorrection)->Unit(benchmark::kMicrosecond);
 
 }  // namespace

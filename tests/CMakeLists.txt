@@ -35,6 +35,7 @@ triact_test(sceneflow_test SOURCES sceneflow/rectification_test.cpp sceneflow/bl
             sceneflow/scene_flow_test.cpp
             LIBS triact_sceneflow triact_synth triact_test_support)
 triact_test(tracking_test SOURCES tracking/target_model_test.cpp tracking/mean_shift_test.cpp tracking/tracker_test.cpp
+            tracking/wrist_model_test.cpp
             LIBS triact_tracking triact_synth triact_test_support)
 triact_test(recognition_test SOURCES recognition/ldt_test.cpp recognition/classifier_test.cpp
             recognition/recogniser_test.cpp recognition/recognition_eval_test.cpp recognition/training_test.cpp

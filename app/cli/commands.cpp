@@ -217,9 +217,35 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--model", run_cmd.model,
                   "Recognition model folder (stage 3; default: resources/model, trained on the benchmark set's "
                   "training sequences, when the sequence's task fits it; 'none': stages 1-2 only)");
+  run->add_option("--wrist-model", run_cmd.wrist_model,
+                  "The wrist estimate's learned correction (default: resources/hand/wrist_model.yaml, trained with "
+                  "triact train-wrist on synthetic sequences of their own; 'none': uncorrected)");
   // The tunable options, from the table the workbench's Options panel uses too.
   addTableOptions(run, nullptr, [&run_cmd](const PipelineOptionField& f, double v) { f.set(run_cmd.options, v); });
   run->add_flag("--progress", progress, "Show progress on stderr");
+
+  TrainWristCommand train_wrist_cmd;
+  auto* train_wrist = app.add_subcommand(
+      "train-wrist",
+      "Learn the wrist estimate's correction from sequences with ground truth (runs stages 1-2 on each)");
+  train_wrist->add_option("SEQ", train_wrist_cmd.sequences, "Sequence folders with groundtruth.csv")->required();
+  train_wrist->add_option("--out", train_wrist_cmd.out, "The wrist model file to write (OpenCV YAML)")->required();
+  train_wrist->add_option("--trees", train_wrist_cmd.forest.trees, "Trees per forest (one forest per axis)")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 10000));
+  train_wrist->add_option("--depth", train_wrist_cmd.forest.max_depth, "Depth of each tree")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 30));
+  train_wrist
+      ->add_option("--max-error", train_wrist_cmd.max_error_mm,
+                   "Frames whose estimate is farther off than this (a lost hand) are not learned from, mm")
+      ->capture_default_str();
+  train_wrist->add_option("--samples", train_wrist_cmd.samples,
+                          "Also write every frame's sample (sequence, frame, learned, error in cam0's axes, features) "
+                          "as CSV");
+  addTableOptions(train_wrist, nullptr,
+                  [&train_wrist_cmd](const PipelineOptionField& f, double v) { f.set(train_wrist_cmd.options, v); });
+  train_wrist->add_flag("--progress", progress, "Show progress on stderr");
 
   EvalCommand eval_cmd;
   auto* eval = app.add_subcommand("eval", "Score earlier runs against ground truth (tracking table, the paper's Fig. 5)");
@@ -309,6 +335,7 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
     if (*run) return runRun(run_cmd, show_progress, out, err);
     if (*eval) return runEval(eval_cmd, out, err);
     if (*train) return runTrain(train_cmd, show_progress, out, err);
+    if (*train_wrist) return runTrainWrist(train_wrist_cmd, show_progress, out, err);
     if (*recognise) return runRecognise(recognise_cmd, show_progress, out, err);
     if (*bench) return runBench(bench_frames, bench_options, out, err);
     if (*pair) return runStereoPair(pair_cmd, out, err);

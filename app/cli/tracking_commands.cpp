@@ -3,6 +3,7 @@
 #include <filesystem>
 #include <map>
 #include <ostream>
+#include <sstream>
 
 #include "app/cli/progress_printer.h"
 #include "app/cli/recognition_commands.h"
@@ -27,6 +28,83 @@ Eigen::Vector3d parsePoint(const std::string& text, const std::string& option) {
     p[k] = *v;
   }
   return p;
+}
+
+std::string defaultWristModelPath() {
+  const fs::path file = fs::path(TRIACT_RESOURCE_DIR) / "hand" / "wrist_model.yaml";
+  return fs::exists(file) ? file.string() : std::string();
+}
+
+void setWristModel(PipelineOptions& options, const std::string& value) {
+  options.wrist_model.reset();
+  options.wrist_model_path.clear();
+  if (value == "none") return;
+  const std::string path = value.empty() ? defaultWristModelPath() : value;
+  if (path.empty()) return;
+  options.wrist_model = std::make_shared<WristModel>(WristModel::load(path));
+  options.wrist_model_path = path;
+}
+
+int runTrainWrist(const TrainWristCommand& cmd, bool progress, std::ostream& out, std::ostream& err) {
+  if (cmd.out.empty()) throw Error("train-wrist: --out FILE is required");
+  if (!(cmd.max_error_mm > 0.0)) throw Error("train-wrist: --max-error must be > 0");
+  PipelineOptions options = cmd.options;
+  options.wrist_model.reset();  // learn the error of the uncorrected estimate
+  const WristGrid grid;
+  std::vector<Eigen::VectorXd> features;
+  std::vector<Eigen::Vector3d> errors;
+  std::vector<std::string> names;
+  double before = 0.0;
+  std::ostringstream samples;  // --samples
+  samples << "sequence,frame,learned,error_x,error_y,error_z";
+  for (int k = 0; k < grid.features(); ++k) samples << ",f" << k;
+  samples << '\n';
+  ProgressPrinter printer(err, progress);
+  Progress p{printer.callback(), &stopFlag()};
+  for (const auto& dir : cmd.sequences) {
+    const auto seq = Sequence::open(dir);
+    for (const auto& w : seq->warnings()) err << "triact: warning: " << w << "\n";
+    if (!seq->hasGroundTruth()) throw Error(dir + ": has no groundtruth.csv with the wrist to learn from");
+    const RunResult result = RunController(seq, options, HandSelection{}).run(p);
+    const Eigen::Matrix3d& cam0_R = seq->rig().cam(0).R;
+    const auto& truth = seq->groundTruth();
+    size_t used = 0;
+    for (const auto& s : result.wrist_samples) {
+      const auto it = truth.find(s.frame);
+      if (it == truth.end() || !it->second.hasWrist() || s.features.size() != grid.features()) continue;
+      const Eigen::Vector3d error = cam0_R * (it->second.wrist - s.raw_wrist);
+      if (!cmd.samples.empty()) {
+        samples << seq->name() << ',' << s.frame << ',' << (error.norm() < cmd.max_error_mm ? 1 : 0);
+        for (int k = 0; k < 3; ++k) samples << ',' << error[k];
+        for (int k = 0; k < s.features.size(); ++k) samples << ',' << s.features[k];
+        samples << '\n';
+      }
+      if (error.norm() >= cmd.max_error_mm) continue;
+      features.push_back(s.features);
+      errors.push_back(error);
+      before += error.norm();
+      ++used;
+    }
+    printer.finish();
+    out << dir << ": " << used << " of " << result.wrist_samples.size() << " frames with a hand learned from\n";
+    names.push_back(seq->name());
+  }
+  Eigen::MatrixXd x(static_cast<long>(features.size()), grid.features()), y(static_cast<long>(errors.size()), 3);
+  for (size_t i = 0; i < features.size(); ++i) {
+    x.row(static_cast<long>(i)) = features[i].transpose();
+    y.row(static_cast<long>(i)) = errors[i].transpose();
+  }
+  WristModel model = WristModel::fit(grid, x, y, cmd.forest);
+  model.trained_from = names;
+  double after = 0.0;
+  for (size_t i = 0; i < features.size(); ++i) after += (errors[i] - model.correction(features[i])).norm();
+  model.save(cmd.out);
+  if (!cmd.samples.empty()) writeFileAtomic(cmd.samples, samples.str());
+  const double n = std::max<double>(1.0, static_cast<double>(features.size()));
+  out << "wrote " << cmd.out << ": " << features.size() << " frames, mean wrist error on them "
+      << formatNumber(std::round(10.0 * before / n) / 10) << " -> " << formatNumber(std::round(10.0 * after / n) / 10)
+      << " mm\n";
+  return 0;
 }
 
 int runRun(const RunCommand& cmd, bool progress, std::ostream& out, std::ostream& err) {
@@ -59,12 +137,14 @@ int runRun(const RunCommand& cmd, bool progress, std::ostream& out, std::ostream
       }
     }
   }
-  RunController controller(seq, cmd.options, hand, model);
+  PipelineOptions options = cmd.options;
+  setWristModel(options, cmd.wrist_model);
+  RunController controller(seq, options, hand, model);
   ProgressPrinter printer(err, progress);
   Progress p{printer.callback(), &stopFlag()};
   const RunResult result = controller.run(p);
   printer.finish();
-  writeRunResult(dir, result, cmd.options, cmd.sequence);
+  writeRunResult(dir, result, options, cmd.sequence);
   int reinit = 0;
   for (const auto& h : result.hand) reinit += h.reinit;
   out << "wrote " << dir << ": " << result.frames << " frames in " << formatNumber(std::round(result.seconds * 10) / 10)

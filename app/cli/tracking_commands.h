@@ -15,9 +15,25 @@ struct RunCommand {
   std::string hand = "auto";  // auto or X,Y,Z
   std::string hand_at;     // X,Y,Z (same as --hand X,Y,Z)
   std::string model;       // stage 3 model folder (not used until recognition exists)
+  std::string wrist_model;  // default: defaultWristModelPath(); "none": no correction
   PipelineOptions options;
 };
 int runRun(const RunCommand& cmd, bool progress, std::ostream& out, std::ostream& err);
+
+struct TrainWristCommand {
+  std::vector<std::string> sequences;
+  std::string out;  // the model file to write
+  WristForestOptions forest;
+  double max_error_mm = 150.0;  // frames whose estimate is farther off are not learned from (a lost hand)
+  std::string samples;          // also write every frame's sample here (CSV), for a look at them
+  PipelineOptions options;
+};
+int runTrainWrist(const TrainWristCommand& cmd, bool progress, std::ostream& out, std::ostream& err);
+
+// The wrist model `triact run` uses when none is given: resources/hand/wrist_model.yaml ("" when absent).
+std::string defaultWristModelPath();
+// Sets options' wrist model from --wrist-model's value: a file, "none", or "" (the built-in one).
+void setWristModel(PipelineOptions& options, const std::string& value);
 
 struct EvalCommand {
   std::vector<std::string> sequences;

@@ -42,6 +42,7 @@ RunResult RunController::run(const Progress& progress) {
   const Sequence& seq = *sequence_;
   SceneFlow sceneflow(seq.rig(), options_.sceneflow);
   Tracker tracker(seq.rig(), options_.tracker);
+  tracker.setWristModel(options_.wrist_model);
   if (hand_.mode == HandSelection::Mode::kPoint) {
     tracker.setHandSeed(hand_.point);
   } else {
@@ -80,8 +81,10 @@ RunResult RunController::run(const Progress& progress) {
     // over the files gives this run's recognition again.
     const size_t first_row = result.tracks.size();
     for (const auto& t : tf.tracks) result.tracks.push_back(roundedAsWritten(TrackRecord{frame, t.id, t.ellipsoid}));
-    if (tf.hand)
+    if (tf.hand) {
       result.hand.push_back(roundedAsWritten(HandRecord{frame, tf.hand_track, *tf.hand, tf.hand_reinitialised}));
+      result.wrist_samples.push_back({frame, *tf.raw_hand, tf.wrist_features});
+    }
     if (recogniser) {
       const TrackRecord* rows = result.tracks.data();
       const std::vector<TrackPosition> positions = feed.next(rows + first_row, rows + result.tracks.size());
@@ -177,7 +180,8 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm
       << "\n   hand_handover_steps: " << o.hand_handover_steps
-      << "\n   handover_min_distance_mm: " << o.tracker.handover_min_distance_mm << "\n";
+      << "\n   handover_min_distance_mm: " << o.tracker.handover_min_distance_mm << "\n   wrist_model: \""
+      << (o.wrist_model ? o.wrist_model_path : std::string("none")) << "\"\n";
   if (!result.classes.empty())
     opt << "recognition:\n   particles: " << o.recognition.particles << "\n   fresh: " << o.recognition.fresh
         << "\n   fresh_on_working: " << o.recognition.fresh_on_working

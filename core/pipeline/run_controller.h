@@ -40,6 +40,10 @@ struct PipelineOptions {
   // steps: 32 (both without the distance; 8 steps without it: 26). The 9 tracking sequences have
   // no hand-over. See HandHandover.
   int hand_handover_steps = 8;
+  // The wrist estimate's learned correction (see WristModel; null: none), and its file for
+  // options.yaml.
+  std::shared_ptr<const WristModel> wrist_model;
+  std::string wrist_model_path;
   void check() const {
     sceneflow.check();
     tracker.check();
@@ -74,8 +78,17 @@ struct HandSelection {
 using TrackRow = TrackRecord;
 using HandRow = HandRecord;
 
+// One frame's wrist estimate before the wrist model's correction, with the model's features
+// (for `triact train-wrist`).
+struct WristSample {
+  int frame = 0;
+  Eigen::Vector3d raw_wrist = Eigen::Vector3d::Zero();
+  Eigen::VectorXd features;
+};
+
 struct RunResult {
   std::vector<TrackRow> tracks;
+  std::vector<WristSample> wrist_samples;  // every frame with a hand
   std::vector<HandRow> hand;
   std::vector<RecognitionFrame> recognition;  // stage 3, when a model was given
   std::vector<std::string> classes;           // of the model, for recognition.csv

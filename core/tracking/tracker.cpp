@@ -542,7 +542,12 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
   pending_handover_ = -1;
   if (hand_id_ >= 0) {
     out.hand_track = hand_id_;
-    out.hand = palm_ + options_.wrist_offset_mm * hand_axis_;
+    out.raw_hand = palm_ + options_.wrist_offset_mm * hand_axis_;
+    const WristGrid grid = wrist_model_ ? wrist_model_->grid() : WristGrid{};
+    const Eigen::Matrix3d& cam0_R = rig_.cam(0).R;
+    out.wrist_features = wristFeatures(grid, palm_, hand_axis_, moving.points, cam0_R);
+    out.hand = *out.raw_hand;
+    if (wrist_model_) *out.hand += cam0_R.transpose() * wrist_model_->correction(out.wrist_features);
   }
   out.tracks = tracks_;
   return out;

@@ -6,6 +6,8 @@
 // than `max_static_steps` steps is deleted. The hand is one of the tracks: chosen at the
 // start by a point, and re-initialised with the track nearest its last position when its
 // track is lost, or with a track the caller names (handOver: stage 3 found the hand there).
+// Its wrist estimate, the palm plus wrist_offset_mm along the hand's axis, is corrected by a
+// learned model of that estimate's error when one is set (setWristModel, see WristModel).
 
 #include <Eigen/Core>
 #include <array>
@@ -18,6 +20,7 @@
 #include "core/sceneflow/scene_flow.h"
 #include "core/tracking/mean_shift.h"
 #include "core/tracking/target_model.h"
+#include "core/tracking/wrist_model.h"
 
 namespace triact {
 
@@ -211,7 +214,9 @@ struct TrackerFrame {
   int frame = 0;
   std::vector<Track> tracks;           // after the step
   int hand_track = -1;                 // id of the hand's track, -1: none
-  std::optional<Eigen::Vector3d> hand;  // estimated wrist (world, mm)
+  std::optional<Eigen::Vector3d> hand;      // estimated wrist (world, mm), corrected by the wrist model
+  std::optional<Eigen::Vector3d> raw_hand;  // ... before the wrist model's correction
+  Eigen::VectorXd wrist_features;           // the wrist model's features of this frame (with a hand)
   bool hand_reinitialised = false;
   std::vector<int> born, deleted;      // track ids
 };
@@ -236,6 +241,8 @@ class Tracker {
   // The hand is this track from the next step on (recorded as a re-initialisation there), if
   // it then lies farther than handover_min_distance_mm from the palm.
   void handOver(int track_id) { pending_handover_ = track_id; }
+  // The wrist estimate is corrected by this model (null: not corrected; see WristModel).
+  void setWristModel(std::shared_ptr<const WristModel> model) { wrist_model_ = std::move(model); }
 
  private:
   // The frame's moving points, what the hand's step needs of them.
@@ -314,6 +321,7 @@ class Tracker {
   // How far the hand's mean shifts went from their start, recently (see hand_start_settled_mm).
   double shift_residual_mm_ = 0.0;
   double still_change_ = 0.0;
+  std::shared_ptr<const WristModel> wrist_model_;
   std::shared_ptr<OpticalFlow> hand_flow_;  // hand_fine_flow's
   cv::Mat previous_image_;                  // cam0's, the previous step's
 };

@@ -1,19 +1,18 @@
-#include "app/cli/commands.h"
-
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 
 #include <filesystem>
+#include <nlohmann/json.hpp>
+#include <opencv2/imgcodecs.hpp>
+#include <opencv2/imgproc.hpp>
 #include <regex>
 #include <sstream>
 
-#include <opencv2/imgcodecs.hpp>
-#include <opencv2/imgproc.hpp>
-
-#include "core/io/pfm.h"
+#include "app/cli/commands.h"
 #include "core/eval/tracking_eval.h"
+#include "core/io/pfm.h"
 #include "core/io/ply.h"
 #include "core/io/sequence.h"
+#include "core/tracking/wrist_model.h"
 #include "tests/support/temp_dir.h"
 
 namespace fs = std::filesystem;
@@ -265,6 +264,14 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   // The tracker makes 38 mm of it (max 60 mm); issue 4's goal is 45 mm on the benchmark set.
   EXPECT_LT(score.mean_error_mm, 60.0);
   EXPECT_LT(score.max_error_mm, 120.0);
+  // The built-in wrist model corrects it (this sequence is none of those it learned from): 38
+  // -> 20 mm.
+  EXPECT_NE(options.find("wrist_model: \"" + std::string(TRIACT_SOURCE_DIR) + "/resources/hand/wrist_model.yaml\""),
+            std::string::npos)
+      << options;
+  ASSERT_EQ(run({"run", seq, "--model", "none", "--wrist-model", "none", "--out", dir.file("raw")}).status, 0);
+  const double raw = scoreTracking("seq", readHandCsv(dir.file("raw/hand.csv")), sequence->groundTruth()).mean_error_mm;
+  EXPECT_LT(score.mean_error_mm, raw - 10.0) << raw << " -> " << score.mean_error_mm;
   const Result e = run({"eval", seq, "--json", dir.file("eval.json")});
   ASSERT_EQ(e.status, 0) << e.err;
   EXPECT_NE(e.out.find("Fig. 5"), std::string::npos);
@@ -282,6 +289,40 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   const Result missing = run({"eval", dir.file("other")});
   EXPECT_EQ(missing.status, 1);
   EXPECT_NE(missing.err.find("run 'triact run"), std::string::npos) << missing.err;
+}
+
+TEST(Cli, TrainWristLearnsTheWristsErrorAndRunCorrectsWithIt) {
+  test::TempDir dir;
+  const std::string seq = dir.file("seq");
+  ASSERT_EQ(run({"synth", seq, "--frames", "40", "--seed", "22"}).status, 0);
+  const std::string model = dir.file("wrist.yaml");
+  const Result t = run({"train-wrist", seq, "--out", model});
+  ASSERT_EQ(t.status, 0) << t.err;
+  EXPECT_NE(t.out.find("wrote " + model), std::string::npos) << t.out;
+  const WristModel m = WristModel::load(model);
+  EXPECT_GT(m.samples, 20);
+  EXPECT_EQ(m.trained_from, std::vector<std::string>{"seq"});
+
+  // On the sequence it learned from, the corrected wrist is nearer the truth than the raw one.
+  const auto truth = Sequence::open(seq)->groundTruth();
+  ASSERT_EQ(run({"run", seq, "--model", "none", "--wrist-model", "none", "--out", dir.file("raw")}).status, 0);
+  const Result c = run({"run", seq, "--model", "none", "--wrist-model", model, "--out", dir.file("corrected")});
+  ASSERT_EQ(c.status, 0) << c.err;
+  const double raw = scoreTracking("seq", readHandCsv(dir.file("raw/hand.csv")), truth).mean_error_mm;
+  const double corrected = scoreTracking("seq", readHandCsv(dir.file("corrected/hand.csv")), truth).mean_error_mm;
+  EXPECT_LT(corrected, raw - 1.0) << raw << " -> " << corrected;
+  EXPECT_NE(test::readText(dir.file("raw/options.yaml")).find("wrist_model: \"none\""), std::string::npos);
+  EXPECT_NE(test::readText(dir.file("corrected/options.yaml")).find("wrist_model: \"" + model + "\""),
+            std::string::npos);
+
+  // Bad input: a missing model file, named; a sequence without ground truth to learn from.
+  const Result missing = run({"run", seq, "--model", "none", "--wrist-model", dir.file("nope.yaml")});
+  EXPECT_EQ(missing.status, 1);
+  EXPECT_NE(missing.err.find("nope.yaml"), std::string::npos) << missing.err;
+  fs::remove(seq + "/groundtruth.csv");
+  const Result no_truth = run({"train-wrist", seq, "--out", model});
+  EXPECT_EQ(no_truth.status, 1);
+  EXPECT_NE(no_truth.err.find("groundtruth.csv"), std::string::npos) << no_truth.err;
 }
 
 TEST(Cli, TrainRecogniseAndEvalTheRecognition) {

@@ -1,0 +1,143 @@
+#include "core/tracking/wrist_model.h"
+
+#include <cmath>
+#include <filesystem>
+#include <opencv2/core.hpp>
+
+#include "core/io/csv.h"
+#include "core/util/error.h"
+
+namespace triact {
+
+namespace {
+
+const char* const kForestKeys[3] = {"forest_x", "forest_y", "forest_z"};
+
+cv::Mat asRow(const Eigen::VectorXd& v) {
+  cv::Mat row(1, static_cast<int>(v.size()), CV_32F);
+  for (int k = 0; k < v.size(); ++k) row.at<float>(0, k) = static_cast<float>(v[k]);
+  return row;
+}
+
+}  // namespace
+
+Eigen::VectorXd wristFeatures(const WristGrid& grid, const Eigen::Vector3d& palm, const Eigen::Vector3d& axis,
+                              const std::vector<Eigen::Vector3f>& moving_points, const Eigen::Matrix3d& cam0_R) {
+  Eigen::VectorXd f = Eigen::VectorXd::Zero(grid.features());
+  const Eigen::Vector3d half(0.5 * grid.nx, 0.5 * grid.ny, 0.5 * grid.nz);
+  const Eigen::Vector3d cell(grid.lateral_mm, grid.lateral_mm, grid.depth_mm);
+  for (const auto& p : moving_points) {
+    const Eigen::Vector3d c = (cam0_R * (p.cast<double>() - palm)).cwiseQuotient(cell) + half;
+    const int ix = static_cast<int>(std::floor(c.x())), iy = static_cast<int>(std::floor(c.y())),
+              iz = static_cast<int>(std::floor(c.z()));
+    if (ix < 0 || iy < 0 || iz < 0 || ix >= grid.nx || iy >= grid.ny || iz >= grid.nz) continue;
+    f[(ix * grid.ny + iy) * grid.nz + iz] += 1.0;
+  }
+  for (int k = 0; k < grid.cells(); ++k) f[k] = std::log1p(f[k]);
+  f.segment<3>(grid.cells()) = cam0_R * axis;
+  f[grid.cells() + 3] = 1.0;
+  return f;
+}
+
+WristModel WristModel::fit(const WristGrid& grid, const Eigen::MatrixXd& features, const Eigen::MatrixXd& errors,
+                           const WristForestOptions& options) {
+  if (features.rows() == 0) throw Error("wrist model: no samples to fit (sequences with ground truth and a hand?)");
+  if (features.cols() != grid.features() || errors.cols() != 3 || errors.rows() != features.rows())
+    throw Error("wrist model: features and errors do not match the grid");
+  if (options.trees < 1 || options.max_depth < 1 || options.min_samples < 1 || options.active_features < 1)
+    throw Error("wrist model: trees, depth, samples per split and features per split must be >= 1");
+  cv::Mat x(static_cast<int>(features.rows()), grid.features(), CV_32F);
+  for (int r = 0; r < x.rows; ++r)
+    for (int c = 0; c < x.cols; ++c) x.at<float>(r, c) = static_cast<float>(features(r, c));
+  WristModel m;
+  m.grid_ = grid;
+  m.samples = static_cast<int>(features.rows());
+  for (int axis = 0; axis < 3; ++axis) {
+    cv::Mat y(x.rows, 1, CV_32F);
+    for (int r = 0; r < x.rows; ++r) y.at<float>(r, 0) = static_cast<float>(errors(r, axis));
+    auto forest = cv::ml::RTrees::create();
+    forest->setMaxDepth(options.max_depth);
+    forest->setMinSampleCount(options.min_samples);
+    forest->setActiveVarCount(std::min(options.active_features, grid.features()));
+    forest->setRegressionAccuracy(0.01f);
+    forest->setTermCriteria(cv::TermCriteria(cv::TermCriteria::MAX_ITER, options.trees, 0.0));
+    cv::theRNG().state = 0x5eed + static_cast<uint64_t>(axis);  // the same samples, the same model
+    forest->train(cv::ml::TrainData::create(x, cv::ml::ROW_SAMPLE, y));
+    m.forests_[static_cast<size_t>(axis)] = forest;
+  }
+  return m;
+}
+
+Eigen::Vector3d WristModel::correction(const Eigen::VectorXd& features) const {
+  Eigen::Vector3d c = Eigen::Vector3d::Zero();
+  if (!forests_[0] || features.size() != grid_.features()) return c;
+  const cv::Mat row = asRow(features);
+  for (int axis = 0; axis < 3; ++axis) c[axis] = forests_[static_cast<size_t>(axis)]->predict(row);
+  return c;
+}
+
+void WristModel::save(const std::string& path) const {
+  if (!forests_[0]) throw Error(path + ": cannot save an untrained wrist model");
+  cv::FileStorage fs(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+  fs << "format"
+     << "triact-wrist-model"
+     << "version" << kWristModelVersion;
+  fs << "grid"
+     << "{"
+     << "nx" << grid_.nx << "ny" << grid_.ny << "nz" << grid_.nz << "lateral_mm" << grid_.lateral_mm << "depth_mm"
+     << grid_.depth_mm << "}";
+  fs << "samples" << samples << "trained_from"
+     << "[";
+  for (const auto& name : trained_from) fs << name;
+  fs << "]";
+  for (int axis = 0; axis < 3; ++axis) {
+    fs << kForestKeys[axis] << "{";
+    forests_[static_cast<size_t>(axis)]->write(fs);
+    fs << "}";
+  }
+  writeFileAtomic(path, fs.releaseAndGetString());
+}
+
+WristModel WristModel::load(const std::string& path) {
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) throw fileError(path, "is not a file");
+  try {
+    cv::FileStorage fs(path, cv::FileStorage::READ);
+    if (!fs.isOpened()) throw fileError(path, "cannot be read as OpenCV YAML");
+    if (fs["format"].empty() || fs["format"].string() != "triact-wrist-model")
+      throw keyError(path, "format", "expected \"triact-wrist-model\"");
+    const int version = fs["version"].empty() ? -1 : static_cast<int>(fs["version"]);
+    if (version != kWristModelVersion)
+      throw keyError(path, "version",
+                     "version " + std::to_string(version) + ", expected " + std::to_string(kWristModelVersion) +
+                         "; retrain it with triact train-wrist");
+    WristModel m;
+    const cv::FileNode g = fs["grid"];
+    if (g.empty()) throw keyError(path, "grid", "missing");
+    m.grid_.nx = static_cast<int>(g["nx"]);
+    m.grid_.ny = static_cast<int>(g["ny"]);
+    m.grid_.nz = static_cast<int>(g["nz"]);
+    m.grid_.lateral_mm = static_cast<double>(g["lateral_mm"]);
+    m.grid_.depth_mm = static_cast<double>(g["depth_mm"]);
+    if (m.grid_.nx < 1 || m.grid_.ny < 1 || m.grid_.nz < 1 || m.grid_.cells() > 100000 || !(m.grid_.lateral_mm > 0.0) ||
+        !(m.grid_.depth_mm > 0.0))
+      throw keyError(path, "grid", "expected 1 to 100000 cells of a positive size");
+    m.samples = fs["samples"].empty() ? 0 : static_cast<int>(fs["samples"]);
+    for (const auto& name : fs["trained_from"]) m.trained_from.push_back(name.string());
+    for (int axis = 0; axis < 3; ++axis) {
+      const cv::FileNode node = fs[kForestKeys[axis]];
+      if (node.empty()) throw keyError(path, kForestKeys[axis], "missing");
+      auto forest = cv::ml::RTrees::create();
+      forest->read(node);
+      if (!forest->isTrained() || forest->getVarCount() != m.grid_.features())
+        throw keyError(path, kForestKeys[axis],
+                       "expected a trained random forest over " + std::to_string(m.grid_.features()) + " features");
+      m.forests_[static_cast<size_t>(axis)] = forest;
+    }
+    return m;
+  } catch (const cv::Exception& e) {
+    throw fileError(path, std::string("not a wrist model: ") + e.what());
+  }
+}
+
+}  // namespace triact

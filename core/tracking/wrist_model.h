@@ -1,0 +1,70 @@
+#pragma once
+// [ours] A learned correction of the hand's wrist estimate (the palm plus wrist_offset_mm along
+// the hand's axis, see Tracker). The tracker's palm sits on whatever part of the hand its
+// points show: the fingers beside a workpiece that hides the palm, the bend of a hand hanging
+// from the wrist. How the moving points lie around the palm tells much of where the wrist
+// is, more than one rule per case did. So a regression, by random forests (OpenCV ml, one per
+// axis of cam0), from the points' occupancy of a grid around the palm, in cam0's axes, and
+// the hand's axis, to the error of the estimate (true wrist minus estimate), fitted on
+// sequences with ground truth (`triact train-wrist`); the built-in model,
+// resources/hand/wrist_model.yaml, on synthetic sequences of persons and viewpoints of their
+// own and the benchmark set's two training sequences, none of its tracking or test sequences
+// (scripts/train-wrist-model.sh).
+
+#include <Eigen/Core>
+#include <array>
+#include <opencv2/ml.hpp>
+#include <string>
+#include <vector>
+
+namespace triact {
+
+inline constexpr int kWristModelVersion = 1;
+
+// The grid around the palm: nx x ny cells laterally (cam0's x, y), nz in depth, centred on it.
+struct WristGrid {
+  int nx = 7, ny = 7, nz = 3;
+  double lateral_mm = 35.0, depth_mm = 60.0;
+  int cells() const { return nx * ny * nz; }
+  int features() const { return cells() + 4; }  // cells, the axis (3), a constant
+};
+
+// One frame's features: log(1 + points) per cell, the hand's axis (palm towards wrist), 1; all in
+// cam0's axes (`cam0_R`: world to cam0).
+Eigen::VectorXd wristFeatures(const WristGrid& grid, const Eigen::Vector3d& palm, const Eigen::Vector3d& axis,
+                              const std::vector<Eigen::Vector3f>& moving_points, const Eigen::Matrix3d& cam0_R);
+
+struct WristForestOptions {
+  int trees = 40;
+  int max_depth = 10;
+  int min_samples = 20;      // per split
+  int active_features = 30;  // tried per split
+};
+
+class WristModel {
+ public:
+  WristModel() = default;
+  // Fits `errors` (true wrist minus estimate, cam0's axes, one row per sample) on `features`
+  // (one row per sample). Throws triact::Error without samples.
+  static WristModel fit(const WristGrid& grid, const Eigen::MatrixXd& features, const Eigen::MatrixXd& errors,
+                        const WristForestOptions& options = {});
+  // OpenCV YAML: format "triact-wrist-model", version, grid, samples, trained_from, and the
+  // three forests. load throws triact::Error naming the file when it is malformed or of
+  // another version.
+  static WristModel load(const std::string& path);
+  void save(const std::string& path) const;  // atomically
+
+  const WristGrid& grid() const { return grid_; }
+  // The estimate's error in cam0's axes, predicted from a frame's features (zero for features
+  // of another grid).
+  Eigen::Vector3d correction(const Eigen::VectorXd& features) const;
+
+  std::vector<std::string> trained_from;  // the sequences
+  int samples = 0;
+
+ private:
+  WristGrid grid_;
+  std::array<cv::Ptr<cv::ml::RTrees>, 3> forests_;  // x, y, z of cam0
+};
+
+}  // namespace triact
