@@ -68,18 +68,18 @@ void BM_WristCorrection(benchmark::State& state) {
   const triact::WristModel model = triact::WristModel::load(path);
   const Prepared& p = prepared();
   const auto& sf = p.sceneflow[40];
-  std::vector<Eigen::Vector3f> moving;
-  for (const auto& q : sf.points)
-    if (q.moving) moving.push_back(q.world);
-  const Eigen::Vector3d palm = p.scene->triples[40].hand.wrist, axis(0.0, -1.0, 0.0);
-  const Eigen::Matrix3d& R = p.scene->rig.cam(0).R;
+  triact::WristState hand;
+  hand.palm = p.scene->triples[40].hand.wrist;
+  hand.axis = Eigen::Vector3d(0.0, -1.0, 0.0);
+  const triact::TrackerOptions options;
   double sum = 0.0;
   for (auto _ : state) {
-    const Eigen::VectorXd f = triact::wristFeatures(model.grid(), palm, axis, moving, R);
+    const Eigen::VectorXd f =
+        triact::wristFeatures(model.grid(), hand, sf.points, options.hand_halo_change, p.scene->rig.cam(0));
     sum += model.correction(f).norm();
   }
   benchmark::DoNotOptimize(sum);
-  state.counters["moving_points"] = static_cast<double>(moving.size());
+  state.counters["points"] = static_cast<double>(sf.points.size());
 }
 BENCHMARK(BM_WristCorrection)->Unit(benchmark::kMicrosecond);
 

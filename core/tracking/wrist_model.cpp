@@ -21,21 +21,38 @@ cv::Mat asRow(const Eigen::VectorXd& v) {
 
 }  // namespace
 
-Eigen::VectorXd wristFeatures(const WristGrid& grid, const Eigen::Vector3d& palm, const Eigen::Vector3d& axis,
-                              const std::vector<Eigen::Vector3f>& moving_points, const Eigen::Matrix3d& cam0_R) {
+Eigen::VectorXd wristFeatures(const WristGrid& grid, const WristState& hand, const std::vector<ScenePoint>& points,
+                              double halo_change, const Camera& cam0) {
   Eigen::VectorXd f = Eigen::VectorXd::Zero(grid.features());
+  const int cells = grid.cells(), occluders = 2 * cells;
+  const Eigen::Vector3d palm = cam0.R * hand.palm + cam0.t;
   const Eigen::Vector3d half(0.5 * grid.nx, 0.5 * grid.ny, 0.5 * grid.nz);
   const Eigen::Vector3d cell(grid.lateral_mm, grid.lateral_mm, grid.depth_mm);
-  for (const auto& p : moving_points) {
-    const Eigen::Vector3d c = (cam0_R * (p.cast<double>() - palm)).cwiseQuotient(cell) + half;
-    const int ix = static_cast<int>(std::floor(c.x())), iy = static_cast<int>(std::floor(c.y())),
-              iz = static_cast<int>(std::floor(c.z()));
-    if (ix < 0 || iy < 0 || iz < 0 || ix >= grid.nx || iy >= grid.ny || iz >= grid.nz) continue;
-    f[(ix * grid.ny + iy) * grid.nz + iz] += 1.0;
+  const double front = palm.z() - grid.depth_mm;
+  for (const auto& p : points) {
+    const Eigen::Vector3d q = cam0.R * p.world.cast<double>() + cam0.t;
+    if (p.moving) {
+      const Eigen::Vector3d c = (q - palm).cwiseQuotient(cell) + half;
+      const int ix = static_cast<int>(std::floor(c.x())), iy = static_cast<int>(std::floor(c.y())),
+                iz = static_cast<int>(std::floor(c.z()));
+      if (ix < 0 || iy < 0 || iz < 0 || ix >= grid.nx || iy >= grid.ny || iz >= grid.nz) continue;
+      const int k = (ix * grid.ny + iy) * grid.nz + iz;
+      f[k] += 1.0;
+      if (!(p.image_change < halo_change)) f[cells + k] += 1.0;
+    } else if (q.z() > 0.0 && q.z() < front) {
+      const double scale = palm.z() / q.z();  // along cam0's ray to the palm's depth
+      const int ix = static_cast<int>(std::floor((q.x() * scale - palm.x()) / grid.lateral_mm + half.x()));
+      const int iy = static_cast<int>(std::floor((q.y() * scale - palm.y()) / grid.lateral_mm + half.y()));
+      if (ix < 0 || iy < 0 || ix >= grid.nx || iy >= grid.ny) continue;
+      f[occluders + ix * grid.ny + iy] += 1.0;
+    }
   }
-  for (int k = 0; k < grid.cells(); ++k) f[k] = std::log1p(f[k]);
-  f.segment<3>(grid.cells()) = cam0_R * axis;
-  f[grid.cells() + 3] = 1.0;
+  const int state = occluders + grid.nx * grid.ny;
+  for (int k = 0; k < state; ++k) f[k] = std::log1p(f[k]);
+  f.segment<3>(state) = cam0.R * hand.axis;
+  f[state + 3] = std::min(1.0, hand.hidden_steps / 30.0);
+  f[state + 4] = hand.shift_residual_mm / 100.0;
+  f[state + 5] = 1.0;
   return f;
 }
 

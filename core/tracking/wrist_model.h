@@ -17,28 +17,46 @@
 #include <string>
 #include <vector>
 
+#include "core/geometry/camera.h"
+#include "core/sceneflow/scene_flow.h"
+
 namespace triact {
 
-inline constexpr int kWristModelVersion = 1;
+// 2: the grid of the moving points that are not halo, the occluders' grid, the hand's state.
+inline constexpr int kWristModelVersion = 2;
 
-// The grid around the palm: nx x ny cells laterally (cam0's x, y), nz in depth, centred on it.
+// The grids around the palm: nx x ny cells laterally (cam0's x, y), nz in depth, centred on it.
 struct WristGrid {
   int nx = 7, ny = 7, nz = 3;
   double lateral_mm = 35.0, depth_mm = 60.0;
   int cells() const { return nx * ny * nz; }
-  int features() const { return cells() + 4; }  // cells, the axis (3), a constant
+  // The moving points' cells, those of the moving points that are not halo, the occluders'
+  // (nx x ny), the axis (3), the hand's hidden steps and mean-shift residual, a constant.
+  int features() const { return 2 * cells() + nx * ny + 6; }
 };
 
-// One frame's features: log(1 + points) per cell, the hand's axis (palm towards wrist), 1; all in
-// cam0's axes (`cam0_R`: world to cam0).
-Eigen::VectorXd wristFeatures(const WristGrid& grid, const Eigen::Vector3d& palm, const Eigen::Vector3d& axis,
-                              const std::vector<Eigen::Vector3f>& moving_points, const Eigen::Matrix3d& cam0_R);
+// What the tracker knows of the hand in a frame.
+struct WristState {
+  Eigen::Vector3d palm = Eigen::Vector3d::Zero();
+  Eigen::Vector3d axis = Eigen::Vector3d::UnitY();  // unit, palm towards wrist
+  int hidden_steps = 0;                             // steps without moving points under its kernel
+  double shift_residual_mm = 0.0;                   // how far its recent mean shifts went from their start
+};
+
+// One frame's features, in cam0's axes: log(1 + points) per cell of the moving points, of the
+// moving points that are not halo (image_change of at least `halo_change`, see
+// TrackerOptions::hand_halo_change), and of the still points in front of the palm by more than
+// a depth cell (an occluder: the palm may be hidden behind it), each seen along cam0's ray at
+// the palm's depth; the hand's axis; its hidden steps (/30, at most 1) and mean-shift residual
+// (/100 mm); 1.
+Eigen::VectorXd wristFeatures(const WristGrid& grid, const WristState& hand, const std::vector<ScenePoint>& points,
+                              double halo_change, const Camera& cam0);
 
 struct WristForestOptions {
   int trees = 40;
   int max_depth = 10;
   int min_samples = 20;      // per split
-  int active_features = 30;  // tried per split
+  int active_features = 100;  // tried per split
 };
 
 class WristModel {

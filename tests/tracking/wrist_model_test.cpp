@@ -15,30 +15,56 @@ namespace {
 
 namespace fs = std::filesystem;
 
+ScenePoint point(double x, double y, double z, bool moving, float image_change = 5.0f) {
+  ScenePoint p;
+  p.world = Eigen::Vector3f(static_cast<float>(x), static_cast<float>(y), static_cast<float>(z));
+  p.moving = moving;
+  p.image_change = image_change;
+  return p;
+}
+
 TEST(WristModel, FeaturesCountThePointsPerCellInCam0sAxes) {
   const WristGrid grid;  // 7 x 7 x 3 cells of 35 x 35 x 60 mm, centred on the palm
-  const Eigen::Vector3d palm(100, 200, 3000), axis(0, -1, 0);
-  // Three points in the palm's own cell, one a cell to cam0's right, one outside the grid.
-  const std::vector<Eigen::Vector3f> points = {
-      {100, 200, 3000}, {110, 190, 3010}, {90, 210, 2990}, {140, 200, 3000}, {100, 200, 3500}};
-  const Eigen::VectorXd f = wristFeatures(grid, palm, axis, points, Eigen::Matrix3d::Identity());
+  WristState hand;
+  hand.palm = Eigen::Vector3d(100, 200, 3000);
+  hand.axis = Eigen::Vector3d(0, -1, 0);
+  hand.hidden_steps = 15;
+  hand.shift_residual_mm = 20.0;
+  // Three moving points in the palm's own cell (one of them halo), one a cell to cam0's right,
+  // one outside the grid; a still point in front of the palm (an occluder, seen along cam0's ray
+  // at the palm's depth: at x 50 and 1500 mm it lies on the ray through x 100 at 3000 mm), and
+  // one behind it.
+  const std::vector<ScenePoint> points = {point(100, 200, 3000, true),      point(110, 190, 3010, true),
+                                          point(90, 210, 2990, true, 1.0f), point(140, 200, 3000, true),
+                                          point(100, 200, 3500, true),      point(50, 100, 1500, false),
+                                          point(100, 200, 3400, false)};
+  Camera cam0;
+  const Eigen::VectorXd f = wristFeatures(grid, hand, points, 1.4, cam0);
   ASSERT_EQ(f.size(), grid.features());
-  auto cell = [&](int x, int y, int z) { return f[(x * grid.ny + y) * grid.nz + z]; };
-  EXPECT_NEAR(cell(3, 3, 1), std::log1p(3.0), 1e-12);
-  EXPECT_NEAR(cell(4, 3, 1), std::log1p(1.0), 1e-12);
-  EXPECT_NEAR(f.head(grid.cells()).sum(), std::log1p(3.0) + std::log1p(1.0), 1e-12);
-  EXPECT_EQ(f.segment<3>(grid.cells()), axis);
-  EXPECT_EQ(f[grid.cells() + 3], 1.0);
+  const int cells = grid.cells();
+  auto cell = [&](int x, int y, int z) { return (x * grid.ny + y) * grid.nz + z; };
+  EXPECT_NEAR(f[cell(3, 3, 1)], std::log1p(3.0), 1e-12);
+  EXPECT_NEAR(f[cell(4, 3, 1)], std::log1p(1.0), 1e-12);
+  EXPECT_NEAR(f.head(cells).sum(), std::log1p(3.0) + std::log1p(1.0), 1e-12);
+  EXPECT_NEAR(f[cells + cell(3, 3, 1)], std::log1p(2.0), 1e-12);  // not the halo point
+  EXPECT_NEAR(f.segment(cells, cells).sum(), std::log1p(2.0) + std::log1p(1.0), 1e-12);
+  const int occluders = 2 * cells;
+  EXPECT_NEAR(f[occluders + 3 * grid.ny + 3], std::log1p(1.0), 1e-12);
+  EXPECT_NEAR(f.segment(occluders, grid.nx * grid.ny).sum(), std::log1p(1.0), 1e-12);
+  const int state = occluders + grid.nx * grid.ny;
+  EXPECT_EQ(f.segment<3>(state), hand.axis);
+  EXPECT_NEAR(f[state + 3], 0.5, 1e-12);
+  EXPECT_NEAR(f[state + 4], 0.2, 1e-12);
+  EXPECT_EQ(f[state + 5], 1.0);
 
   // A camera turned 90 degrees about its depth axis: the point to the world's right is in
   // another cell, and the axis is turned with it.
-  const Eigen::Matrix3d R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
-  const Eigen::VectorXd g = wristFeatures(grid, palm, axis, points, R);
-  const Eigen::Vector3d moved = R * Eigen::Vector3d(40, 0, 0);  // (0, 40, 0): a cell down in cam0's image
-  ASSERT_NEAR(moved.y(), 40.0, 1e-9);
-  EXPECT_NEAR(g[(3 * grid.ny + 4) * grid.nz + 1], std::log1p(1.0), 1e-12);
-  EXPECT_NEAR(g[(4 * grid.ny + 3) * grid.nz + 1], 0.0, 1e-12);
-  EXPECT_TRUE(g.segment<3>(grid.cells()).isApprox(R * axis));
+  cam0.R = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  const Eigen::VectorXd g = wristFeatures(grid, hand, points, 1.4, cam0);
+  ASSERT_NEAR((cam0.R * Eigen::Vector3d(40, 0, 0)).y(), 40.0, 1e-9);  // a cell down in cam0's image
+  EXPECT_NEAR(g[cell(3, 4, 1)], std::log1p(1.0), 1e-12);
+  EXPECT_NEAR(g[cell(4, 3, 1)], 0.0, 1e-12);
+  EXPECT_TRUE(g.segment<3>(state).isApprox(cam0.R * hand.axis));
 }
 
 TEST(WristModel, FitLearnsTheErrorFromTheFeaturesAndRoundTripsThroughItsFile) {
@@ -55,7 +81,9 @@ TEST(WristModel, FitLearnsTheErrorFromTheFeaturesAndRoundTripsThroughItsFile) {
     for (int k = 0; k < grid.features(); ++k) x(i, k) = k == grid.cells() + 3 ? 1.0 : u(rng);
     y.row(i) = error(x.row(i).transpose()).transpose();
   }
-  WristModel m = WristModel::fit(grid, x, y);
+  WristForestOptions options;
+  options.active_features = 80;  // of 349, two of which tell
+  WristModel m = WristModel::fit(grid, x, y, options);
   EXPECT_EQ(m.samples, n);
   double off = 0.0;
   Eigen::VectorXd probe(grid.features());
@@ -92,10 +120,10 @@ TEST(WristModel, LoadRejectsAnotherFormatOrVersionAndMissingWeightsNamingTheFile
     }
   };
   expectError("%YAML:1.0\nformat: \"triact-model\"\nversion: 1\n", "triact-wrist-model");
-  expectError("%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 2\n", "version");
-  expectError("%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 1\n", "grid");
+  expectError("%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 1\n", "version");
+  expectError("%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 2\n", "grid");
   expectError(
-      "%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 1\ngrid: {nx: 7, ny: 7, nz: 3, lateral_mm: 35, "
+      "%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 2\ngrid: {nx: 7, ny: 7, nz: 3, lateral_mm: 35, "
       "depth_mm: 60}\n",
       "forest_x");
   expectError("not yaml: [", "");
