@@ -50,6 +50,7 @@ int runTrainWrist(const TrainWristCommand& cmd, bool progress, std::ostream& out
   if (!(cmd.max_error_mm > 0.0)) throw Error("train-wrist: --max-error must be > 0");
   PipelineOptions options = cmd.options;
   options.wrist_model.reset();  // learn the error of the uncorrected estimate
+  options.wrist_samples = true;
   const WristGrid grid;
   std::vector<Eigen::VectorXd> features;
   std::vector<Eigen::Vector3d> errors;

@@ -43,6 +43,7 @@ RunResult RunController::run(const Progress& progress) {
   SceneFlow sceneflow(seq.rig(), options_.sceneflow);
   Tracker tracker(seq.rig(), options_.tracker);
   tracker.setWristModel(options_.wrist_model);
+  tracker.setRecordWristFeatures(options_.wrist_samples);
   if (hand_.mode == HandSelection::Mode::kPoint) {
     tracker.setHandSeed(hand_.point);
   } else {
@@ -83,7 +84,7 @@ RunResult RunController::run(const Progress& progress) {
     for (const auto& t : tf.tracks) result.tracks.push_back(roundedAsWritten(TrackRecord{frame, t.id, t.ellipsoid}));
     if (tf.hand) {
       result.hand.push_back(roundedAsWritten(HandRecord{frame, tf.hand_track, *tf.hand, tf.hand_reinitialised}));
-      result.wrist_samples.push_back({frame, *tf.raw_hand, tf.wrist_features});
+      if (options_.wrist_samples) result.wrist_samples.push_back({frame, *tf.raw_hand, tf.wrist_features});
     }
     if (recogniser) {
       const TrackRecord* rows = result.tracks.data();

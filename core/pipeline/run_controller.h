@@ -44,6 +44,7 @@ struct PipelineOptions {
   // options.yaml.
   std::shared_ptr<const WristModel> wrist_model;
   std::string wrist_model_path;
+  bool wrist_samples = false;  // RunResult::wrist_samples are recorded (for `triact train-wrist`)
   void check() const {
     sceneflow.check();
     tracker.check();
@@ -88,7 +89,7 @@ struct WristSample {
 
 struct RunResult {
   std::vector<TrackRow> tracks;
-  std::vector<WristSample> wrist_samples;  // every frame with a hand
+  std::vector<WristSample> wrist_samples;  // every frame with a hand, with PipelineOptions::wrist_samples
   std::vector<HandRow> hand;
   std::vector<RecognitionFrame> recognition;  // stage 3, when a model was given
   std::vector<std::string> classes;           // of the model, for recognition.csv

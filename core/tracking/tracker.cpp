@@ -543,12 +543,13 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
   if (hand_id_ >= 0) {
     out.hand_track = hand_id_;
     out.raw_hand = palm_ + options_.wrist_offset_mm * hand_axis_;
-    const WristGrid grid = wrist_model_ ? wrist_model_->grid() : WristGrid{};
-    const Eigen::Matrix3d& cam0_R = rig_.cam(0).R;
-    out.wrist_features = wristFeatures(grid, {palm_, hand_axis_, hidden_steps_, shift_residual_mm_}, sf.points,
-                                       options_.hand_halo_change, rig_.cam(0));
     out.hand = *out.raw_hand;
-    if (wrist_model_) *out.hand += cam0_R.transpose() * wrist_model_->correction(out.wrist_features);
+    if (wrist_model_ || record_wrist_features_) {
+      const WristGrid grid = wrist_model_ ? wrist_model_->grid() : WristGrid{};
+      out.wrist_features = wristFeatures(grid, {palm_, hand_axis_, hidden_steps_, shift_residual_mm_}, sf.points,
+                                         options_.hand_halo_change, rig_.cam(0));
+    }
+    if (wrist_model_) *out.hand += rig_.cam(0).R.transpose() * wrist_model_->correction(out.wrist_features);
   }
   out.tracks = tracks_;
   return out;

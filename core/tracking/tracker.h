@@ -216,7 +216,8 @@ struct TrackerFrame {
   int hand_track = -1;                 // id of the hand's track, -1: none
   std::optional<Eigen::Vector3d> hand;      // estimated wrist (world, mm), corrected by the wrist model
   std::optional<Eigen::Vector3d> raw_hand;  // ... before the wrist model's correction
-  Eigen::VectorXd wrist_features;           // the wrist model's features of this frame (with a hand)
+  Eigen::VectorXd wrist_features;           // the wrist model's features (with a hand and a model, or
+                                            // with setRecordWristFeatures)
   bool hand_reinitialised = false;
   std::vector<int> born, deleted;      // track ids
 };
@@ -243,6 +244,9 @@ class Tracker {
   void handOver(int track_id) { pending_handover_ = track_id; }
   // The wrist estimate is corrected by this model (null: not corrected; see WristModel).
   void setWristModel(std::shared_ptr<const WristModel> model) { wrist_model_ = std::move(model); }
+  // TrackerFrame::wrist_features are computed in every frame with a hand, also without a model
+  // (for `triact train-wrist`); otherwise only with one (a pass over all of a frame's points).
+  void setRecordWristFeatures(bool on) { record_wrist_features_ = on; }
 
  private:
   // The frame's moving points, what the hand's step needs of them.
@@ -322,6 +326,7 @@ class Tracker {
   double shift_residual_mm_ = 0.0;
   double still_change_ = 0.0;
   std::shared_ptr<const WristModel> wrist_model_;
+  bool record_wrist_features_ = false;
   std::shared_ptr<OpticalFlow> hand_flow_;  // hand_fine_flow's
   cv::Mat previous_image_;                  // cam0's, the previous step's
 };

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <filesystem>
 #include <opencv2/core.hpp>
+#include <opencv2/core/eigen.hpp>
 
 #include "core/io/csv.h"
 #include "core/util/error.h"
@@ -63,15 +64,15 @@ WristModel WristModel::fit(const WristGrid& grid, const Eigen::MatrixXd& feature
     throw Error("wrist model: features and errors do not match the grid");
   if (options.trees < 1 || options.max_depth < 1 || options.min_samples < 1 || options.active_features < 1)
     throw Error("wrist model: trees, depth, samples per split and features per split must be >= 1");
-  cv::Mat x(static_cast<int>(features.rows()), grid.features(), CV_32F);
-  for (int r = 0; r < x.rows; ++r)
-    for (int c = 0; c < x.cols; ++c) x.at<float>(r, c) = static_cast<float>(features(r, c));
+  cv::Mat x, y;
+  cv::eigen2cv(features, x);
+  x.convertTo(x, CV_32F);
   WristModel m;
   m.grid_ = grid;
   m.samples = static_cast<int>(features.rows());
   for (int axis = 0; axis < 3; ++axis) {
-    cv::Mat y(x.rows, 1, CV_32F);
-    for (int r = 0; r < x.rows; ++r) y.at<float>(r, 0) = static_cast<float>(errors(r, axis));
+    cv::eigen2cv(Eigen::MatrixXd(errors.col(axis)), y);
+    y.convertTo(y, CV_32F);
     auto forest = cv::ml::RTrees::create();
     forest->setMaxDepth(options.max_depth);
     forest->setMinSampleCount(options.min_samples);
