@@ -30,9 +30,16 @@ Eigen::VectorXd wristFeatures(const WristGrid& grid, const WristState& hand, con
   const Eigen::Vector3d half(0.5 * grid.nx, 0.5 * grid.ny, 0.5 * grid.nz);
   const Eigen::Vector3d cell(grid.lateral_mm, grid.lateral_mm, grid.depth_mm);
   const double front = palm.z() - grid.depth_mm;
+  const int coarse = grid.features() - grid.coarse * grid.coarse;
+  const double coarse_half = 0.5 * grid.coarse, depth_reach = half.z() * grid.depth_mm;
   for (const auto& p : points) {
     const Eigen::Vector3d q = cam0.R * p.world.cast<double>() + cam0.t;
     if (p.moving) {
+      if (!(p.image_change < halo_change) && std::abs(q.z() - palm.z()) < depth_reach) {
+        const int cx = static_cast<int>(std::floor((q.x() - palm.x()) / grid.coarse_mm + coarse_half));
+        const int cy = static_cast<int>(std::floor((q.y() - palm.y()) / grid.coarse_mm + coarse_half));
+        if (cx >= 0 && cy >= 0 && cx < grid.coarse && cy < grid.coarse) f[coarse + cx * grid.coarse + cy] += 1.0;
+      }
       const Eigen::Vector3d c = (q - palm).cwiseQuotient(cell) + half;
       const int ix = static_cast<int>(std::floor(c.x())), iy = static_cast<int>(std::floor(c.y())),
                 iz = static_cast<int>(std::floor(c.z()));
@@ -54,6 +61,7 @@ Eigen::VectorXd wristFeatures(const WristGrid& grid, const WristState& hand, con
   f[state + 3] = std::min(1.0, hand.hidden_steps / 30.0);
   f[state + 4] = hand.shift_residual_mm / 100.0;
   f[state + 5] = 1.0;
+  for (int k = coarse; k < f.size(); ++k) f[k] = std::log1p(f[k]);
   return f;
 }
 
@@ -103,7 +111,7 @@ void WristModel::save(const std::string& path) const {
   fs << "grid"
      << "{"
      << "nx" << grid_.nx << "ny" << grid_.ny << "nz" << grid_.nz << "lateral_mm" << grid_.lateral_mm << "depth_mm"
-     << grid_.depth_mm << "}";
+     << grid_.depth_mm << "coarse" << grid_.coarse << "coarse_mm" << grid_.coarse_mm << "}";
   fs << "samples" << samples << "trained_from"
      << "[";
   for (const auto& name : trained_from) fs << name;
@@ -137,9 +145,12 @@ WristModel WristModel::load(const std::string& path) {
     m.grid_.nz = static_cast<int>(g["nz"]);
     m.grid_.lateral_mm = static_cast<double>(g["lateral_mm"]);
     m.grid_.depth_mm = static_cast<double>(g["depth_mm"]);
+    m.grid_.coarse = g["coarse"].empty() ? -1 : static_cast<int>(g["coarse"]);
+    m.grid_.coarse_mm = static_cast<double>(g["coarse_mm"]);
     if (m.grid_.nx < 1 || m.grid_.ny < 1 || m.grid_.nz < 1 || m.grid_.cells() > 100000 || !(m.grid_.lateral_mm > 0.0) ||
-        !(m.grid_.depth_mm > 0.0))
-      throw keyError(path, "grid", "expected 1 to 100000 cells of a positive size");
+        !(m.grid_.depth_mm > 0.0) || m.grid_.coarse < 0 || m.grid_.coarse > 100 ||
+        (m.grid_.coarse > 0 && !(m.grid_.coarse_mm > 0.0)))
+      throw keyError(path, "grid", "expected 1 to 100000 cells of a positive size, and 0 to 100 coarse cells a side");
     m.samples = fs["samples"].empty() ? 0 : static_cast<int>(fs["samples"]);
     for (const auto& name : fs["trained_from"]) m.trained_from.push_back(name.string());
     for (int axis = 0; axis < 3; ++axis) {

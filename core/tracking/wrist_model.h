@@ -23,16 +23,24 @@
 namespace triact {
 
 // 2: the grid of the moving points that are not halo, the occluders' grid, the hand's state.
-inline constexpr int kWristModelVersion = 2;
+// 3: a coarse grid around the fine one.
+inline constexpr int kWristModelVersion = 3;
 
-// The grids around the palm: nx x ny cells laterally (cam0's x, y), nz in depth, centred on it.
+// The grids around the palm: nx x ny cells laterally (cam0's x, y), nz in depth, centred on it;
+// and a coarse one, coarse x coarse cells of coarse_mm laterally over the fine grid's depth.
+// The fine grid reaches 122 mm from the palm; a palm left on the forearm below a hand raised
+// to the face, or pointing up at a screw, lies 180-190 mm from the wrist (track_06, track_09),
+// and what tells that case is the hand beyond.
 struct WristGrid {
   int nx = 7, ny = 7, nz = 3;
   double lateral_mm = 35.0, depth_mm = 60.0;
+  int coarse = 5;
+  double coarse_mm = 80.0;
   int cells() const { return nx * ny * nz; }
   // The moving points' cells, those of the moving points that are not halo, the occluders'
-  // (nx x ny), the axis (3), the hand's hidden steps and mean-shift residual, a constant.
-  int features() const { return 2 * cells() + nx * ny + 6; }
+  // (nx x ny), the axis (3), the hand's hidden steps and mean-shift residual, a constant, and
+  // the coarse grid's cells of the moving points that are not halo.
+  int features() const { return 2 * cells() + nx * ny + 6 + coarse * coarse; }
 };
 
 // What the tracker knows of the hand in a frame.
@@ -48,7 +56,7 @@ struct WristState {
 // TrackerOptions::hand_halo_change), and of the still points in front of the palm by more than
 // a depth cell (an occluder: the palm may be hidden behind it), each seen along cam0's ray at
 // the palm's depth; the hand's axis; its hidden steps (/30, at most 1) and mean-shift residual
-// (/100 mm); 1.
+// (/100 mm); 1; log(1 + points) per coarse cell of the moving points that are not halo.
 Eigen::VectorXd wristFeatures(const WristGrid& grid, const WristState& hand, const std::vector<ScenePoint>& points,
                               double halo_change, const Camera& cam0);
 

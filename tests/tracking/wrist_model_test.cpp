@@ -56,6 +56,14 @@ TEST(WristModel, FeaturesCountThePointsPerCellInCam0sAxes) {
   EXPECT_NEAR(f[state + 3], 0.5, 1e-12);
   EXPECT_NEAR(f[state + 4], 0.2, 1e-12);
   EXPECT_EQ(f[state + 5], 1.0);
+  // The coarse grid, 5 x 5 cells of 80 mm (the palm's own cell (2, 2) spans -40 to 40 mm):
+  // the two points there that are not halo, the one 40 mm to the right in the next; the one
+  // 500 mm behind is beyond the fine grid's depth, and still points do not count.
+  const int coarse = state + 6;
+  ASSERT_EQ(f.size(), coarse + 25);
+  EXPECT_NEAR(f[coarse + 2 * 5 + 2], std::log1p(2.0), 1e-12);
+  EXPECT_NEAR(f[coarse + 3 * 5 + 2], std::log1p(1.0), 1e-12);
+  EXPECT_NEAR(f.tail(25).sum(), std::log1p(2.0) + std::log1p(1.0), 1e-12);
 
   // A camera turned 90 degrees about its depth axis: the point to the world's right is in
   // another cell, and the axis is turned with it.
@@ -82,7 +90,7 @@ TEST(WristModel, FitLearnsTheErrorFromTheFeaturesAndRoundTripsThroughItsFile) {
     y.row(i) = error(x.row(i).transpose()).transpose();
   }
   WristForestOptions options;
-  options.active_features = 80;  // of 349, two of which tell
+  options.active_features = 80;  // of 374, two of which tell
   WristModel m = WristModel::fit(grid, x, y, options);
   EXPECT_EQ(m.samples, n);
   double off = 0.0;
@@ -101,6 +109,9 @@ TEST(WristModel, FitLearnsTheErrorFromTheFeaturesAndRoundTripsThroughItsFile) {
   EXPECT_TRUE(loaded.correction(probe).isApprox(m.correction(probe), 1e-6));
   EXPECT_EQ(loaded.trained_from, m.trained_from);
   EXPECT_EQ(loaded.samples, n);
+  EXPECT_EQ(loaded.grid().features(), grid.features());
+  EXPECT_EQ(loaded.grid().coarse, grid.coarse);
+  EXPECT_EQ(loaded.grid().coarse_mm, grid.coarse_mm);
   fs::remove(file);
 
   EXPECT_THROW(WristModel::fit(grid, Eigen::MatrixXd(0, grid.features()), Eigen::MatrixXd(0, 3)), Error);
@@ -120,11 +131,15 @@ TEST(WristModel, LoadRejectsAnotherFormatOrVersionAndMissingWeightsNamingTheFile
     }
   };
   expectError("%YAML:1.0\nformat: \"triact-model\"\nversion: 1\n", "triact-wrist-model");
-  expectError("%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 1\n", "version");
-  expectError("%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 2\n", "grid");
+  expectError("%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 2\n", "version");
+  expectError("%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 3\n", "grid");
   expectError(
-      "%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 2\ngrid: {nx: 7, ny: 7, nz: 3, lateral_mm: 35, "
+      "%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 3\ngrid: {nx: 7, ny: 7, nz: 3, lateral_mm: 35, "
       "depth_mm: 60}\n",
+      "grid");  // no coarse grid
+  expectError(
+      "%YAML:1.0\nformat: \"triact-wrist-model\"\nversion: 3\ngrid: {nx: 7, ny: 7, nz: 3, lateral_mm: 35, "
+      "depth_mm: 60, coarse: 5, coarse_mm: 80}\n",
       "forest_x");
   expectError("not yaml: [", "");
   fs::remove(file);
