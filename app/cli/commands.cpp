@@ -220,6 +220,10 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   run->add_option("--wrist-model", run_cmd.wrist_model,
                   "The wrist estimate's learned correction (default: resources/hand/wrist_model.yaml, trained with "
                   "triact train-wrist on synthetic sequences of their own; 'none': uncorrected)");
+  run->add_flag("--hand-trace", run_cmd.options.hand_trace,
+                "Also write hand_trace.csv: the hand's step in every frame (its palm before, the flow's step, where "
+                "its mean shift converged, the checks that held or cut it, the palm after, its axis, the wrist "
+                "before and after the wrist model), to see why a hand was lost");
   // The tunable options, from the table the workbench's Options panel uses too.
   addTableOptions(run, nullptr, [&run_cmd](const PipelineOptionField& f, double v) { f.set(run_cmd.options, v); });
   run->add_flag("--progress", progress, "Show progress on stderr");

@@ -85,6 +85,8 @@ RunResult RunController::run(const Progress& progress) {
     if (tf.hand) {
       result.hand.push_back(roundedAsWritten(HandRecord{frame, tf.hand_track, *tf.hand, tf.hand_reinitialised}));
       if (options_.wrist_samples) result.wrist_samples.push_back({frame, *tf.raw_hand, tf.wrist_features});
+      if (options_.hand_trace && tf.hand_step)
+        result.hand_trace.push_back({frame, tf.hand_track, *tf.hand_step, *tf.raw_hand, *tf.hand});
     }
     if (recogniser) {
       const TrackRecord* rows = result.tracks.data();
@@ -127,6 +129,33 @@ void writeRecognitionResult(const std::string& dir, const std::vector<std::strin
   writeFileAtomic((std::filesystem::path(dir) / "recognition.csv").string(), rec);
   writeLabels((std::filesystem::path(dir) / "segments.csv").string(),
               segmentsFromFrames(frames, 6, window / 2, window));
+}
+
+void writeHandTraceCsv(const std::string& path, const std::vector<HandTraceRow>& rows) {
+  std::string csv =
+      "frame,track_id,start_x,start_y,start_z,flow_x,flow_y,flow_z,shift_found,shift_x,shift_y,shift_z,near_start,"
+      "probe,held_still,speed_limited,palm_x,palm_y,palm_z,axis_x,axis_y,axis_z,hidden_steps,shift_residual,"
+      "raw_wrist_x,raw_wrist_y,raw_wrist_z,wrist_x,wrist_y,wrist_z\n";
+  auto add = [&csv](const Eigen::Vector3d& v, double scale) {
+    for (int k = 0; k < 3; ++k) csv += "," + formatRounded(v[k], scale);
+  };
+  for (const auto& r : rows) {
+    const HandStep& s = r.step;
+    csv += std::to_string(r.frame) + "," + std::to_string(r.track_id);
+    add(s.start, 10);
+    add(s.flow, 10);
+    csv += s.shift_found ? ",1" : ",0";
+    add(s.shift, 10);
+    csv += "," + std::to_string(s.near_start) + (s.probe ? ",1" : ",0") + (s.held_still ? ",1" : ",0") +
+           (s.speed_limited ? ",1" : ",0");
+    add(s.palm, 10);
+    add(s.axis, 1e4);
+    csv += "," + std::to_string(s.hidden_steps) + "," + formatRounded(s.shift_residual_mm, 10);
+    add(r.raw_wrist, 10);
+    add(r.wrist, 10);
+    csv += "\n";
+  }
+  writeFileAtomic(path, csv);
 }
 
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& o,
@@ -209,6 +238,13 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
   }
   writeTracksCsv((std::filesystem::path(dir) / "tracks.csv").string(), result.tracks);
   writeHandCsv((std::filesystem::path(dir) / "hand.csv").string(), result.hand);
+  const std::string trace = (std::filesystem::path(dir) / "hand_trace.csv").string();
+  if (o.hand_trace) {
+    writeHandTraceCsv(trace, result.hand_trace);
+  } else {
+    std::error_code ec;  // an earlier run's trace would not fit these tracks
+    std::filesystem::remove(trace, ec);
+  }
   writeFileAtomic((std::filesystem::path(dir) / "options.yaml").string(), opt.str());
 }
 

@@ -348,8 +348,11 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
   // where the hand's own point-cloud mean shift converges. Without moving points under the
   // kernel the hand holds still, and its depth is re-measured, or it has gone: it stays.
   const Eigen::Vector3d start = palm_;
+  HandStep& record = hand_step_.emplace();
+  record.start = start;
   FlowStep flow;
   if (options_.hand_flow && dt_s > 0.0) flow = flowDisplacement(moving, dt_s);
+  record.flow = flow.displacement;
   palm_ += flow.displacement;
   HandShift shift = handMeanShift(palm_, model, moving, flow.lateral_velocity);
   // A shift that starts without the hand's points around the palm (hand_start_radius_mm) came
@@ -366,8 +369,14 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
     }
   }
   // A palm left on the forearm: the hand may lie further down (hand_probe_mm).
+  record.near_start = shift.near_start;
   if (shift.found && options_.hand_probe_mm > 0.0)
-    if (const auto further = distalProbe(shift.palm, model, moving, flow.lateral_velocity)) shift.palm = *further;
+    if (const auto further = distalProbe(shift.palm, model, moving, flow.lateral_velocity)) {
+      shift.palm = *further;
+      record.probe = true;
+    }
+  record.shift_found = shift.found;
+  record.shift = shift.found ? shift.palm : start;
   bool observed = shift.found;
   if (shift.found) {
     shift_residual_mm_ = 0.5 * shift_residual_mm_ + 0.5 * (shift.palm - palm_).norm();
@@ -381,14 +390,22 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
     still_change_ = *change;
     hidden_steps_ = 0;
     observed = true;
+    record.held_still = true;
   } else {
     ++hidden_steps_;
   }
   // No faster than a hand moves (after a gap, dt_s = 0: however far).
   const Eigen::Vector3d moved = palm_ - start;
   const double max_step = maxHandStep(dt_s);
-  if (dt_s > 0.0 && moved.norm() > max_step) palm_ = start + moved * (max_step / moved.norm());
+  if (dt_s > 0.0 && moved.norm() > max_step) {
+    palm_ = start + moved * (max_step / moved.norm());
+    record.speed_limited = true;
+  }
   e.center = palm_;
+  record.palm = palm_;
+  record.axis = hand_axis_;
+  record.hidden_steps = hidden_steps_;
+  record.shift_residual_mm = shift_residual_mm_;
   return observed;
 }
 
@@ -421,6 +438,7 @@ Track& Tracker::startTrack(const Ellipsoid& e, const std::array<cv::Mat, 3>& ima
 
 void Tracker::adoptHand(Track& t, bool reinitialised, TrackerFrame& out) {
   hand_id_ = t.id;
+  hand_step_.reset();  // that step was not the hand's
   t.ellipsoid.axes = options_.hand_axes_mm;
   palm_ = t.ellipsoid.center;
   hidden_steps_ = 0;
@@ -434,6 +452,7 @@ void Tracker::adoptHand(Track& t, bool reinitialised, TrackerFrame& out) {
 TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3>& images) {
   TrackerFrame out;
   out.frame = sf.frame;
+  hand_step_.reset();
   // The moving points with their grey values, for the point-cloud stage.
   MovingPoints moving;
   for (const auto& p : sf.points)
@@ -542,6 +561,7 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
   pending_handover_ = -1;
   if (hand_id_ >= 0) {
     out.hand_track = hand_id_;
+    out.hand_step = hand_step_;
     out.raw_hand = palm_ + options_.wrist_offset_mm * hand_axis_;
     out.hand = *out.raw_hand;
     if (wrist_model_ || record_wrist_features_) {

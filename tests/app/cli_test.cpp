@@ -9,6 +9,7 @@
 
 #include "app/cli/commands.h"
 #include "core/eval/tracking_eval.h"
+#include "core/io/csv.h"
 #include "core/io/pfm.h"
 #include "core/io/ply.h"
 #include "core/io/sequence.h"
@@ -269,9 +270,46 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   EXPECT_NE(options.find("wrist_model: \"" + std::string(TRIACT_SOURCE_DIR) + "/resources/hand/wrist_model.yaml\""),
             std::string::npos)
       << options;
-  ASSERT_EQ(run({"run", seq, "--model", "none", "--wrist-model", "none", "--out", dir.file("raw")}).status, 0);
-  const double raw = scoreTracking("seq", readHandCsv(dir.file("raw/hand.csv")), sequence->groundTruth()).mean_error_mm;
+  ASSERT_EQ(
+      run({"run", seq, "--model", "none", "--wrist-model", "none", "--out", dir.file("raw"), "--hand-trace"}).status,
+      0);
+  const auto raw_hand = readHandCsv(dir.file("raw/hand.csv"));
+  const double raw = scoreTracking("seq", raw_hand, sequence->groundTruth()).mean_error_mm;
   EXPECT_LT(score.mean_error_mm, raw - 10.0) << raw << " -> " << score.mean_error_mm;
+  // --hand-trace: a row per step of the hand, from the second frame (in the first its track was
+  // chosen); each step starts where the one before left the palm, and the palm and axis give
+  // the wrist (75 mm up the axis), here uncorrected: hand.csv's. Without it, no trace (an
+  // earlier run's is removed).
+  const std::vector<std::string> header = {
+      "frame",       "track_id",    "start_x",     "start_y", "start_z",    "flow_x", "flow_y",       "flow_z",
+      "shift_found", "shift_x",     "shift_y",     "shift_z", "near_start", "probe",  "held_still",   "speed_limited",
+      "palm_x",      "palm_y",      "palm_z",      "axis_x",  "axis_y",     "axis_z", "hidden_steps", "shift_residual",
+      "raw_wrist_x", "raw_wrist_y", "raw_wrist_z", "wrist_x", "wrist_y",    "wrist_z"};
+  std::vector<std::vector<double>> trace;
+  readCsv(dir.file("raw/hand_trace.csv"), header, [&](int, const std::vector<std::string>& fields) {
+    trace.emplace_back();
+    for (const auto& v : fields) trace.back().push_back(std::stod(v));
+  });
+  ASSERT_EQ(trace.size() + 1, raw_hand.size());
+  int found = 0;
+  for (size_t i = 0; i < trace.size(); ++i) {
+    const auto& t = trace[i];
+    const HandEstimate& h = raw_hand[i + 1];
+    EXPECT_EQ(t[0], h.frame);
+    EXPECT_EQ(t[1], h.track_id);
+    const Eigen::Vector3d palm(t[16], t[17], t[18]), axis(t[19], t[20], t[21]), wrist(t[27], t[28], t[29]);
+    EXPECT_LT((palm + 75.0 * axis - wrist).norm(), 0.2) << "frame " << h.frame;
+    EXPECT_LT((wrist - h.wrist).norm(), 0.1) << "frame " << h.frame;
+    if (i > 0)
+      EXPECT_LT(
+          (Eigen::Vector3d(t[2], t[3], t[4]) - Eigen::Vector3d(trace[i - 1][16], trace[i - 1][17], trace[i - 1][18]))
+              .norm(),
+          0.1);
+    found += t[8] == 1.0;
+  }
+  EXPECT_GT(found, static_cast<int>(trace.size()) / 2) << "the hand's mean shift found it in most frames";
+  ASSERT_EQ(run({"run", seq, "--model", "none", "--out", dir.file("raw"), "--max-frames", "5"}).status, 0);
+  EXPECT_FALSE(fs::exists(dir.file("raw/hand_trace.csv")));
   const Result e = run({"eval", seq, "--json", dir.file("eval.json")});
   ASSERT_EQ(e.status, 0) << e.err;
   EXPECT_NE(e.out.find("Fig. 5"), std::string::npos);

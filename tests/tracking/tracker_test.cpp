@@ -678,11 +678,33 @@ TEST(Tracker, AHandHoldingStillIsObservedAndOneThatHasGoneIsNot) {
   const auto images = test::uniformImages(128);
   TrackerFrame f;
   int frame = 0;
+  // Each step's record (TrackerFrame::hand_step, `triact run --hand-trace`) tells how the palm
+  // moved: from where the last step left it, to the hand track's centre.
+  auto expectStep = [&](const TrackerFrame& now, const Eigen::Vector3d& before, bool found, bool held) {
+    ASSERT_TRUE(now.hand_step) << "frame " << now.frame;
+    const HandStep& s = *now.hand_step;
+    EXPECT_EQ(s.start, before) << "frame " << now.frame;
+    EXPECT_EQ(s.palm, handTrack(now).ellipsoid.center) << "frame " << now.frame;
+    EXPECT_EQ(s.shift_found, found) << "frame " << now.frame;
+    EXPECT_EQ(s.held_still, held) << "frame " << now.frame;
+    EXPECT_FALSE(s.speed_limited);
+    EXPECT_NEAR(s.axis.norm(), 1.0, 1e-9);
+    EXPECT_TRUE((s.palm + o.wrist_offset_mm * s.axis).isApprox(*now.raw_hand, 1e-9)) << "frame " << now.frame;
+  };
   for (; frame < 4; ++frame, w += motion) {
     SceneFlowFrame sf = frameWithObjects(frame, {});
     addArm(sf, w, motion);
+    const std::optional<Eigen::Vector3d> before =
+        f.hand_track >= 0 ? std::optional(handTrack(f).ellipsoid.center) : std::nullopt;
     f = tracker.step(sf, images);
     EXPECT_TRUE(handTrack(f).observed);
+    if (frame == 0) {
+      EXPECT_FALSE(f.hand_step) << "the hand's track was chosen in this step, it did not step as the hand";
+    } else {
+      expectStep(f, *before, true, false);
+      EXPECT_GT(f.hand_step->near_start, o.hand_min_points);
+      EXPECT_NEAR((f.hand_step->flow - motion).norm(), 0.0, 3.0) << "the scene flow's step is the arm's";
+    }
   }
   w -= motion;
   const int hand_id = f.hand_track;
@@ -693,9 +715,12 @@ TEST(Tracker, AHandHoldingStillIsObservedAndOneThatHasGoneIsNot) {
     SceneFlowFrame sf = frameWithObjects(frame, frame == 8 ? std::vector<Eigen::Vector3d>{w + Eigen::Vector3d(210, 75, 0)}
                                                            : std::vector<Eigen::Vector3d>{});
     addArm(sf, w + Eigen::Vector3d(0, 0, 8), none, false);
+    const Eigen::Vector3d before = handTrack(f).ellipsoid.center;
     f = tracker.step(sf, images);
     EXPECT_EQ(f.hand_track, hand_id) << "frame " << frame;
     EXPECT_TRUE(handTrack(f).observed) << "frame " << frame;
+    expectStep(f, before, false, true);
+    EXPECT_EQ(f.hand_step->hidden_steps, 0);
   }
   EXPECT_NEAR(handTrack(f).ellipsoid.center.z(), z + 8.0, 1.0);
   // Gone: its cells see a surface of another grey at its depth, then a wall 200 mm behind. It
@@ -708,10 +733,13 @@ TEST(Tracker, AHandHoldingStillIsObservedAndOneThatHasGoneIsNot) {
     f = tracker.step(sf, gone == 0 ? other_grey : images);
     EXPECT_FALSE(handTrack(f).observed) << "frame " << frame;
     EXPECT_EQ(handTrack(f).ellipsoid.center, held);
+    expectStep(f, held, false, false);
+    EXPECT_EQ(f.hand_step->hidden_steps, gone + 1);
   }
   f = tracker.step(frameWithObjects(frame, {w + Eigen::Vector3d(-210, 75, 0)}), images);
   EXPECT_NE(f.hand_track, hand_id);
   EXPECT_TRUE(f.hand_reinitialised);
+  EXPECT_FALSE(f.hand_step) << "a re-initialised hand's track did not step as the hand";
 }
 
 TEST(Tracker, AHiddenHandWithNoMovingTrackNearIsKeptNotHandedToAFarOne) {
