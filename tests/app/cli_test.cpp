@@ -300,11 +300,10 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
     const Eigen::Vector3d palm(t[16], t[17], t[18]), axis(t[19], t[20], t[21]), wrist(t[27], t[28], t[29]);
     EXPECT_LT((palm + 75.0 * axis - wrist).norm(), 0.2) << "frame " << h.frame;
     EXPECT_LT((wrist - h.wrist).norm(), 0.1) << "frame " << h.frame;
-    if (i > 0)
-      EXPECT_LT(
-          (Eigen::Vector3d(t[2], t[3], t[4]) - Eigen::Vector3d(trace[i - 1][16], trace[i - 1][17], trace[i - 1][18]))
-              .norm(),
-          0.1);
+    if (i > 0) {
+      const Eigen::Vector3d start(t[2], t[3], t[4]), before(trace[i - 1][16], trace[i - 1][17], trace[i - 1][18]);
+      EXPECT_LT((start - before).norm(), 0.1) << "frame " << h.frame;
+    }
     found += t[8] == 1.0;
   }
   EXPECT_GT(found, static_cast<int>(trace.size()) / 2) << "the hand's mean shift found it in most frames";
