@@ -962,7 +962,10 @@ bool MainWindow::runPipeline() {
     }
   }
   const std::string out = resultsDir();
-  run_thread_ = new PipelineThread(sequence_, pipeline_options_, model, out, hand_selection_, this);
+  // The hand's trace too (hand_trace.csv): its "palm behind" events tell where the hand was lost.
+  PipelineOptions options = pipeline_options_;
+  options.hand_trace = true;
+  run_thread_ = new PipelineThread(sequence_, options, model, out, hand_selection_, this);
   run_thread_->setPartialInterval(partial_interval_ms_);
   // The results so far, shown as they come: the overlays and the error plot follow the run.
   connect(run_thread_, &PipelineThread::partialResults, this, [this](std::shared_ptr<const RunResults> so_far) {

@@ -26,6 +26,8 @@ void TrackingEventOptions::check() const {
   if (!(jump_mm >= 0.0)) throw Error("event option jump_mm: expected a distance >= 0");
   if (!(near_hand_mm >= 0.0)) throw Error("event option near_hand_mm: expected a distance >= 0");
   if (unseen_frames < 1) throw Error("event option unseen_frames: expected a count >= 1");
+  if (!(behind_mm >= 0.0)) throw Error("event option behind_mm: expected a distance >= 0");
+  if (behind_frames < 1) throw Error("event option behind_frames: expected a count >= 1");
 }
 
 std::string trackingEventKindName(TrackingEventKind kind) {
@@ -38,6 +40,8 @@ std::string trackingEventKindName(TrackingEventKind kind) {
     case TrackingEventKind::kTrackDeleted: return "track deleted";
     case TrackingEventKind::kHandHidden:
       return "hand hidden";
+    case TrackingEventKind::kHandBehind:
+      return "palm behind";
   }
   return "?";
 }
@@ -106,6 +110,31 @@ std::vector<TrackingEvent> trackingEvents(const RunResults& results, const Groun
   }
   endRun();
   endHeld(results.hand.size());
+
+  // The hand's steps: runs of a palm left behind its mean shift.
+  struct BehindRun {
+    int frame = 0, steps = 0;
+    double max = 0.0, flow = 0.0;
+  } behind;
+  auto endBehind = [&] {
+    if (behind.steps >= options.behind_frames)
+      events.push_back({behind.frame, TrackingEventKind::kHandBehind,
+                        "palm behind its mean shift for " + std::to_string(behind.steps) + " steps (up to " +
+                            mm(behind.max) + "; the flow's step at most " + mm(behind.flow) + ")"});
+    behind = {};
+  };
+  for (const HandTraceRecord& t : results.hand_trace) {
+    const double d = t.shift_found ? (t.shift - t.palm).norm() : 0.0;
+    if (d <= options.behind_mm) {
+      endBehind();
+      continue;
+    }
+    if (behind.steps == 0) behind.frame = t.frame;
+    ++behind.steps;
+    behind.max = std::max(behind.max, d);
+    behind.flow = std::max(behind.flow, t.flow.norm());
+  }
+  endBehind();
 
   // The tracks: first and last frame of each id, near the hand.
   if (!results.tracks.empty()) {

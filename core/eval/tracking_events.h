@@ -18,10 +18,21 @@ struct TrackingEventOptions {
   double jump_mm = 80.0;              // the hand moving more than this between consecutive estimates
   double near_hand_mm = 150.0;        // a track born or deleted within this distance of the wrist
   int unseen_frames = 3;              // the hand held where it was for at least this many frames
+  double behind_mm = 60.0;            // the palm this far from where its mean shift converged (hand_trace.csv)
+  int behind_frames = 3;              // ... for at least this many of its steps in a row
   void check() const;                 // throws triact::Error on a negative distance or count
 };
 
-enum class TrackingEventKind { kHandError, kHandUnseen, kReinit, kJump, kTrackBorn, kTrackDeleted, kHandHidden };
+enum class TrackingEventKind {
+  kHandError,
+  kHandUnseen,
+  kReinit,
+  kJump,
+  kTrackBorn,
+  kTrackDeleted,
+  kHandHidden,
+  kHandBehind
+};
 
 struct TrackingEvent {
   int frame = 0;
@@ -30,7 +41,7 @@ struct TrackingEvent {
 };
 
 // "hand error", "hand unseen", "re-initialised", "jump", "track born", "track deleted",
-// "hand hidden".
+// "hand hidden", "palm behind".
 std::string trackingEventKindName(TrackingEventKind kind);
 
 // The events of `results`, by frame (and kind within a frame):
@@ -43,7 +54,12 @@ std::string trackingEventKindName(TrackingEventKind kind);
 // - jump: the wrist moved more than jump_mm from the previous hand estimate;
 // - track born / deleted: a track id's first / last frame in tracks.csv, when its centre
 //   lies within near_hand_mm of the wrist of that frame. Tracks already there in the first
-//   frame of tracks.csv are not born, and those still there in the last are not deleted.
+//   frame of tracks.csv are not born, and those still there in the last are not deleted;
+// - palm behind (with hand_trace.csv, `triact run --hand-trace`): a run of at least
+//   behind_frames steps of the hand whose mean shift converged farther than behind_mm from
+//   the palm after the step (the palm follows it only hand_shift_gain of the way: a hand
+//   moving faster than that leaves it behind, on the forearm or whatever moves there), at the
+//   run's first frame, with the largest distance and the flow's largest step over it.
 std::vector<TrackingEvent> trackingEvents(const RunResults& results, const GroundTruth& ground_truth,
                                           const TrackingEventOptions& options = {});
 

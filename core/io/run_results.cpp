@@ -20,6 +20,11 @@ const std::vector<std::string> kTracksHeader = {"frame", "track_id", "cx", "cy",
 const std::vector<std::string> kHandHeader = {"frame", "track_id", "x", "y", "z", "reinit"};
 const std::vector<std::string> kRecognitionFixed = {"frame", "mode", "action", "track_id"};
 const std::vector<std::string> kSegmentsHeader = {"begin_frame", "end_frame", "action"};
+const std::vector<std::string> kHandTraceHeader = {
+    "frame",       "track_id",    "start_x",     "start_y", "start_z",    "flow_x", "flow_y",       "flow_z",
+    "shift_found", "shift_x",     "shift_y",     "shift_z", "near_start", "probe",  "held_still",   "speed_limited",
+    "palm_x",      "palm_y",      "palm_z",      "axis_x",  "axis_y",     "axis_z", "hidden_steps", "shift_residual",
+    "raw_wrist_x", "raw_wrist_y", "raw_wrist_z", "wrist_x", "wrist_y",    "wrist_z"};
 
 std::string join(const std::string& dir, const char* name) { return (fs::path(dir) / name).string(); }
 
@@ -82,6 +87,50 @@ std::vector<HandRecord> readHand(const std::string& path) {
     for (int k = 0; k < 3; ++k) r.wrist[k] = parseFinite(path, line, kHandHeader[2 + k], f[2 + k]);
     if (f[5] != "0" && f[5] != "1") throw lineError(path, line, "reinit '" + f[5] + "' is not 0 or 1");
     r.reinit = f[5] == "1";
+    out.push_back(r);
+  });
+  return out;
+}
+
+std::vector<HandTraceRecord> readHandTrace(const std::string& path) {
+  std::vector<HandTraceRecord> out;
+  readCsv(path, kHandTraceHeader, [&](int line, const std::vector<std::string>& f) {
+    size_t k = 0;
+    auto vec = [&] {
+      Eigen::Vector3d v;
+      for (int i = 0; i < 3; ++i, ++k) v[i] = parseFinite(path, line, kHandTraceHeader[k], f[k]);
+      return v;
+    };
+    auto flag = [&] {
+      if (f[k] != "0" && f[k] != "1")
+        throw lineError(path, line, kHandTraceHeader[k] + " '" + f[k] + "' is not 0 or 1");
+      return f[k++] == "1";
+    };
+    auto count = [&] {
+      const auto v = parseInt(f[k]);
+      if (!v || *v < 0) throw lineError(path, line, kHandTraceHeader[k] + " '" + f[k] + "' is not a count");
+      ++k;
+      return static_cast<int>(*v);
+    };
+    HandTraceRecord r;
+    r.frame = parseFrame(path, line, f[k++]);
+    if (!out.empty()) checkOrder(path, line, r.frame, out.back().frame, true);
+    r.track_id = parseTrackId(path, line, f[k++], 0);
+    r.start = vec();
+    r.flow = vec();
+    r.shift_found = flag();
+    r.shift = vec();
+    r.near_start = count();
+    r.probe = flag();
+    r.held_still = flag();
+    r.speed_limited = flag();
+    r.palm = vec();
+    r.axis = vec();
+    r.hidden_steps = count();
+    r.shift_residual_mm = parseFinite(path, line, kHandTraceHeader[k], f[k]);
+    ++k;
+    r.raw_wrist = vec();
+    r.wrist = vec();
     out.push_back(r);
   });
   return out;
@@ -203,6 +252,8 @@ RunResults readRunResults(const std::string& dir) {
     if (!r.hasRecognition()) throw fileError(segments, "without recognition.csv, whose classes it names");
     r.segments = readSegments(segments, r.classes);
   }
+  const std::string trace = join(dir, "hand_trace.csv");
+  if (fs::exists(trace, ec)) r.hand_trace = readHandTrace(trace);
   r.frames = readRunFrames(dir);
   return r;
 }
@@ -259,6 +310,32 @@ void writeTracksCsv(const std::string& path, const std::vector<TrackRecord>& tra
             formatRounded(e.axes.y(), kPerMm) + "," + formatRounded(e.axes.z(), kPerMm) + "\n";
   }
   writeFileAtomic(path, text);
+}
+
+void writeHandTraceCsv(const std::string& path, const std::vector<HandTraceRecord>& rows) {
+  std::string csv = joinCsv(kHandTraceHeader) + "\n";
+  auto add = [&csv](const Eigen::Vector3d& v, double scale) {
+    for (int k = 0; k < 3; ++k) csv += "," + formatRounded(v[k], scale);
+  };
+  auto flag = [&csv](bool on) { csv += on ? ",1" : ",0"; };
+  for (const auto& r : rows) {
+    csv += std::to_string(r.frame) + "," + std::to_string(r.track_id);
+    add(r.start, kPerMm);
+    add(r.flow, kPerMm);
+    flag(r.shift_found);
+    add(r.shift, kPerMm);
+    csv += "," + std::to_string(r.near_start);
+    flag(r.probe);
+    flag(r.held_still);
+    flag(r.speed_limited);
+    add(r.palm, kPerMm);
+    add(r.axis, 1e4);
+    csv += "," + std::to_string(r.hidden_steps) + "," + formatRounded(r.shift_residual_mm, kPerMm);
+    add(r.raw_wrist, kPerMm);
+    add(r.wrist, kPerMm);
+    csv += "\n";
+  }
+  writeFileAtomic(path, csv);
 }
 
 void writeHandCsv(const std::string& path, const std::vector<HandRecord>& hand) {

@@ -39,6 +39,25 @@ struct RecognitionRecord {
   std::vector<double> likelihood;  // one per class of RunResults::classes
 };
 
+// One row of hand_trace.csv (ours, not of sequence-format.md; `triact run --hand-trace`): how
+// the hand's palm moved in one step, world mm (see Tracker's HandStep).
+struct HandTraceRecord {
+  int frame = 0;
+  int track_id = 0;
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();  // the palm before the step
+  Eigen::Vector3d flow = Eigen::Vector3d::Zero();   // its scene-flow step
+  bool shift_found = false;                         // its mean shift had points under the kernel
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // ... and converged here
+  int near_start = 0;                               // moving points near the shift's start
+  bool probe = false, held_still = false, speed_limited = false;
+  Eigen::Vector3d palm = Eigen::Vector3d::Zero();  // after the step
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();  // the hand's axis, unit, palm towards wrist
+  int hidden_steps = 0;
+  double shift_residual_mm = 0.0;
+  Eigen::Vector3d raw_wrist = Eigen::Vector3d::Zero(),
+                  wrist = Eigen::Vector3d::Zero();  // before, after the wrist model
+};
+
 struct RunResults {
   std::string dir;
   // How many of the sequence's frames the run processed, from the first (options.yaml's
@@ -50,6 +69,7 @@ struct RunResults {
   std::vector<std::string> classes;  // from recognition.csv's header p_<class>
   std::vector<RecognitionRecord> recognition;  // by frame, increasing
   std::vector<Segment> segments;               // segments.csv; empty when missing
+  std::vector<HandTraceRecord> hand_trace;     // hand_trace.csv, by frame; empty when missing
 
   bool hasRecognition() const { return !classes.empty(); }
   // The tracks of frame `frame`: a range of `tracks`, empty when it has none.
@@ -80,6 +100,10 @@ int lastRunFrame(int run_frames, const std::vector<int>& sequence_frames);
 // axes in mm to 0.1, theta in radians to 1e-4).
 void writeTracksCsv(const std::string& path, const std::vector<TrackRecord>& tracks);
 void writeHandCsv(const std::string& path, const std::vector<HandRecord>& hand);
+// hand_trace.csv: frame, track_id, start, flow, shift_found, shift, near_start, probe,
+// held_still, speed_limited (flags 0/1), palm, axis, hidden_steps, shift_residual, raw_wrist,
+// wrist (x, y, z each). Atomically; readRunResults reads it back (errors name file and line).
+void writeHandTraceCsv(const std::string& path, const std::vector<HandTraceRecord>& rows);
 
 // A record as the file holds it, to the bit what readRunResults gives back: a run keeps its
 // records this way, so that what it shows and recognises is what a later reader of its

@@ -37,6 +37,32 @@ std::optional<int> HandHandover::update(const RecognitionFrame& frame, int hand_
   return frame.track_id;
 }
 
+namespace {
+
+HandTraceRecord traceRecord(int frame, const TrackerFrame& tf) {
+  const HandStep& s = *tf.hand_step;
+  HandTraceRecord r;
+  r.frame = frame;
+  r.track_id = tf.hand_track;
+  r.start = s.start;
+  r.flow = s.flow;
+  r.shift_found = s.shift_found;
+  r.shift = s.shift;
+  r.near_start = s.near_start;
+  r.probe = s.probe;
+  r.held_still = s.held_still;
+  r.speed_limited = s.speed_limited;
+  r.palm = s.palm;
+  r.axis = s.axis;
+  r.hidden_steps = s.hidden_steps;
+  r.shift_residual_mm = s.shift_residual_mm;
+  r.raw_wrist = *tf.raw_hand;
+  r.wrist = *tf.hand;
+  return r;
+}
+
+}  // namespace
+
 RunResult RunController::run(const Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   const Sequence& seq = *sequence_;
@@ -85,8 +111,7 @@ RunResult RunController::run(const Progress& progress) {
     if (tf.hand) {
       result.hand.push_back(roundedAsWritten(HandRecord{frame, tf.hand_track, *tf.hand, tf.hand_reinitialised}));
       if (options_.wrist_samples) result.wrist_samples.push_back({frame, *tf.raw_hand, tf.wrist_features});
-      if (options_.hand_trace && tf.hand_step)
-        result.hand_trace.push_back({frame, tf.hand_track, *tf.hand_step, *tf.raw_hand, *tf.hand});
+      if (options_.hand_trace && tf.hand_step) result.hand_trace.push_back(traceRecord(frame, tf));
     }
     if (recogniser) {
       const TrackRecord* rows = result.tracks.data();
@@ -107,6 +132,7 @@ RunResults toRunResults(const RunResult& result) {
   r.frames = result.frames;
   r.tracks = result.tracks;
   r.hand = result.hand;
+  r.hand_trace = result.hand_trace;
   return r;
 }
 
@@ -129,33 +155,6 @@ void writeRecognitionResult(const std::string& dir, const std::vector<std::strin
   writeFileAtomic((std::filesystem::path(dir) / "recognition.csv").string(), rec);
   writeLabels((std::filesystem::path(dir) / "segments.csv").string(),
               segmentsFromFrames(frames, 6, window / 2, window));
-}
-
-void writeHandTraceCsv(const std::string& path, const std::vector<HandTraceRow>& rows) {
-  std::string csv =
-      "frame,track_id,start_x,start_y,start_z,flow_x,flow_y,flow_z,shift_found,shift_x,shift_y,shift_z,near_start,"
-      "probe,held_still,speed_limited,palm_x,palm_y,palm_z,axis_x,axis_y,axis_z,hidden_steps,shift_residual,"
-      "raw_wrist_x,raw_wrist_y,raw_wrist_z,wrist_x,wrist_y,wrist_z\n";
-  auto add = [&csv](const Eigen::Vector3d& v, double scale) {
-    for (int k = 0; k < 3; ++k) csv += "," + formatRounded(v[k], scale);
-  };
-  for (const auto& r : rows) {
-    const HandStep& s = r.step;
-    csv += std::to_string(r.frame) + "," + std::to_string(r.track_id);
-    add(s.start, 10);
-    add(s.flow, 10);
-    csv += s.shift_found ? ",1" : ",0";
-    add(s.shift, 10);
-    csv += "," + std::to_string(s.near_start) + (s.probe ? ",1" : ",0") + (s.held_still ? ",1" : ",0") +
-           (s.speed_limited ? ",1" : ",0");
-    add(s.palm, 10);
-    add(s.axis, 1e4);
-    csv += "," + std::to_string(s.hidden_steps) + "," + formatRounded(s.shift_residual_mm, 10);
-    add(r.raw_wrist, 10);
-    add(r.wrist, 10);
-    csv += "\n";
-  }
-  writeFileAtomic(path, csv);
 }
 
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& o,

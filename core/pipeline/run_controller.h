@@ -88,19 +88,10 @@ struct WristSample {
   Eigen::VectorXd features;
 };
 
-// One frame's step of the hand (`triact run --hand-trace`): how its palm moved, and the wrist
-// estimate before and after the wrist model's correction.
-struct HandTraceRow {
-  int frame = 0;
-  int track_id = -1;
-  HandStep step;
-  Eigen::Vector3d raw_wrist = Eigen::Vector3d::Zero(), wrist = Eigen::Vector3d::Zero();
-};
-
 struct RunResult {
   std::vector<TrackRow> tracks;
   std::vector<WristSample> wrist_samples;  // every frame with a hand, with PipelineOptions::wrist_samples
-  std::vector<HandTraceRow> hand_trace;    // every frame the hand's track stepped, with PipelineOptions::hand_trace
+  std::vector<HandTraceRecord> hand_trace;  // every frame the hand's track stepped, with PipelineOptions::hand_trace
   std::vector<HandRow> hand;
   std::vector<RecognitionFrame> recognition;  // stage 3, when a model was given
   std::vector<std::string> classes;           // of the model, for recognition.csv
@@ -141,12 +132,6 @@ bool modelFitsSequence(const RecognitionModel& model, const Sequence& sequence);
 // removed) into `dir` (created), each atomically.
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& options,
                     const std::string& sequence_path);
-
-// hand_trace.csv (ours, not of sequence-format.md), a row per HandTraceRow: frame, track_id,
-// the step's start, flow, shift_found, shift, near_start, probe, held_still, speed_limited
-// (0/1 flags), palm, axis, hidden_steps, shift_residual, raw_wrist and wrist (x, y, z each;
-// world mm, the axis a unit vector). Atomically.
-void writeHandTraceCsv(const std::string& path, const std::vector<HandTraceRow>& rows);
 
 // Writes recognition.csv and segments.csv into `dir`, each atomically.
 // `window`: the model's W; segments are moved back by W/2 frames, the middle of the window.

@@ -169,11 +169,41 @@ TEST(TrackingEventsTest, EventsAreByFrameAndEveryKindHasAName) {
   EXPECT_EQ(events[3].kind, TrackingEventKind::kReinit);
   for (auto kind : {TrackingEventKind::kHandError, TrackingEventKind::kHandUnseen, TrackingEventKind::kReinit,
                     TrackingEventKind::kJump, TrackingEventKind::kTrackBorn, TrackingEventKind::kTrackDeleted,
-                    TrackingEventKind::kHandHidden})
+                    TrackingEventKind::kHandHidden, TrackingEventKind::kHandBehind})
     EXPECT_FALSE(trackingEventKindName(kind).empty());
   TrackingEventOptions bad;
   bad.jump_mm = -1;
   EXPECT_THROW(bad.check(), Error);
+}
+
+// With the hand's trace (hand_trace.csv): steps whose mean shift converged more than 60 mm
+// from the palm, 3 or more in a row, are one event at the first of them.
+TEST(TrackingEventsTest, ARunOfStepsWithThePalmBehindItsMeanShiftIsOneEvent) {
+  Fixture f;
+  EXPECT_TRUE(trackingEvents(f.results, f.gt).empty());  // no trace, no such event
+  for (int frame = 1; frame < 10; ++frame) {
+    HandTraceRecord t;
+    t.frame = frame;
+    t.track_id = 1;
+    t.palm = Eigen::Vector3d(0, 0, 1000);
+    t.shift_found = true;
+    t.shift = t.palm + Eigen::Vector3d(0, frame >= 3 && frame <= 6 ? -70.0 - frame : 0.0, 0);
+    t.flow = Eigen::Vector3d(0, frame == 4 ? -12.0 : -2.0, 0);
+    f.results.hand_trace.push_back(t);
+  }
+  // Frame 8 alone, 100 mm off: one step is no run; frame 9's shift far off but not found.
+  f.results.hand_trace[7].shift = f.results.hand_trace[7].palm + Eigen::Vector3d(100, 0, 0);
+  f.results.hand_trace[8].shift_found = false;
+  f.results.hand_trace[8].shift = f.results.hand_trace[8].palm + Eigen::Vector3d(300, 0, 0);
+  const auto events = ofKind(trackingEvents(f.results, f.gt), TrackingEventKind::kHandBehind);
+  ASSERT_EQ(events.size(), 1u);
+  EXPECT_EQ(events[0].frame, 3);
+  EXPECT_EQ(events[0].text, "palm behind its mean shift for 4 steps (up to 76 mm; the flow's step at most 12 mm)");
+  TrackingEventOptions longer;
+  longer.behind_frames = 5;
+  EXPECT_TRUE(ofKind(trackingEvents(f.results, f.gt, longer), TrackingEventKind::kHandBehind).empty());
+  longer.behind_frames = 0;
+  EXPECT_THROW(longer.check(), Error);
 }
 
 TEST(TrackingEventsTest, ARunOfFramesWithTheTrueHandHiddenIsOneEventWithItsError) {

@@ -116,6 +116,71 @@ TEST(RunResults, ABrokenLineIsAnErrorNamingFileAndLine) {
   EXPECT_ERROR_WITH(readRunResults(dir.path()), "segments.csv:4:", "action 'plug'");
 }
 
+// hand_trace.csv (`triact run --hand-trace`), when there is one, reads back what was written,
+// to 0.1 mm (the axis to 1e-4); a broken line names the file, the line and the column.
+TEST(RunResults, AHandTraceReadsBackWhatWasWrittenAndABrokenOneNamesItsLine) {
+  TempDir dir;
+  writeStages12(dir);
+  EXPECT_TRUE(readRunResults(dir.path()).hand_trace.empty());
+  HandTraceRecord t;
+  t.frame = 1;
+  t.track_id = 1;
+  t.start = {15.04, -10.0, 2480.0};
+  t.flow = {1.26, -2.0, 30.0};
+  t.shift_found = true;
+  t.shift = {20.0, -40.0, 2500.0};
+  t.near_start = 42;
+  t.held_still = true;
+  t.speed_limited = true;
+  t.palm = {16.0, -11.0, 2481.0};
+  t.axis = Eigen::Vector3d(0.1, -0.9, 0.3).normalized();
+  t.hidden_steps = 3;
+  t.shift_residual_mm = 12.34;
+  t.raw_wrist = {17.0, -80.0, 2490.0};
+  t.wrist = {18.0, -85.0, 2495.0};
+  HandTraceRecord u = t;
+  u.frame = 3;
+  u.track_id = 3;
+  u.shift_found = u.held_still = u.speed_limited = false;
+  u.probe = true;
+  writeHandTraceCsv(dir.file("hand_trace.csv"), {t, u});
+  const RunResults r = readRunResults(dir.path());
+  ASSERT_EQ(r.hand_trace.size(), 2u);
+  const HandTraceRecord& a = r.hand_trace[0];
+  EXPECT_EQ(a.frame, 1);
+  EXPECT_LT((a.start - t.start).norm(), 0.06);
+  EXPECT_LT((a.flow - t.flow).norm(), 0.06);
+  EXPECT_TRUE(a.shift_found);
+  EXPECT_EQ(a.shift, t.shift);
+  EXPECT_EQ(a.near_start, 42);
+  EXPECT_FALSE(a.probe);
+  EXPECT_TRUE(a.held_still);
+  EXPECT_TRUE(a.speed_limited);
+  EXPECT_EQ(a.palm, t.palm);
+  EXPECT_LT((a.axis - t.axis).norm(), 1e-4);
+  EXPECT_EQ(a.hidden_steps, 3);
+  EXPECT_NEAR(a.shift_residual_mm, 12.3, 1e-9);
+  EXPECT_EQ(a.raw_wrist, t.raw_wrist);
+  EXPECT_EQ(a.wrist, t.wrist);
+  EXPECT_EQ(r.hand_trace[1].track_id, 3);
+  EXPECT_TRUE(r.hand_trace[1].probe);
+  EXPECT_FALSE(r.hand_trace[1].shift_found);
+
+  const std::string text = test::readText(dir.file("hand_trace.csv"));
+  const std::string header = text.substr(0, text.find('\n') + 1);
+  const std::string good = "4,1,0,0,0,0,0,0,1,0,0,0,5,0,0,0,0,0,0,0,-1,0,0,0,0,0,0,0,0,0\n";
+  test::writeText(dir.file("hand_trace.csv"),
+                  header + good + "5,1,0,0,0,0,0,0,2,0,0,0,5,0,0,0,0,0,0,0,-1,0,0,0,0,0,0,0,0,0\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "hand_trace.csv:3:", "shift_found '2' is not 0 or 1");
+  test::writeText(dir.file("hand_trace.csv"),
+                  header + good + "5,1,0,0,0,0,0,0,1,0,0,0,-5,0,0,0,0,0,0,0,-1,0,0,0,0,0,0,0,0,0\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "hand_trace.csv:3:", "near_start '-5' is not a count");
+  test::writeText(dir.file("hand_trace.csv"), header + good + good);
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "hand_trace.csv:3:", "frame 4 has a second row");
+  test::writeText(dir.file("hand_trace.csv"), header + "5,1,0,0,x\n");
+  EXPECT_ERROR_WITH(readRunResults(dir.path()), "hand_trace.csv:2:", "expected 30 fields");
+}
+
 TEST(RunResults, MissingStageOneTwoFilesAreErrors) {
   TempDir dir;
   EXPECT_ERROR_WITH(readRunResults(dir.path()), "tracks.csv", "cannot be opened");

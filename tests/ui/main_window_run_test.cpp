@@ -93,9 +93,11 @@ TEST_F(MainWindowRunTest, RunPipelineWritesTheResultsAndShowsThem) {
   EXPECT_TRUE(fs::exists(dir_.file("triact/hand.csv")));
   EXPECT_NE(test::readText(dir_.file("triact/options.yaml")).find("hand_sigma_mm: 41.5"), std::string::npos);
 
-  // The results are loaded and shown on the frame that was shown.
+  // The results are loaded and shown on the frame that was shown, with the hand's trace (for
+  // the events of a palm left behind).
   ASSERT_TRUE(window_.results());
   EXPECT_EQ(window_.results()->hand.size(), readRunResults(dir_.file("triact")).hand.size());
+  EXPECT_EQ(window_.results()->hand_trace.size(), window_.results()->hand.size() - 1);
   EXPECT_TRUE(window_.handErrorPlot()->isVisible());
   EXPECT_FALSE(window_.handErrorPlot()->points().empty());
   EXPECT_EQ(window_.frameIndex(), 6);
