@@ -257,6 +257,10 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   eval->add_option("--json", eval_cmd.json, "Write the scores as JSON");
   eval->add_option("--results", eval_cmd.results,
                    "The results folder inside each SEQ, e.g. triact/true-hand (default: triact)");
+  eval->add_flag("--events", eval_cmd.events,
+                 "Also list each run's events, as the workbench's event list does (hand error, unseen, "
+                 "re-initialised, jumps, tracks born or deleted near the hand, the true hand hidden in cam0, the palm "
+                 "behind its mean shift with a run's --hand-trace)");
 
   TrainCommand train_cmd;
   auto* train = app.add_subcommand("train", "Learn the recognition model (classifiers, reference trajectories, state "

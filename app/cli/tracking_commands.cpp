@@ -9,6 +9,7 @@
 #include "app/cli/recognition_commands.h"
 #include "app/cli/stop.h"
 #include "core/eval/tracking_eval.h"
+#include "core/eval/tracking_events.h"
 #include "core/io/csv.h"
 #include "core/io/run_results.h"
 #include "core/util/error.h"
@@ -162,6 +163,7 @@ int runRun(const RunCommand& cmd, bool progress, std::ostream& out, std::ostream
 
 int runEval(const EvalCommand& cmd, std::ostream& out, std::ostream& err) {
   std::vector<TrackingScore> scores;
+  std::vector<std::pair<std::string, std::vector<TrackingEvent>>> events;  // with --events, per sequence
   std::string partial;  // the runs that processed only part of their sequence
   for (const auto& dir : cmd.sequences) {
     const auto seq = Sequence::open(dir);
@@ -181,6 +183,10 @@ int runEval(const EvalCommand& cmd, std::ostream& out, std::ostream& err) {
     if (seq->numDepthFrames() > 0)
       hidden = handHiddenInCam0(truth, seq->rig().cam(0), [&seq](int frame) { return seq->depth(frame); });
     scores.push_back(scoreTracking(seq->name(), readHandCsv(hand), truth, segmentsUpTo(seq->labels(), last), hidden));
+    if (cmd.events) {
+      const RunResults run = readRunResults(results.string());
+      events.emplace_back(seq->name(), mergedEvents(trackingEvents(run, truth), handHiddenEvents(hidden, run, truth)));
+    }
   }
   out << "Tracking of the working hand (the paper's Fig. 5): distance of the estimated wrist to the ground truth\n";
   out << formatTrackingScores(scores) << partial;
@@ -189,10 +195,21 @@ int runEval(const EvalCommand& cmd, std::ostream& out, std::ostream& err) {
   if (has_recognition) {
     out << "\nRecognition of the working actions (the paper's Table 1)\n" << formatRecognitionScore(recognition);
   }
+  for (const auto& [name, list] : events) {
+    out << "\nEvents of " << name << " (" << list.size() << ")\n";
+    for (const auto& e : list)
+      out << "  frame " << e.frame << "  " << trackingEventKindName(e.kind) << ": " << e.text << "\n";
+  }
   if (!cmd.json.empty()) {
     nlohmann::json j;
     if (has_recognition) j["recognition"] = recognition.toJson();
     for (const auto& s : scores) j["tracking"].push_back(s.toJson());
+    for (const auto& [name, list] : events) {
+      nlohmann::json& of = j["events"][name];
+      of = nlohmann::json::array();
+      for (const auto& e : list)
+        of.push_back({{"frame", e.frame}, {"kind", trackingEventKindName(e.kind)}, {"text", e.text}});
+    }
     writeFileAtomic(cmd.json, j.dump(2) + "\n");
   }
   return 0;

@@ -39,6 +39,7 @@ struct EvalCommand {
   std::vector<std::string> sequences;
   std::string json;
   std::string results;  // results folder name inside each sequence (default triact)
+  bool events = false;  // also list each run's tracking events (those of the workbench's event list)
 };
 int runEval(const EvalCommand& cmd, std::ostream& out, std::ostream& err);
 

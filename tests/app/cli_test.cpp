@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -12,6 +13,7 @@
 #include "core/io/csv.h"
 #include "core/io/pfm.h"
 #include "core/io/ply.h"
+#include "core/io/run_results.h"
 #include "core/io/sequence.h"
 #include "core/tracking/wrist_model.h"
 #include "tests/support/temp_dir.h"
@@ -307,6 +309,30 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
     found += t[8] == 1.0;
   }
   EXPECT_GT(found, static_cast<int>(trace.size()) / 2) << "the hand's mean shift found it in most frames";
+  // eval --events lists the run's events, the palm behind its mean shift among them: made so
+  // in 3 steps of the trace (100 mm off), with the steps before and after on it.
+  {
+    RunResults traced = readRunResults(dir.file("raw"));
+    ASSERT_GT(traced.hand_trace.size(), 14u);
+    for (size_t k = 9; k <= 13; ++k) {
+      HandTraceRecord& t = traced.hand_trace[k];
+      t.shift_found = true;
+      t.shift = t.palm + Eigen::Vector3d(0, k >= 10 && k <= 12 ? 100.0 : 0.0, 0);
+    }
+    writeHandTraceCsv(dir.file("raw/hand_trace.csv"), traced.hand_trace);
+    const Result ev = run({"eval", seq, "--results", dir.file("raw"), "--events", "--json", dir.file("events.json")});
+    ASSERT_EQ(ev.status, 0) << ev.err;
+    const std::string behind = "frame " + std::to_string(traced.hand_trace[10].frame) +
+                               "  palm behind: palm behind its mean shift for 3 steps (up to 100 mm";
+    EXPECT_NE(ev.out.find("Events of seq ("), std::string::npos) << ev.out;
+    EXPECT_NE(ev.out.find(behind), std::string::npos) << ev.out;
+    const auto listed = nlohmann::json::parse(test::readText(dir.file("events.json")))["events"]["seq"];
+    ASSERT_TRUE(listed.is_array());
+    EXPECT_TRUE(std::any_of(listed.begin(), listed.end(), [&](const nlohmann::json& e) {
+      return e["kind"] == "palm behind" && e["frame"] == traced.hand_trace[10].frame;
+    })) << listed.dump();
+    EXPECT_EQ(run({"eval", seq, "--results", dir.file("raw")}).out.find("Events of"), std::string::npos);
+  }
   ASSERT_EQ(run({"run", seq, "--model", "none", "--out", dir.file("raw"), "--max-frames", "5"}).status, 0);
   EXPECT_FALSE(fs::exists(dir.file("raw/hand_trace.csv")));
   const Result e = run({"eval", seq, "--json", dir.file("eval.json")});
