@@ -124,7 +124,8 @@ std::vector<TrackingEvent> trackingEvents(const RunResults& results, const Groun
     behind = {};
   };
   for (const HandTraceRecord& t : results.hand_trace) {
-    const double d = t.shift_found ? (t.shift - t.palm).norm() : 0.0;
+    const HandStep& step = t.step;
+    const double d = step.shift_found ? (step.shift - step.palm).norm() : 0.0;
     if (d <= options.behind_mm) {
       endBehind();
       continue;
@@ -132,7 +133,7 @@ std::vector<TrackingEvent> trackingEvents(const RunResults& results, const Groun
     if (behind.steps == 0) behind.frame = t.frame;
     ++behind.steps;
     behind.max = std::max(behind.max, d);
-    behind.flow = std::max(behind.flow, t.flow.norm());
+    behind.flow = std::max(behind.flow, step.flow.norm());
   }
   endBehind();
 

@@ -39,23 +39,30 @@ struct RecognitionRecord {
   std::vector<double> likelihood;  // one per class of RunResults::classes
 };
 
-// One row of hand_trace.csv (ours, not of sequence-format.md; `triact run --hand-trace`): how
-// the hand's palm moved in one step, world mm (see Tracker's HandStep).
+// How the hand's palm moved in one step (core/tracking's Tracker::moveHand), in world mm:
+// what to look at when the hand was lost (`triact run --hand-trace`).
+struct HandStep {
+  Eigen::Vector3d start = Eigen::Vector3d::Zero();  // the palm before the step
+  Eigen::Vector3d flow = Eigen::Vector3d::Zero();   // its scene-flow step (hand_flow)
+  bool shift_found = false;                         // its mean shift had points under the kernel
+  Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // ... and converged here (the start, else)
+  int near_start = 0;          // moving points within hand_start_radius_mm of where the shift began
+  bool probe = false;          // the distal probe took the shift further down the hand (hand_probe_mm)
+  bool held_still = false;     // no shift taken, and its own cells still saw it (hand_still_*)
+  bool speed_limited = false;  // the step was cut to hand_max_speed_mm_s
+  Eigen::Vector3d palm = Eigen::Vector3d::Zero();  // after the step
+  Eigen::Vector3d axis = Eigen::Vector3d::Zero();  // the hand's axis after it (unit, palm towards wrist)
+  int hidden_steps = 0;                            // after it
+  double shift_residual_mm = 0.0;                  // after it (see hand_start_settled_mm)
+};
+
+// One row of hand_trace.csv (ours, not of sequence-format.md): the hand's step in a frame, and
+// the wrist estimate before and after the wrist model's correction.
 struct HandTraceRecord {
   int frame = 0;
   int track_id = 0;
-  Eigen::Vector3d start = Eigen::Vector3d::Zero();  // the palm before the step
-  Eigen::Vector3d flow = Eigen::Vector3d::Zero();   // its scene-flow step
-  bool shift_found = false;                         // its mean shift had points under the kernel
-  Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // ... and converged here
-  int near_start = 0;                               // moving points near the shift's start
-  bool probe = false, held_still = false, speed_limited = false;
-  Eigen::Vector3d palm = Eigen::Vector3d::Zero();  // after the step
-  Eigen::Vector3d axis = Eigen::Vector3d::Zero();  // the hand's axis, unit, palm towards wrist
-  int hidden_steps = 0;
-  double shift_residual_mm = 0.0;
-  Eigen::Vector3d raw_wrist = Eigen::Vector3d::Zero(),
-                  wrist = Eigen::Vector3d::Zero();  // before, after the wrist model
+  HandStep step;
+  Eigen::Vector3d raw_wrist = Eigen::Vector3d::Zero(), wrist = Eigen::Vector3d::Zero();
 };
 
 struct RunResults {

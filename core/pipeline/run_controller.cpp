@@ -37,32 +37,6 @@ std::optional<int> HandHandover::update(const RecognitionFrame& frame, int hand_
   return frame.track_id;
 }
 
-namespace {
-
-HandTraceRecord traceRecord(int frame, const TrackerFrame& tf) {
-  const HandStep& s = *tf.hand_step;
-  HandTraceRecord r;
-  r.frame = frame;
-  r.track_id = tf.hand_track;
-  r.start = s.start;
-  r.flow = s.flow;
-  r.shift_found = s.shift_found;
-  r.shift = s.shift;
-  r.near_start = s.near_start;
-  r.probe = s.probe;
-  r.held_still = s.held_still;
-  r.speed_limited = s.speed_limited;
-  r.palm = s.palm;
-  r.axis = s.axis;
-  r.hidden_steps = s.hidden_steps;
-  r.shift_residual_mm = s.shift_residual_mm;
-  r.raw_wrist = *tf.raw_hand;
-  r.wrist = *tf.hand;
-  return r;
-}
-
-}  // namespace
-
 RunResult RunController::run(const Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   const Sequence& seq = *sequence_;
@@ -111,7 +85,8 @@ RunResult RunController::run(const Progress& progress) {
     if (tf.hand) {
       result.hand.push_back(roundedAsWritten(HandRecord{frame, tf.hand_track, *tf.hand, tf.hand_reinitialised}));
       if (options_.wrist_samples) result.wrist_samples.push_back({frame, *tf.raw_hand, tf.wrist_features});
-      if (options_.hand_trace && tf.hand_step) result.hand_trace.push_back(traceRecord(frame, tf));
+      if (options_.hand_trace && tf.hand_step)
+        result.hand_trace.push_back({frame, tf.hand_track, *tf.hand_step, *tf.raw_hand, *tf.hand});
     }
     if (recogniser) {
       const TrackRecord* rows = result.tracks.data();

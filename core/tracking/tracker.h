@@ -17,6 +17,7 @@
 
 #include "core/geometry/ellipsoid.h"
 #include "core/geometry/rig.h"
+#include "core/io/run_results.h"
 #include "core/sceneflow/scene_flow.h"
 #include "core/tracking/mean_shift.h"
 #include "core/tracking/target_model.h"
@@ -208,23 +209,6 @@ struct Track {
 // TrackerOptions::hand_probe_mm).
 bool joinedByPoints(const Eigen::Vector3d& a, const Eigen::Vector3d& b, const std::vector<Eigen::Vector3f>& points,
                     const std::vector<char>& halo);
-
-// How the hand's palm moved in one step (Tracker::moveHand), in world mm: what to look at when
-// the hand was lost (`triact run --hand-trace`).
-struct HandStep {
-  Eigen::Vector3d start = Eigen::Vector3d::Zero();  // the palm before the step
-  Eigen::Vector3d flow = Eigen::Vector3d::Zero();   // its scene-flow step (hand_flow)
-  bool shift_found = false;                         // its mean shift had points under the kernel
-  Eigen::Vector3d shift = Eigen::Vector3d::Zero();  // ... and converged here (the start, else)
-  int near_start = 0;          // moving points within hand_start_radius_mm of where the shift began
-  bool probe = false;          // the distal probe took the shift further down the hand (hand_probe_mm)
-  bool held_still = false;     // no shift taken, and its own cells still saw it (hand_still_*)
-  bool speed_limited = false;  // the step was cut to hand_max_speed_mm_s
-  Eigen::Vector3d palm = Eigen::Vector3d::Zero();  // after the step
-  Eigen::Vector3d axis = Eigen::Vector3d::Zero();  // the hand's axis after it (unit, palm towards wrist)
-  int hidden_steps = 0;                            // after it
-  double shift_residual_mm = 0.0;                  // after it (see hand_start_settled_mm)
-};
 
 // What the tracker reports for one frame.
 struct TrackerFrame {

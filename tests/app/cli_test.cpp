@@ -315,7 +315,7 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
     RunResults traced = readRunResults(dir.file("raw"));
     ASSERT_GT(traced.hand_trace.size(), 14u);
     for (size_t k = 9; k <= 13; ++k) {
-      HandTraceRecord& t = traced.hand_trace[k];
+      HandStep& t = traced.hand_trace[k].step;
       t.shift_found = true;
       t.shift = t.palm + Eigen::Vector3d(0, k >= 10 && k <= 12 ? 100.0 : 0.0, 0);
     }

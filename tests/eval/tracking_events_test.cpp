@@ -185,16 +185,16 @@ TEST(TrackingEventsTest, ARunOfStepsWithThePalmBehindItsMeanShiftIsOneEvent) {
     HandTraceRecord t;
     t.frame = frame;
     t.track_id = 1;
-    t.palm = Eigen::Vector3d(0, 0, 1000);
-    t.shift_found = true;
-    t.shift = t.palm + Eigen::Vector3d(0, frame >= 3 && frame <= 6 ? -70.0 - frame : 0.0, 0);
-    t.flow = Eigen::Vector3d(0, frame == 4 ? -12.0 : -2.0, 0);
+    t.step.palm = Eigen::Vector3d(0, 0, 1000);
+    t.step.shift_found = true;
+    t.step.shift = t.step.palm + Eigen::Vector3d(0, frame >= 3 && frame <= 6 ? -70.0 - frame : 0.0, 0);
+    t.step.flow = Eigen::Vector3d(0, frame == 4 ? -12.0 : -2.0, 0);
     f.results.hand_trace.push_back(t);
   }
   // Frame 8 alone, 100 mm off: one step is no run; frame 9's shift far off but not found.
-  f.results.hand_trace[7].shift = f.results.hand_trace[7].palm + Eigen::Vector3d(100, 0, 0);
-  f.results.hand_trace[8].shift_found = false;
-  f.results.hand_trace[8].shift = f.results.hand_trace[8].palm + Eigen::Vector3d(300, 0, 0);
+  f.results.hand_trace[7].step.shift = f.results.hand_trace[7].step.palm + Eigen::Vector3d(100, 0, 0);
+  f.results.hand_trace[8].step.shift_found = false;
+  f.results.hand_trace[8].step.shift = f.results.hand_trace[8].step.palm + Eigen::Vector3d(300, 0, 0);
   const auto events = ofKind(trackingEvents(f.results, f.gt), TrackingEventKind::kHandBehind);
   ASSERT_EQ(events.size(), 1u);
   EXPECT_EQ(events[0].frame, 3);
