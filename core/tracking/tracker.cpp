@@ -368,8 +368,8 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
       palm_ = start;
     }
   }
-  // A palm left on the forearm: the hand may lie further down (hand_probe_mm).
   record.near_start = shift.near_start;
+  // A palm left on the forearm: the hand may lie further down (hand_probe_mm).
   if (shift.found && options_.hand_probe_mm > 0.0)
     if (const auto further = distalProbe(shift.palm, model, moving, flow.lateral_velocity)) {
       shift.palm = *further;
