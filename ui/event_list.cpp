@@ -52,4 +52,17 @@ void EventList::selectEvent(int index) {
   scrollToItem(item(index));
 }
 
+void EventList::followFrame(int frame) {
+  const int current = currentRow();
+  if (current >= 0 && current < static_cast<int>(events_.size()) && events_[current].frame == frame) return;
+  const int next = nextEvent(frame);
+  const int index = (next < 0 ? static_cast<int>(events_.size()) : next) - 1;
+  if (index >= 0) {
+    selectEvent(index);
+  } else {
+    const QSignalBlocker blocker(this);
+    setCurrentRow(-1);
+  }
+}
+
 }  // namespace triact

@@ -3,7 +3,8 @@
 // frame: the hand's large errors, its re-initialisations and jumps, tracks born or
 // deleted near it, and where cam0 did not see the true hand. A line's tooltip holds all of
 // it. A click on an event asks to show its frame; nextEvent/previousEvent find the event
-// after or before a frame for the window's N / P keys.
+// after or before a frame for the window's N / P keys; the current line follows the frame
+// shown.
 
 #include <QListWidget>
 #include <vector>
@@ -29,6 +30,9 @@ class EventList : public QListWidget {
   int previousEvent(int frame) const;
   // Makes event `index` the current line and scrolls to it (emits nothing).
   void selectEvent(int index);
+  // The frame shown is `frame`: the current line becomes the last event at or before it (none
+  // before the first), unless the current one is of that frame already (clicked, or N / P).
+  void followFrame(int frame);
 
  signals:
   // A person clicked (or activated with Enter) an event of frame `frame`.

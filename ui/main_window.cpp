@@ -823,6 +823,7 @@ int MainWindow::frameIndex() const { return sequence_ ? navigator_->index() : -1
 void MainWindow::showFrame(int index) {
   if (!sequence_ || index < 0 || index >= static_cast<int>(sequence_->numFrames())) return;
   const int frame = sequence_->frames()[index];
+  events_->followFrame(frame);
   // The next frames the way the user goes are decoded meanwhile: after a step or a short
   // skip (playing, stepping, dragging the slider); after a far jump nothing is known of the
   // next one, and decoding guesses would only take a core from this frame.

@@ -308,6 +308,26 @@ TEST_F(MainWindowResultsTest, AClickOnAnEventShowsItsFrameAndNAndPStepThroughThe
     EXPECT_EQ(window_.cameraView(0)->frame(), frames[k]);
   }
   EXPECT_EQ(list->currentRow() >= 0 ? list->events()[list->currentRow()].frame : -1, frames.front());
+
+  // The current line follows the frame shown: the last event at or before it.
+  for (int index = 0; index < static_cast<int>(seq->numFrames()); ++index) {
+    const int frame = seq->frames()[index], before = list->currentRow();
+    window_.setFrameIndex(index);
+    int expected = -1;
+    for (int i = 0; i < static_cast<int>(events.size()); ++i)
+      if (events[i].frame <= frame) expected = i;
+    if (before >= 0 && events[before].frame == frame) expected = before;  // already on this frame: kept
+    EXPECT_EQ(list->currentRow(), expected) << "frame " << frame;
+  }
+  // A click on an event keeps it current, also beside others of its frame.
+  const int last = static_cast<int>(events.size()) - 1;
+  int first_of_frame = last;
+  while (first_of_frame > 0 && events[first_of_frame - 1].frame == events[last].frame) --first_of_frame;
+  list->scrollToItem(list->item(first_of_frame));
+  QTest::mouseClick(list->viewport(), Qt::LeftButton, Qt::NoModifier,
+                    list->visualItemRect(list->item(first_of_frame)).center());
+  EXPECT_EQ(window_.cameraView(0)->frame(), events[first_of_frame].frame);
+  EXPECT_EQ(list->currentRow(), first_of_frame);
 }
 
 TEST_F(MainWindowResultsTest, WhereCam0DidNotSeeTheTrueHandIsAnEventAddedInTheBackground) {
