@@ -767,6 +767,7 @@ QString MainWindow::loadResults() {
   for (const RecognitionRecord& r : results_->recognition) rows.push_back({r.frame, r.safety, r.likelihood});
   likelihood_plot_->setRecognition(rows, results_->classes);
   events_->setEvents(trackingEvents(*results_, sequence_->groundTruth()));
+  events_->followFrame(sequence_->frames()[navigator_->index()]);
   addHiddenHandEvents();
   results_row_->show();
   plot_->show();
@@ -791,7 +792,9 @@ void MainWindow::addHiddenHandEvents() {
     QMetaObject::invokeMethod(
         this,
         [this, cancelled, hidden] {
-          if (!*cancelled) events_->setEvents(mergedEvents(events_->events(), hidden));
+          if (*cancelled || !sequence_) return;
+          events_->setEvents(mergedEvents(events_->events(), hidden));
+          events_->followFrame(sequence_->frames()[navigator_->index()]);
         },
         Qt::QueuedConnection);
   });

@@ -276,6 +276,13 @@ TEST_F(MainWindowResultsTest, AClickOnAnEventShowsItsFrameAndNAndPStepThroughThe
   ASSERT_TRUE(list->isVisible());
   const std::vector<TrackingEvent> events = list->events();
   ASSERT_EQ(list->count(), static_cast<int>(events.size()));
+  {  // from the start (the events come after the frame is shown), the current line is the frame's
+    const int shown = window_.cameraView(0)->frame();
+    int expected = -1;
+    for (int i = 0; i < static_cast<int>(events.size()); ++i)
+      if (events[i].frame <= shown) expected = i;
+    EXPECT_EQ(list->currentRow(), expected) << "frame " << shown;
+  }
   for (int frame : marked)
     EXPECT_TRUE(std::any_of(events.begin(), events.end(), [&](const TrackingEvent& e) {
       return e.frame == frame && e.kind == TrackingEventKind::kReinit;
