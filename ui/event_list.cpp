@@ -31,6 +31,7 @@ void EventList::setEvents(const std::vector<TrackingEvent>& events) {
     item->setToolTip(QString::fromStdString(trackingEventKindName(e.kind) + ": " + e.text));
     addItem(item);
   }
+  if (shown_frame_) followFrame(*shown_frame_);
 }
 
 int EventList::nextEvent(int frame) const {
@@ -53,10 +54,10 @@ void EventList::selectEvent(int index) {
 }
 
 void EventList::followFrame(int frame) {
+  shown_frame_ = frame;
   const int current = currentRow();
   if (current >= 0 && current < static_cast<int>(events_.size()) && events_[current].frame == frame) return;
-  const int next = nextEvent(frame);
-  const int index = (next < 0 ? static_cast<int>(events_.size()) : next) - 1;
+  const int index = previousEvent(frame + 1);  // the last at or before it
   if (index >= 0) {
     selectEvent(index);
   } else {

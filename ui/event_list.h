@@ -7,6 +7,7 @@
 // shown.
 
 #include <QListWidget>
+#include <optional>
 #include <vector>
 
 #include "core/eval/tracking_events.h"
@@ -31,7 +32,8 @@ class EventList : public QListWidget {
   // Makes event `index` the current line and scrolls to it (emits nothing).
   void selectEvent(int index);
   // The frame shown is `frame`: the current line becomes the last event at or before it (none
-  // before the first), unless the current one is of that frame already (clicked, or N / P).
+  // before the first), unless the current one is of that frame already (clicked, or N / P);
+  // and so again whenever setEvents fills the list anew.
   void followFrame(int frame);
 
  signals:
@@ -40,6 +42,7 @@ class EventList : public QListWidget {
 
  private:
   std::vector<TrackingEvent> events_;
+  std::optional<int> shown_frame_;  // the frame followed (followFrame)
 };
 
 }  // namespace triact

@@ -767,7 +767,6 @@ QString MainWindow::loadResults() {
   for (const RecognitionRecord& r : results_->recognition) rows.push_back({r.frame, r.safety, r.likelihood});
   likelihood_plot_->setRecognition(rows, results_->classes);
   events_->setEvents(trackingEvents(*results_, sequence_->groundTruth()));
-  events_->followFrame(sequence_->frames()[navigator_->index()]);
   addHiddenHandEvents();
   results_row_->show();
   plot_->show();
@@ -792,9 +791,7 @@ void MainWindow::addHiddenHandEvents() {
     QMetaObject::invokeMethod(
         this,
         [this, cancelled, hidden] {
-          if (*cancelled || !sequence_) return;
-          events_->setEvents(mergedEvents(events_->events(), hidden));
-          events_->followFrame(sequence_->frames()[navigator_->index()]);
+          if (!*cancelled) events_->setEvents(mergedEvents(events_->events(), hidden));
         },
         Qt::QueuedConnection);
   });
