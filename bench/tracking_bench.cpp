@@ -58,11 +58,11 @@ BENCHMARK(BM_TrackerStep)->ArgName("hand")->Arg(0)->Arg(1)->Unit(benchmark::kMil
 
 // The wrist model's correction of one frame's hand estimate (what it adds to a tracker step
 // with the hand): the features of the frame's moving points around the palm, and the three
-// forests of the built-in model, resources/hand/wrist_model.yaml.
+// forests of the built-in model, resources/hand/wrist_model.yaml.gz.
 void BM_WristCorrection(benchmark::State& state) {
-  const std::string path = std::string(TRIACT_SOURCE_DIR) + "/resources/hand/wrist_model.yaml";
+  const std::string path = std::string(TRIACT_SOURCE_DIR) + "/resources/hand/wrist_model.yaml.gz";
   if (!std::filesystem::exists(path)) {
-    state.SkipWithError("no resources/hand/wrist_model.yaml");
+    state.SkipWithError("no resources/hand/wrist_model.yaml.gz");
     return;
   }
   const triact::WristModel model = triact::WristModel::load(path);

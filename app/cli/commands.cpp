@@ -218,7 +218,7 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
                   "Recognition model folder (stage 3; default: resources/model, trained on the benchmark set's "
                   "training sequences, when the sequence's task fits it; 'none': stages 1-2 only)");
   run->add_option("--wrist-model", run_cmd.wrist_model,
-                  "The wrist estimate's learned correction (default: resources/hand/wrist_model.yaml, trained with "
+                  "The wrist estimate's learned correction (default: resources/hand/wrist_model.yaml.gz, trained with "
                   "triact train-wrist on synthetic sequences of their own; 'none': uncorrected)");
   run->add_flag("--hand-trace", run_cmd.options.hand_trace,
                 "Also write hand_trace.csv: the hand's step in every frame (its palm before, the flow's step, where "
@@ -233,13 +233,19 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
       "train-wrist",
       "Learn the wrist estimate's correction from sequences with ground truth (runs stages 1-2 on each)");
   train_wrist->add_option("SEQ", train_wrist_cmd.sequences, "Sequence folders with groundtruth.csv")->required();
-  train_wrist->add_option("--out", train_wrist_cmd.out, "The wrist model file to write (OpenCV YAML)")->required();
+  train_wrist
+      ->add_option("--out", train_wrist_cmd.out,
+                   "The wrist model file to write (OpenCV YAML; gzipped when it ends in .gz)")
+      ->required();
   train_wrist->add_option("--trees", train_wrist_cmd.forest.trees, "Trees per forest (one forest per axis)")
       ->capture_default_str()
       ->check(CLI::Range(1, 10000));
   train_wrist->add_option("--depth", train_wrist_cmd.forest.max_depth, "Depth of each tree")
       ->capture_default_str()
       ->check(CLI::Range(1, 30));
+  train_wrist->add_option("--min-samples", train_wrist_cmd.forest.min_samples, "Samples a node needs to be split")
+      ->capture_default_str()
+      ->check(CLI::Range(1, 100000));
   train_wrist
       ->add_option("--max-error", train_wrist_cmd.max_error_mm,
                    "Frames whose estimate is farther off than this (a lost hand) are not learned from, mm")

@@ -32,7 +32,7 @@ Eigen::Vector3d parsePoint(const std::string& text, const std::string& option) {
 }
 
 std::string defaultWristModelPath() {
-  const fs::path file = fs::path(TRIACT_RESOURCE_DIR) / "hand" / "wrist_model.yaml";
+  const fs::path file = fs::path(TRIACT_RESOURCE_DIR) / "hand" / "wrist_model.yaml.gz";
   return fs::exists(file) ? file.string() : std::string();
 }
 

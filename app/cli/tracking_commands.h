@@ -30,7 +30,7 @@ struct TrainWristCommand {
 };
 int runTrainWrist(const TrainWristCommand& cmd, bool progress, std::ostream& out, std::ostream& err);
 
-// The wrist model `triact run` uses when none is given: resources/hand/wrist_model.yaml ("" when absent).
+// The wrist model `triact run` uses when none is given: resources/hand/wrist_model.yaml.gz ("" when absent).
 std::string defaultWristModelPath();
 // Sets options' wrist model from --wrist-model's value: a file, "none", or "" (the built-in one).
 void setWristModel(PipelineOptions& options, const std::string& value);

@@ -104,24 +104,48 @@ Eigen::Vector3d WristModel::correction(const Eigen::VectorXd& features) const {
 
 void WristModel::save(const std::string& path) const {
   if (!forests_[0]) throw Error(path + ": cannot save an untrained wrist model");
-  cv::FileStorage fs(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
-  fs << "format"
-     << "triact-wrist-model"
-     << "version" << kWristModelVersion;
-  fs << "grid"
-     << "{"
-     << "nx" << grid_.nx << "ny" << grid_.ny << "nz" << grid_.nz << "lateral_mm" << grid_.lateral_mm << "depth_mm"
-     << grid_.depth_mm << "coarse" << grid_.coarse << "coarse_mm" << grid_.coarse_mm << "}";
-  fs << "samples" << samples << "trained_from"
-     << "[";
-  for (const auto& name : trained_from) fs << name;
-  fs << "]";
-  for (int axis = 0; axis < 3; ++axis) {
-    fs << kForestKeys[axis] << "{";
-    forests_[static_cast<size_t>(axis)]->write(fs);
-    fs << "}";
+  auto write = [this](cv::FileStorage& fs) {
+    fs << "format"
+       << "triact-wrist-model"
+       << "version" << kWristModelVersion;
+    fs << "grid"
+       << "{"
+       << "nx" << grid_.nx << "ny" << grid_.ny << "nz" << grid_.nz << "lateral_mm" << grid_.lateral_mm << "depth_mm"
+       << grid_.depth_mm << "coarse" << grid_.coarse << "coarse_mm" << grid_.coarse_mm << "}";
+    fs << "samples" << samples << "trained_from"
+       << "[";
+    for (const auto& name : trained_from) fs << name;
+    fs << "]";
+    for (int axis = 0; axis < 3; ++axis) {
+      fs << kForestKeys[axis] << "{";
+      forests_[static_cast<size_t>(axis)]->write(fs);
+      fs << "}";
+    }
+  };
+  const std::string gz = ".gz";
+  if (path.size() <= gz.size() || path.compare(path.size() - gz.size(), gz.size(), gz) != 0) {
+    cv::FileStorage fs(".yaml", cv::FileStorage::WRITE | cv::FileStorage::MEMORY);
+    write(fs);
+    writeFileAtomic(path, fs.releaseAndGetString());
+    return;
   }
-  writeFileAtomic(path, fs.releaseAndGetString());
+  // Compressed (OpenCV gzips a file whose name ends in .gz): written beside it, then renamed.
+  const std::string tmp = path + ".tmp.gz";
+  try {
+    cv::FileStorage fs(tmp, cv::FileStorage::WRITE | cv::FileStorage::FORMAT_YAML);
+    if (!fs.isOpened()) throw fileError(tmp, "cannot be opened for writing");
+    write(fs);
+    fs.release();
+  } catch (const cv::Exception& e) {
+    std::filesystem::remove(tmp);
+    throw fileError(tmp, std::string("write failed: ") + e.what());
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp);
+    throw fileError(path, "cannot be replaced: " + ec.message());
+  }
 }
 
 WristModel WristModel::load(const std::string& path) {

@@ -7,7 +7,7 @@
 // axis of cam0), from the points' occupancy of a grid around the palm, in cam0's axes, and
 // the hand's axis, to the error of the estimate (true wrist minus estimate), fitted on
 // sequences with ground truth (`triact train-wrist`); the built-in model,
-// resources/hand/wrist_model.yaml, on synthetic sequences of persons and viewpoints of their
+// resources/hand/wrist_model.yaml.gz, on synthetic sequences of persons and viewpoints of their
 // own and the benchmark set's two training sequences, none of its tracking or test sequences
 // (scripts/train-wrist-model.sh).
 
@@ -60,10 +60,16 @@ struct WristState {
 Eigen::VectorXd wristFeatures(const WristGrid& grid, const WristState& hand, const std::vector<ScenePoint>& points,
                               double halo_change, const Camera& cam0);
 
+// Deep trees with small leaves: with the 21,760 samples of the built-in model's training (the
+// frames of 66 sequences, errors up to 150 mm), depth 10 and 20 samples a split fitted the 9
+// tracking sequences' frames worse (offline, forests on train-wrist's --samples: Fig. 5 mean
+// 31.0 mm; depth 14 / 10 samples: 28.8; 16 / 5: 28.1; 18 / 5: 27.5-27.8; 20 / 4: 27.6; 24 / 3:
+// 27.1). Depth 18 with 5 samples is about 100 MB of OpenCV YAML, 16 MB gzipped (save to a
+// name ending in .gz).
 struct WristForestOptions {
   int trees = 40;
-  int max_depth = 10;
-  int min_samples = 20;      // per split
+  int max_depth = 18;
+  int min_samples = 5;        // per split
   int active_features = 100;  // tried per split
 };
 
@@ -74,9 +80,9 @@ class WristModel {
   // (one row per sample). Throws triact::Error without samples.
   static WristModel fit(const WristGrid& grid, const Eigen::MatrixXd& features, const Eigen::MatrixXd& errors,
                         const WristForestOptions& options = {});
-  // OpenCV YAML: format "triact-wrist-model", version, grid, samples, trained_from, and the
-  // three forests. load throws triact::Error naming the file when it is malformed or of
-  // another version.
+  // OpenCV YAML, gzipped when the file's name ends in .gz: format "triact-wrist-model",
+  // version, grid, samples, trained_from, and the three forests. load throws triact::Error
+  // naming the file when it is malformed or of another version.
   static WristModel load(const std::string& path);
   void save(const std::string& path) const;  // atomically
 

@@ -269,7 +269,7 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   EXPECT_LT(score.max_error_mm, 120.0);
   // The built-in wrist model corrects it (this sequence is none of those it learned from): 38
   // -> 20 mm.
-  EXPECT_NE(options.find("wrist_model: \"" + std::string(TRIACT_SOURCE_DIR) + "/resources/hand/wrist_model.yaml\""),
+  EXPECT_NE(options.find("wrist_model: \"" + std::string(TRIACT_SOURCE_DIR) + "/resources/hand/wrist_model.yaml.gz\""),
             std::string::npos)
       << options;
   ASSERT_EQ(

@@ -114,6 +114,20 @@ TEST(WristModel, FitLearnsTheErrorFromTheFeaturesAndRoundTripsThroughItsFile) {
   EXPECT_EQ(loaded.grid().coarse_mm, grid.coarse_mm);
   fs::remove(file);
 
+  // Gzipped when the name ends in .gz (the built-in model is), and read back as it was.
+  const fs::path gz = fs::temp_directory_path() / "triact_wrist_model_test.yaml.gz";
+  m.save(gz.string());
+  std::ifstream in(gz, std::ios::binary);
+  unsigned char magic[2] = {0, 0};
+  in.read(reinterpret_cast<char*>(magic), 2);
+  EXPECT_EQ(magic[0], 0x1f);
+  EXPECT_EQ(magic[1], 0x8b);
+  EXPECT_FALSE(fs::exists(gz.string() + ".tmp.gz"));
+  const WristModel unzipped = WristModel::load(gz.string());
+  EXPECT_TRUE(unzipped.correction(probe).isApprox(m.correction(probe), 1e-6));
+  EXPECT_EQ(unzipped.trained_from, m.trained_from);
+  fs::remove(gz);
+
   EXPECT_THROW(WristModel::fit(grid, Eigen::MatrixXd(0, grid.features()), Eigen::MatrixXd(0, 3)), Error);
 }
 
