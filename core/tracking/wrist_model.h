@@ -60,12 +60,11 @@ struct WristState {
 Eigen::VectorXd wristFeatures(const WristGrid& grid, const WristState& hand, const std::vector<ScenePoint>& points,
                               double halo_change, const Camera& cam0);
 
-// Deep trees with small leaves: with the 21,760 samples of the built-in model's training (the
-// frames of 66 sequences, errors up to 150 mm), depth 10 and 20 samples a split fitted the 9
-// tracking sequences' frames worse (offline, forests on train-wrist's --samples: Fig. 5 mean
-// 31.0 mm; depth 14 / 10 samples: 28.8; 16 / 5: 28.1; 18 / 5: 27.5-27.8; 20 / 4: 27.6; 24 / 3:
-// 27.1). Depth 18 with 5 samples is about 100 MB of OpenCV YAML, 16 MB gzipped (save to a
-// name ending in .gz).
+// Deep trees with small leaves: trained on the 18,897 frames of 66 sequences, depth 10 with 20
+// samples to a split fitted the 9 tracking sequences worse (offline, forests on train-wrist's
+// --samples: Fig. 5 mean 31.0 mm; depth 14 / 10 samples: 28.8; 16 / 5: 28.1; 18 / 5:
+// 27.5-27.8; 20 / 4: 27.6; 24 / 3: 27.1). The built-in model, depth 18 / 5 from the 37,947
+// frames of 130 sequences, is 30 MB gzipped (save to a name ending in .gz).
 struct WristForestOptions {
   int trees = 40;
   int max_depth = 18;
