@@ -53,6 +53,12 @@ void writeFileAtomic(const std::string& path, const std::string& content, bool k
     out.flush();
     if (!out) throw fileError(tmp.string(), "write failed (disk full?)");
   }
+  replaceFileAtomic(tmp.string(), path, keep_backup);
+}
+
+void replaceFileAtomic(const std::string& tmp, const std::string& path, bool keep_backup) {
+  namespace fs = std::filesystem;
+  const fs::path target(path);
   std::error_code ec;
   if (keep_backup && fs::exists(target)) {
     fs::copy_file(target, target.string() + ".bak", fs::copy_options::overwrite_existing, ec);

@@ -23,6 +23,10 @@ void readCsv(const std::string& path, const std::vector<std::string>& header,
 // so a crash never leaves a half-written file. With keep_backup the previous file is kept
 // as `path`.bak.
 void writeFileAtomic(const std::string& path, const std::string& content, bool keep_backup = false);
+// The last half of that, for a file written by other means (OpenCV's gzipped FileStorage):
+// renames the finished temporary file `tmp`, in the same folder, onto `path` (removing `tmp`
+// when that fails).
+void replaceFileAtomic(const std::string& tmp, const std::string& path, bool keep_backup = false);
 
 // Creates folder `dir` and its parents if missing; throws triact::Error naming it otherwise.
 void createDirectories(const std::string& dir);

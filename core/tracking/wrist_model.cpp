@@ -140,12 +140,7 @@ void WristModel::save(const std::string& path) const {
     std::filesystem::remove(tmp);
     throw fileError(tmp, std::string("write failed: ") + e.what());
   }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp);
-    throw fileError(path, "cannot be replaced: " + ec.message());
-  }
+  replaceFileAtomic(tmp, path);
 }
 
 WristModel WristModel::load(const std::string& path) {
