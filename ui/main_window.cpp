@@ -1282,7 +1282,7 @@ bool MainWindow::retrain() {
   RecognitionModel keep;
   if (model_doc_->isLoaded()) keep = model_doc_->model();
   const std::string out = resultsDir();
-  retrain_thread_ = new RetrainThread(project_, keep, sequence_, out, pipeline_options_.recognition, this);
+  retrain_thread_ = new RetrainThread(project_, keep, sequence_, out, pipeline_options_, this);
   connect(retrain_thread_, &RetrainThread::progressed, this, [this](int done, int total, const QString& what) {
     run_progress_->setRange(0, total);
     run_progress_->setValue(done);

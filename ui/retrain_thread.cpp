@@ -9,7 +9,7 @@ namespace triact {
 
 RetrainThread::RetrainThread(const Project& project, const RecognitionModel& keep_from,
                              std::shared_ptr<const Sequence> sequence, const std::string& results_dir,
-                             const RecognitionOptions& options, QObject* parent)
+                             const PipelineOptions& options, QObject* parent)
     : QThread(parent),
       project_(project),
       keep_from_(keep_from),
@@ -31,12 +31,12 @@ void RetrainThread::run() {
                             &stop_};
     TrainingOptions options;
     options.window = keep_from_.window;
-    model_ = trainFromSequences(project_.sequences, options, /*with_truth=*/true, progress, {}, &keep_from_);
+    model_ = trainFromSequences(project_.sequences, options, /*with_truth=*/true, options_, progress, {}, &keep_from_);
     if (stop_) {
       emit cancelled();
       return;
     }
-    const auto frames = recogniseTracks(*sequence_, readRunResults(results_dir_), model_, options_, progress);
+    const auto frames = recogniseTracks(*sequence_, readRunResults(results_dir_), model_, options_.recognition, progress);
     if (stop_) {
       emit cancelled();
       return;

@@ -20,9 +20,10 @@ class RetrainThread : public QThread {
 
  public:
   // `results_dir`: the open sequence's results (tracks.csv), where recognition goes, with
-  // `options` (the run options a user set, as Run pipeline uses them).
+  // `options` (the run options a user set, as Run pipeline uses them; also how a project's
+  // sequence without a run's tracks is tracked for training).
   RetrainThread(const Project& project, const RecognitionModel& keep_from, std::shared_ptr<const Sequence> sequence,
-                const std::string& results_dir, const RecognitionOptions& options, QObject* parent = nullptr);
+                const std::string& results_dir, const PipelineOptions& options, QObject* parent = nullptr);
   ~RetrainThread() override;
   void stop() { stop_ = true; }
   // The new model, once succeeded was sent.
@@ -42,7 +43,7 @@ class RetrainThread : public QThread {
   RecognitionModel keep_from_, model_;
   std::shared_ptr<const Sequence> sequence_;
   std::string results_dir_;
-  RecognitionOptions options_;
+  PipelineOptions options_;
   std::atomic<bool> stop_{false};
 };
 

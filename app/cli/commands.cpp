@@ -275,6 +275,9 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
   train->add_option("--model", train_cmd.model, "Model folder to write")->required();
   train->add_option("--window", train_cmd.options.window, "Window W, time steps")->capture_default_str();
   train->add_option("--trees", train_cmd.options.forest.trees, "Trees per classifier")->capture_default_str();
+  train->add_option("--wrist-model", train_cmd.wrist_model,
+                    "How a sequence without a run's tracks is tracked first: the wrist model, as for run (default: "
+                    "resources/hand/wrist_model.yaml.gz; 'none': uncorrected)");
   train->add_option("--with-truth", train_cmd.with_truth,
                     "Also learn the classifiers from the ground-truth hand where there is one (1/0)")
       ->capture_default_str();

@@ -6,6 +6,7 @@
 
 #include "app/cli/progress_printer.h"
 #include "app/cli/stop.h"
+#include "app/cli/tracking_commands.h"
 #include "core/io/csv.h"
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
@@ -25,9 +26,12 @@ std::string defaultModelDir() {
 
 int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ostream& err) {
   if (cmd.model.empty()) throw Error("train: --model DIR is required");
+  // A sequence without a run's tracks is tracked as `triact run` would track it.
+  PipelineOptions tracking;
+  setWristModel(tracking, cmd.wrist_model);
   ProgressPrinter printer(err, progress);
   Progress p{printer.callback(), &stopFlag()};
-  const RecognitionModel model = trainFromSequences(cmd.sequences, cmd.options, cmd.with_truth, p,
+  const RecognitionModel model = trainFromSequences(cmd.sequences, cmd.options, cmd.with_truth, tracking, p,
                                                     [&](const std::string& line) {
                                                       printer.finish();
                                                       out << line << "\n";

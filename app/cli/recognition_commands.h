@@ -20,6 +20,7 @@ struct TrainCommand {
   std::string model;  // output folder
   TrainingOptions options;
   bool with_truth = true;  // also learn the classifiers from the ground-truth hand of sequences that have one
+  std::string wrist_model;  // of the tracking of sequences without a run's tracks, as `run --wrist-model`
 };
 int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ostream& err);
 

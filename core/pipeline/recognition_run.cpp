@@ -76,7 +76,7 @@ TrainingSequence truthSequence(const Sequence& seq) {
 }
 
 RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const TrainingOptions& options,
-                                    bool with_truth, const Progress& progress,
+                                    bool with_truth, const PipelineOptions& tracking, const Progress& progress,
                                     const std::function<void(const std::string&)>& log,
                                     const RecognitionModel* keep_from) {
   std::vector<TrainingSequence> sequences;
@@ -90,7 +90,8 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const 
     opened.push_back(seq);
     if (!fs::exists(results / "hand.csv") || !fs::exists(results / "tracks.csv")) {
       // No tracking results yet: run stages 1-2 first, and keep what they give.
-      PipelineOptions pipeline;
+      PipelineOptions pipeline = tracking;
+      pipeline.max_frames = 0;
       RunController controller(seq, pipeline, HandSelection{});
       const RunResult result = controller.run(progress);  // throws when stopped
       writeRunResult(results.string(), result, pipeline, dir);

@@ -165,6 +165,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   ratio_weights: " << (o.tracker.mean_shift.ratio_weights ? 1 : 0)
       << "\n   hand_sigma_mm: " << o.tracker.hand_sigma_mm << "\n   hand_distal_bias: " << o.tracker.hand_distal_bias
       << "\n   hand_appearance: " << (o.tracker.hand_appearance ? 1 : 0)
+      << "\n   hand_track_corrected: " << (o.tracker.hand_track_corrected ? 1 : 0)
       << "\n   hand_flow: " << (o.tracker.hand_flow ? 1 : 0)
       << "\n   hand_depth_flow: " << (o.tracker.hand_depth_flow ? 1 : 0)
       << "\n   hand_shift_gain: " << o.tracker.hand_shift_gain

@@ -400,6 +400,10 @@ TEST(Cli, TrainRecogniseAndEvalTheRecognition) {
   const Result t = run({"train", seq, "--model", model});
   ASSERT_EQ(t.status, 0) << t.err;
   EXPECT_NE(t.out.find("tracked"), std::string::npos) << t.out;  // it tracked the sequence first
+  // ... as `triact run` tracks it: with the built-in wrist model, which moves the hand's track.
+  const std::string tracked_with = test::readText(seq + "/triact/options.yaml");
+  EXPECT_NE(tracked_with.find("wrist_model.yaml.gz\""), std::string::npos) << tracked_with;
+  EXPECT_NE(tracked_with.find("hand_track_corrected: 1"), std::string::npos) << tracked_with;
   EXPECT_NE(t.out.find("transfer:plug>screw1"), std::string::npos) << t.out;
   for (const char* f : {"model.json", "task.yaml", "references.json", "transfer.yaml", "action.yaml", "known.yaml"})
     EXPECT_TRUE(std::filesystem::exists(model + "/" + f)) << f;

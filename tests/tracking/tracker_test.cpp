@@ -3,7 +3,10 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
+#include <memory>
+#include <random>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
 
@@ -740,6 +743,68 @@ TEST(Tracker, AHandHoldingStillIsObservedAndOneThatHasGoneIsNot) {
   EXPECT_NE(f.hand_track, hand_id);
   EXPECT_TRUE(f.hand_reinitialised);
   EXPECT_FALSE(f.hand_step) << "a re-initialised hand's track did not step as the hand";
+}
+
+// With a wrist model the hand's track is reported where the model moves the wrist (stage 3
+// reads it; hand_track_corrected), the tracker itself going on from its uncorrected palm; a
+// hand that has gone keeps its last observed correction, so that it stays where it was (an
+// unobserved track does not move). The model here: 20 mm along cam0's x plus 3000 mm times the
+// hidden-steps feature, so that the correction of a hidden hand changes every step.
+TEST(Tracker, TheHandsTrackIsMovedByTheWristModelsCorrectionAndHeldWhileItIsGone) {
+  const WristGrid grid;
+  const int hidden_feature = 2 * grid.cells() + grid.nx * grid.ny + 3;  // see wristFeatures
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  const int n = 600;
+  Eigen::MatrixXd x(n, grid.features()), y(n, 3);
+  for (int i = 0; i < n; ++i) {
+    for (int k = 0; k < grid.features(); ++k) x(i, k) = u(rng);
+    x(i, hidden_feature) = std::floor(u(rng) * 5.0) / 30.0;  // 0-4 hidden steps
+    y.row(i) = Eigen::RowVector3d(20.0 + 3000.0 * x(i, hidden_feature), -10.0, 5.0);
+  }
+  WristForestOptions forest;
+  forest.trees = 10;
+  forest.active_features = 200;
+  const auto model = std::make_shared<const WristModel>(WristModel::fit(grid, x, y, forest));
+
+  TrackerOptions o;
+  o.max_hand_hidden_steps = 10;
+  TrackerOptions uncorrected_track = o;
+  uncorrected_track.hand_track_corrected = false;
+  Tracker plain(idealRig(), o), corrected(idealRig(), o), unmoved(idealRig(), uncorrected_track);
+  corrected.setWristModel(model);
+  unmoved.setWristModel(model);
+  const Eigen::Vector3d motion(10.0, 0.0, 0.0), none = Eigen::Vector3d::Zero();
+  Eigen::Vector3d w(0, 0, 2500);
+  for (Tracker* t : {&plain, &corrected, &unmoved}) t->setHandSeed(w);
+  const auto images = test::uniformImages(128), other_grey = test::uniformImages(90);
+  Eigen::Vector3d last_correction = Eigen::Vector3d::Zero(), held = Eigen::Vector3d::Zero();
+  for (int frame = 0; frame < 8; ++frame) {
+    const bool gone = frame >= 4;  // its cells see another grey: unobserved
+    SceneFlowFrame sf = frameWithObjects(frame, {});
+    addArm(sf, w, gone ? none : motion, !gone);
+    const auto& imgs = gone ? other_grey : images;
+    const TrackerFrame p = plain.step(sf, imgs), c = corrected.step(sf, imgs), m = unmoved.step(sf, imgs);
+    ASSERT_TRUE(p.hand && c.hand && m.hand && c.raw_hand) << "frame " << frame;
+    // The tracker is the same with and without the model: only what it reports moves.
+    EXPECT_TRUE(c.raw_hand->isApprox(*p.hand, 1e-9)) << "frame " << frame;
+    EXPECT_TRUE(handTrack(m).ellipsoid.center.isApprox(handTrack(p).ellipsoid.center, 1e-9)) << "frame " << frame;
+    const Eigen::Vector3d correction = *c.hand - *c.raw_hand;
+    const Eigen::Vector3d moved = handTrack(c).ellipsoid.center - handTrack(p).ellipsoid.center;
+    if (!gone) {
+      w += motion;
+      EXPECT_TRUE(handTrack(c).observed);
+      EXPECT_GT(correction.norm(), 10.0) << "frame " << frame;
+      EXPECT_NEAR((moved - correction).norm(), 0.0, 1e-9) << "frame " << frame;
+      last_correction = correction;
+      held = handTrack(c).ellipsoid.center;
+    } else {
+      EXPECT_FALSE(handTrack(c).observed) << "frame " << frame;
+      EXPECT_GT((correction - last_correction).norm(), 50.0) << "frame " << frame << ": the model sees it hidden";
+      EXPECT_EQ(handTrack(c).ellipsoid.center, held) << "frame " << frame << ": an unobserved track stays";
+      EXPECT_NEAR((moved - last_correction).norm(), 0.0, 1e-9) << "frame " << frame;
+    }
+  }
 }
 
 TEST(Tracker, AHiddenHandWithNoMovingTrackNearIsKeptNotHandedToAFarOne) {
