@@ -43,7 +43,7 @@ void RetrainThread::run() {
     }
     // Both written only when both are done: a stopped retrain changes nothing on disk.
     saveModel(project_.model, model_);
-    writeRecognitionResult(results_dir_, model_.classNames(), frames, model_.window);
+    writeRecognitionResult(results_dir_, model_.classNames(), frames, model_.window, model_.task.cycle);
     emit succeeded();
   } catch (const std::exception& e) {
     if (stop_)

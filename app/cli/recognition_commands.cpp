@@ -77,7 +77,7 @@ int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, 
       writeTracksCsv((written / "tracks.csv").string(), tracks.tracks);
       writeHandCsv((written / "hand.csv").string(), tracks.hand);
     }
-    writeRecognitionResult(written.string(), model.classNames(), frames, model.window);
+    writeRecognitionResult(written.string(), model.classNames(), frames, model.window, model.task.cycle);
     int safety = 0;
     for (const auto& r : frames) safety += r.safety;
     out << "wrote " << written.string() << ": " << frames.size() << " frames, safety mode in " << safety << "\n";

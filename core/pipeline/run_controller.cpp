@@ -63,6 +63,7 @@ RunResult RunController::run(const Progress& progress) {
     recogniser = std::make_unique<Recogniser>(*model_, seq.task(), up, options_.recognition);
     result.classes = model_->classNames();
     result.window = model_->window;
+    result.cycle = model_->task.cycle;
   }
   std::vector<int> frames = seq.frames();
   if (options_.max_frames > 0 && frames.size() > static_cast<size_t>(options_.max_frames))
@@ -117,7 +118,8 @@ bool modelFitsSequence(const RecognitionModel& model, const Sequence& sequence) 
 }
 
 void writeRecognitionResult(const std::string& dir, const std::vector<std::string>& classes,
-                            const std::vector<RecognitionFrame>& frames, int window) {
+                            const std::vector<RecognitionFrame>& frames, int window,
+                            const std::vector<std::string>& cycle) {
   std::string rec = "frame,mode,action,track_id";
   for (const auto& c : classes) rec += ",p_" + c;
   rec += "\n";
@@ -129,7 +131,7 @@ void writeRecognitionResult(const std::string& dir, const std::vector<std::strin
   }
   writeFileAtomic((std::filesystem::path(dir) / "recognition.csv").string(), rec);
   writeLabels((std::filesystem::path(dir) / "segments.csv").string(),
-              segmentsFromFrames(frames, 6, window / 2, window));
+              segmentsFromFrames(frames, 6, window / 2, window, cycle));
 }
 
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& o,
@@ -205,7 +207,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
         << "\n   regular_after_lost_track: " << o.recognition.regular_after_lost_track
         << "\n   seed: " << o.recognition.seed << "\n";
   if (!result.classes.empty()) {
-    writeRecognitionResult(dir, result.classes, result.recognition, result.window);
+    writeRecognitionResult(dir, result.classes, result.recognition, result.window, result.cycle);
   } else {
     // Stage 3 of an earlier run would not fit these tracks.
     std::error_code ec;  // a file that is not there is fine

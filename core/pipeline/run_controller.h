@@ -96,6 +96,7 @@ struct RunResult {
   std::vector<RecognitionFrame> recognition;  // stage 3, when a model was given
   std::vector<std::string> classes;           // of the model, for recognition.csv
   int window = 0;                             // of the model
+  std::vector<std::string> cycle;             // of the model's task, for segments.csv
   int frames = 0;
   double seconds = 0.0;
 };
@@ -135,7 +136,9 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
 
 // Writes recognition.csv and segments.csv into `dir`, each atomically.
 // `window`: the model's W; segments are moved back by W/2 frames, the middle of the window.
+// `cycle`: the model's task's (see segmentsFromFrames).
 void writeRecognitionResult(const std::string& dir, const std::vector<std::string>& classes,
-                            const std::vector<RecognitionFrame>& frames, int window);
+                            const std::vector<RecognitionFrame>& frames, int window,
+                            const std::vector<std::string>& cycle);
 
 }  // namespace triact

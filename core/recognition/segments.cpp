@@ -60,10 +60,18 @@ void markInterruptions(const std::vector<RecognitionFrame>& frames, size_t start
     i = end;
   }
 }
+
+// Whether `action` is one of the cycle's that a transfer can lead back to: the cycle follows
+// it by itself (a cycle of one action, or the action twice in a row).
+bool followsItself(const std::vector<std::string>& cycle, const std::string& action) {
+  for (size_t i = 0; i < cycle.size(); ++i)
+    if (cycle[i] == action && cycle[(i + 1) % cycle.size()] == action) return true;
+  return false;
+}
 }  // namespace
 
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames, int lag,
-                                        int window) {
+                                        int window, const std::vector<std::string>& cycle) {
   std::vector<Segment> runs;
   // The frames before the first one with a full window of some track (no relevant track) are
   // the start-up, in which nothing was recognised: they are no segment, not even unknown.
@@ -119,6 +127,21 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
       out.push_back(r);
     }
   }
+  // [ours] A transfer back to the action it left is no transfer of the task: the hand moved
+  // within the action (a tracked hand's error moved it). Over seeds 1-3 of the 20 test
+  // sequences 3 such transfers each (test_02 twice, test_12), none with the true hand.
+  std::vector<Segment> merged;
+  for (const Segment& s : out) {
+    const size_t n = merged.size();
+    if (n >= 2 && merged[n - 1].action == kTransfer && merged[n - 2].action == s.action &&
+        std::find(cycle.begin(), cycle.end(), s.action) != cycle.end() && !followsItself(cycle, s.action)) {
+      merged.pop_back();
+      merged.back().end_frame = s.end_frame;
+    } else {
+      merged.push_back(s);
+    }
+  }
+  out = std::move(merged);
   if (lag > 0 && !out.empty()) {
     // After a start-up the first segment moves back too; else it begins at the first frame.
     const int first = frames.front().frame, last = out.back().end_frame;

@@ -1,6 +1,7 @@
 #pragma once
 // Recognised segments (segments.csv) from the per-frame recognition.
 
+#include <string>
 #include <vector>
 
 #include "core/io/labels.h"
@@ -23,8 +24,11 @@ namespace triact {
 // before the first regular frame, while evidence builds up (frames in safety mode that
 // recognise nothing: a transfer not yet confirmed is no start-up), belongs to the start-up as well,
 // and the first segment after a start-up begins where the window of its first decision began,
-// window - 1 frames earlier.
+// window - 1 frames earlier. With the task's `cycle` (its working actions in order), a transfer
+// between two segments of one action of the cycle that the cycle does not follow by itself is
+// that action's own motion read as a transfer: the three are one segment of the action (a
+// transfer leads to the next action of the cycle, never back to the one it left).
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames = 3, int lag = 0,
-                                        int window = 0);
+                                        int window = 0, const std::vector<std::string>& cycle = {});
 
 }  // namespace triact

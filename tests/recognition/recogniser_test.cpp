@@ -108,6 +108,31 @@ TEST(Segments, TheStartUpIsNoSegmentAndAShortFirstRunJoinsTheNext) {
   EXPECT_EQ(plain[0].end_frame, 9);
 }
 
+// A transfer leads to the next action of the task's cycle: one between two runs of the same
+// action was that action's motion read as a transfer, unless the cycle follows the action by
+// itself. Without the cycle nothing is known of that.
+TEST(Segments, ATransferBackToTheActionItLeftIsPartOfThatActionUnlessTheCycleRepeatsIt) {
+  std::vector<std::string> a;
+  for (const auto& part : {repeat("screw", 10), repeat("transfer", 7), repeat("screw", 10), repeat("transfer", 8),
+                           repeat("plug", 10)})
+    a.insert(a.end(), part.begin(), part.end());
+  const auto merged = segmentsFromFrames(framesOf(a), 4, 0, 0, {"screw", "plug"});
+  ASSERT_EQ(merged.size(), 3u);
+  EXPECT_EQ(merged[0].action, "screw");
+  EXPECT_EQ(merged[0].begin_frame, 0);
+  EXPECT_EQ(merged[0].end_frame, 26);
+  EXPECT_EQ(merged[1].action, "transfer");  // to the next action: a transfer
+  EXPECT_EQ(merged[1].begin_frame, 27);
+  EXPECT_EQ(merged[2].action, "plug");
+  for (const std::vector<std::string>& cycle :
+       {std::vector<std::string>{}, {"screw", "screw", "plug"}, {"plug", "clean"}}) {
+    const auto kept = segmentsFromFrames(framesOf(a), 4, 0, 0, cycle);
+    ASSERT_EQ(kept.size(), 5u) << cycle.size();
+    EXPECT_EQ(kept[1].action, "transfer");
+    EXPECT_EQ(kept[1].begin_frame, 10);
+  }
+}
+
 TEST(Segments, TheFirstDecisionAfterTheStartUpCoversTheWindowItWasMadeOn) {
   // Start-up: 4 frames without a full window, 2 of safety while the evidence builds up; then a
   // transfer for 3 frames, and screw. The window of the first decision (frame 6) began at frame 0.
