@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
 #include <sstream>
 
 namespace triact {
@@ -41,23 +42,34 @@ double stdOf(const std::vector<double>& v) {
 int alignSegments(const std::vector<Segment>& truth, const std::vector<Segment>& rec,
                   const std::map<int, double>& time_ms, std::map<std::string, ClassScore>& per_class) {
   const size_t n = truth.size(), m = rec.size();
-  std::vector<std::vector<int>> d(n + 1, std::vector<int>(m + 1));
-  for (size_t i = 0; i <= n; ++i) d[i][0] = static_cast<int>(i);
-  for (size_t j = 0; j <= m; ++j) d[0][j] = static_cast<int>(j);
+  // Fewest edits first; of the alignments with as few, the one whose matched segments lie
+  // nearest in time (the sum of their begin and end offsets, frames): with the edits alone a
+  // recognised segment could be matched to a true one of its action far away (an insertion of
+  // unknown 80 frames after the true interruption taken for it, the true one's begin offset 6 s).
+  using Cost = std::pair<int, long>;  // edits, frames of offset of the matches
+  auto apart = [&](size_t i, size_t j) {
+    return static_cast<long>(std::abs(truth[i].begin_frame - rec[j].begin_frame) +
+                             std::abs(truth[i].end_frame - rec[j].end_frame));
+  };
+  auto plus = [](const Cost& c, int edits, long frames) { return Cost{c.first + edits, c.second + frames}; };
+  std::vector<std::vector<Cost>> d(n + 1, std::vector<Cost>(m + 1));
+  for (size_t i = 0; i <= n; ++i) d[i][0] = {static_cast<int>(i), 0};
+  for (size_t j = 0; j <= m; ++j) d[0][j] = {static_cast<int>(j), 0};
+  auto diagonal = [&](size_t i, size_t j) {
+    return truth[i - 1].action == rec[j - 1].action ? plus(d[i - 1][j - 1], 0, apart(i - 1, j - 1))
+                                                    : plus(d[i - 1][j - 1], 1, 0);
+  };
   for (size_t i = 1; i <= n; ++i)
-    for (size_t j = 1; j <= m; ++j)
-      d[i][j] = std::min({d[i - 1][j - 1] + (truth[i - 1].action == rec[j - 1].action ? 0 : 1), d[i - 1][j] + 1,
-                          d[i][j - 1] + 1});
+    for (size_t j = 1; j <= m; ++j) d[i][j] = std::min({diagonal(i, j), plus(d[i - 1][j], 1, 0), plus(d[i][j - 1], 1, 0)});
   // Backtrace; matches first, then substitutions, deletions, insertions.
   enum class Op { kMatch, kSub, kDel, kIns };
   std::vector<std::pair<Op, std::pair<int, int>>> ops;
   size_t i = n, j = m;
   while (i > 0 || j > 0) {
-    if (i > 0 && j > 0 && truth[i - 1].action == rec[j - 1].action && d[i][j] == d[i - 1][j - 1]) {
-      ops.push_back({Op::kMatch, {int(i - 1), int(j - 1)}}), --i, --j;
-    } else if (i > 0 && j > 0 && d[i][j] == d[i - 1][j - 1] + 1) {
-      ops.push_back({Op::kSub, {int(i - 1), int(j - 1)}}), --i, --j;
-    } else if (i > 0 && d[i][j] == d[i - 1][j] + 1) {
+    if (i > 0 && j > 0 && d[i][j] == diagonal(i, j)) {
+      ops.push_back({truth[i - 1].action == rec[j - 1].action ? Op::kMatch : Op::kSub, {int(i - 1), int(j - 1)}});
+      --i, --j;
+    } else if (i > 0 && d[i][j] == plus(d[i - 1][j], 1, 0)) {
       ops.push_back({Op::kDel, {int(i - 1), -1}}), --i;
     } else {
       ops.push_back({Op::kIns, {-1, int(j - 1)}}), --j;
@@ -101,7 +113,7 @@ int alignSegments(const std::vector<Segment>& truth, const std::vector<Segment>&
       }
     }
   }
-  return d[n][m];
+  return d[n][m].first;
 }
 
 RecognitionScore scoreRecognition(const std::vector<RecognitionInput>& inputs, const std::vector<std::string>& classes) {

@@ -53,6 +53,31 @@ TEST(RecognitionScoring, CountsOneOfEachErrorAndADuplicate) {
   EXPECT_DOUBLE_EQ(c["plug"].end_offsets_ms[0], -1500.0);
 }
 
+// Of the alignments with the fewest edits, the one whose matches lie nearest in time: of two
+// cleans recognised on one true clean (an unknown between them), the one that begins with it is
+// the match, not the one that ends with it 4 s later (as the edits alone had it); the unknown
+// recognised on the interruption is matched, the one inside the clean is the insertion.
+TEST(RecognitionScoring, AnAlignmentMatchesTheSegmentNearestInTime) {
+  const auto t = times(200);
+  const std::vector<Segment> truth = {{0, 9, "transfer"}, {10, 29, "unknown"}, {30, 39, "transfer"}, {40, 99, "clean"}};
+  const std::vector<Segment> rec = {
+      {0, 9, "transfer"}, {11, 31, "unknown"}, {32, 39, "transfer"}, {40, 69, "clean"}, {70, 79, "unknown"},
+      {80, 99, "clean"}};
+  std::map<std::string, ClassScore> c;
+  EXPECT_EQ(alignSegments(truth, rec, t, c), 2);  // the later unknown and one clean inserted
+  ASSERT_EQ(c["unknown"].begin_offsets_ms.size(), 1u);
+  EXPECT_DOUBLE_EQ(c["unknown"].begin_offsets_ms[0], 100.0);
+  EXPECT_DOUBLE_EQ(c["unknown"].end_offsets_ms[0], 200.0);
+  EXPECT_EQ(c["unknown"].insertions, 1);
+  EXPECT_EQ(c["unknown"].duplicates, 0);
+  ASSERT_EQ(c["transfer"].begin_offsets_ms.size(), 2u);
+  EXPECT_DOUBLE_EQ(c["transfer"].begin_offsets_ms[1], 200.0);
+  ASSERT_EQ(c["clean"].begin_offsets_ms.size(), 1u);
+  EXPECT_DOUBLE_EQ(c["clean"].begin_offsets_ms[0], 0.0);  // the first clean is the match
+  EXPECT_DOUBLE_EQ(c["clean"].end_offsets_ms[0], -3000.0);
+  EXPECT_EQ(c["clean"].insertions, 1);  // not next to the match: no duplicate
+}
+
 TEST(RecognitionScoring, FrameAccuracyEditScoreF1AndSafety) {
   RecognitionInput in;
   in.time_ms = times(100);
