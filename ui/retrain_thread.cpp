@@ -36,7 +36,8 @@ void RetrainThread::run() {
       emit cancelled();
       return;
     }
-    const auto frames = recogniseTracks(*sequence_, readRunResults(results_dir_), model_, options_.recognition, progress);
+    const auto frames =
+        recogniseTracks(*sequence_, readRunResults(results_dir_), model_, options_.recognition, progress);
     if (stop_) {
       emit cancelled();
       return;

@@ -31,11 +31,11 @@ int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ost
   setWristModel(tracking, cmd.wrist_model);
   ProgressPrinter printer(err, progress);
   Progress p{printer.callback(), &stopFlag()};
-  const RecognitionModel model = trainFromSequences(cmd.sequences, cmd.options, cmd.with_truth, tracking, p,
-                                                    [&](const std::string& line) {
-                                                      printer.finish();
-                                                      out << line << "\n";
-                                                    });
+  const RecognitionModel model =
+      trainFromSequences(cmd.sequences, cmd.options, cmd.with_truth, tracking, p, [&](const std::string& line) {
+        printer.finish();
+        out << line << "\n";
+      });
   printer.finish();
   saveModel(cmd.model, model);
   out << "wrote " << cmd.model << ": " << model.states.size() << " states, " << model.references.size()

@@ -60,7 +60,8 @@ int alignSegments(const std::vector<Segment>& truth, const std::vector<Segment>&
                                                     : plus(d[i - 1][j - 1], 1, 0);
   };
   for (size_t i = 1; i <= n; ++i)
-    for (size_t j = 1; j <= m; ++j) d[i][j] = std::min({diagonal(i, j), plus(d[i - 1][j], 1, 0), plus(d[i][j - 1], 1, 0)});
+    for (size_t j = 1; j <= m; ++j)
+      d[i][j] = std::min({diagonal(i, j), plus(d[i - 1][j], 1, 0), plus(d[i][j - 1], 1, 0)});
   // Backtrace; matches first, then substitutions, deletions, insertions.
   enum class Op { kMatch, kSub, kDel, kIns };
   std::vector<std::pair<Op, std::pair<int, int>>> ops;

@@ -57,9 +57,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    tracker.hand_distal_bias),
       TRIACT_FIELD("hand-appearance", "Hand", "The hand's mean shift weights points by its grey-value model (1/0)",
                    Kind::kBool, 0, 1, tracker.hand_appearance),
-      TRIACT_FIELD("hand-track-corrected", "Hand",
-                   "The hand's track (tracks.csv, stage 3) lies at the palm moved by the wrist model's correction (1/0)",
-                   Kind::kBool, 0, 1, tracker.hand_track_corrected),
+      TRIACT_FIELD(
+          "hand-track-corrected", "Hand",
+          "The hand's track (tracks.csv, stage 3) lies at the palm moved by the wrist model's correction (1/0)",
+          Kind::kBool, 0, 1, tracker.hand_track_corrected),
       TRIACT_FIELD("hand-flow", "Hand", "The palm moves with the scene flow around it before its mean shift (1/0)",
                    Kind::kBool, 0, 1, tracker.hand_flow),
       TRIACT_FIELD("hand-depth-flow", "Hand",

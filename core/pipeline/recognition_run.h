@@ -31,11 +31,12 @@ TrainingSequence truthSequence(const Sequence& sequence);
 // Trains a model from labelled sequences (folders). A sequence without a run's tracks is
 // tracked first (stages 1-2 with `tracking`, which should be what runs use, the wrist model
 // included: the hand's track is where it puts it, see TrackerOptions::hand_track_corrected)
-// and its results kept in SEQ/triact; `log` hears about it. With `with_truth`, the ground-truth hand of sequences that have one is
-// classifier data too, with options.noisy_copies copies of it that carry a simulated
-// tracking error, and the actions' reach is learned from it. The references recorded by a
-// user in `keep_from` (if given) are kept. Throws triact::Error (a sequence without labels
-// or task, a state without any labelled segment) and when stopped.
+// and its results kept in SEQ/triact; `log` hears about it. With `with_truth`, the
+// ground-truth hand of sequences that have one is classifier data too, with
+// options.noisy_copies copies of it that carry a simulated tracking error, and the actions'
+// reach is learned from it. The references recorded by a user in `keep_from` (if given) are
+// kept. Throws triact::Error (a sequence without labels or task, a state without any labelled
+// segment) and when stopped.
 RecognitionModel trainFromSequences(const std::vector<std::string>& sequence_dirs, const TrainingOptions& options,
                                     bool with_truth, const PipelineOptions& tracking, const Progress& progress = {},
                                     const std::function<void(const std::string&)>& log = {},

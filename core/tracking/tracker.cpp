@@ -572,8 +572,8 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
     if (wrist_model_) {
       const Eigen::Vector3d correction = rig_.cam(0).R.transpose() * wrist_model_->correction(out.wrist_features);
       *out.hand += correction;
-      const bool observed = std::any_of(tracks_.begin(), tracks_.end(),
-                                        [&](const Track& t) { return t.id == hand_id_ && t.observed; });
+      const bool observed =
+          std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& t) { return t.id == hand_id_ && t.observed; });
       if (observed || out.hand_reinitialised || !out.hand_step) hand_correction_ = correction;
     }
   }

@@ -113,8 +113,8 @@ TEST(Segments, TheStartUpIsNoSegmentAndAShortFirstRunJoinsTheNext) {
 // itself. Without the cycle nothing is known of that.
 TEST(Segments, ATransferBackToTheActionItLeftIsPartOfThatActionUnlessTheCycleRepeatsIt) {
   std::vector<std::string> a;
-  for (const auto& part : {repeat("screw", 10), repeat("transfer", 7), repeat("screw", 10), repeat("transfer", 8),
-                           repeat("plug", 10)})
+  for (const auto& part :
+       {repeat("screw", 10), repeat("transfer", 7), repeat("screw", 10), repeat("transfer", 8), repeat("plug", 10)})
     a.insert(a.end(), part.begin(), part.end());
   const auto merged = segmentsFromFrames(framesOf(a), 4, 0, 0, {"screw", "plug"});
   ASSERT_EQ(merged.size(), 3u);

@@ -60,9 +60,8 @@ TEST(RecognitionScoring, CountsOneOfEachErrorAndADuplicate) {
 TEST(RecognitionScoring, AnAlignmentMatchesTheSegmentNearestInTime) {
   const auto t = times(200);
   const std::vector<Segment> truth = {{0, 9, "transfer"}, {10, 29, "unknown"}, {30, 39, "transfer"}, {40, 99, "clean"}};
-  const std::vector<Segment> rec = {
-      {0, 9, "transfer"}, {11, 31, "unknown"}, {32, 39, "transfer"}, {40, 69, "clean"}, {70, 79, "unknown"},
-      {80, 99, "clean"}};
+  const std::vector<Segment> rec = {{0, 9, "transfer"}, {11, 31, "unknown"}, {32, 39, "transfer"},
+                                    {40, 69, "clean"},  {70, 79, "unknown"}, {80, 99, "clean"}};
   std::map<std::string, ClassScore> c;
   EXPECT_EQ(alignSegments(truth, rec, t, c), 2);  // the later unknown and one clean inserted
   ASSERT_EQ(c["unknown"].begin_offsets_ms.size(), 1u);

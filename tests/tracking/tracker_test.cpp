@@ -6,8 +6,8 @@
 #include <cmath>
 #include <functional>
 #include <memory>
-#include <random>
 #include <opencv2/imgproc.hpp>
+#include <random>
 #include <stdexcept>
 
 #include "tests/support/tiny_sequence.h"
