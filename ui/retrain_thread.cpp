@@ -44,7 +44,8 @@ void RetrainThread::run() {
     }
     // Both written only when both are done: a stopped retrain changes nothing on disk.
     saveModel(project_.model, model_);
-    writeRecognitionResult(results_dir_, model_.classNames(), frames, model_.window, model_.task.cycle);
+    writeRecognitionResult(results_dir_, model_.classNames(), frames, model_.window,
+                           segmentTask(model_, frameIntervalMs(*sequence_)));
     emit succeeded();
   } catch (const std::exception& e) {
     if (stop_)

@@ -77,7 +77,8 @@ int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, 
       writeTracksCsv((written / "tracks.csv").string(), tracks.tracks);
       writeHandCsv((written / "hand.csv").string(), tracks.hand);
     }
-    writeRecognitionResult(written.string(), model.classNames(), frames, model.window, model.task.cycle);
+    writeRecognitionResult(written.string(), model.classNames(), frames, model.window,
+                           segmentTask(model, frameIntervalMs(*seq)));
     int safety = 0;
     for (const auto& r : frames) safety += r.safety;
     out << "wrote " << written.string() << ": " << frames.size() << " frames, safety mode in " << safety << "\n";

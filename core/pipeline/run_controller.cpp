@@ -63,7 +63,7 @@ RunResult RunController::run(const Progress& progress) {
     recogniser = std::make_unique<Recogniser>(*model_, seq.task(), up, options_.recognition);
     result.classes = model_->classNames();
     result.window = model_->window;
-    result.cycle = model_->task.cycle;
+    result.segment_task = segmentTask(*model_, frameIntervalMs(seq));
   }
   std::vector<int> frames = seq.frames();
   if (options_.max_frames > 0 && frames.size() > static_cast<size_t>(options_.max_frames))
@@ -117,9 +117,14 @@ bool modelFitsSequence(const RecognitionModel& model, const Sequence& sequence) 
          sequence.task().classNames() == model.task.classNames();
 }
 
+double frameIntervalMs(const Sequence& sequence) {
+  const auto& f = sequence.frames();
+  if (f.size() < 2 || f.back() == f.front()) return 0.0;
+  return (sequence.timeMs(f.back()) - sequence.timeMs(f.front())) / (f.back() - f.front());
+}
+
 void writeRecognitionResult(const std::string& dir, const std::vector<std::string>& classes,
-                            const std::vector<RecognitionFrame>& frames, int window,
-                            const std::vector<std::string>& cycle) {
+                            const std::vector<RecognitionFrame>& frames, int window, const SegmentTask& task) {
   std::string rec = "frame,mode,action,track_id";
   for (const auto& c : classes) rec += ",p_" + c;
   rec += "\n";
@@ -131,7 +136,7 @@ void writeRecognitionResult(const std::string& dir, const std::vector<std::strin
   }
   writeFileAtomic((std::filesystem::path(dir) / "recognition.csv").string(), rec);
   writeLabels((std::filesystem::path(dir) / "segments.csv").string(),
-              segmentsFromFrames(frames, 6, window / 2, window, cycle));
+              segmentsFromFrames(frames, 6, window / 2, window, task));
 }
 
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& o,
@@ -207,7 +212,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
         << "\n   regular_after_lost_track: " << o.recognition.regular_after_lost_track
         << "\n   seed: " << o.recognition.seed << "\n";
   if (!result.classes.empty()) {
-    writeRecognitionResult(dir, result.classes, result.recognition, result.window, result.cycle);
+    writeRecognitionResult(dir, result.classes, result.recognition, result.window, result.segment_task);
   } else {
     // Stage 3 of an earlier run would not fit these tracks.
     std::error_code ec;  // a file that is not there is fine

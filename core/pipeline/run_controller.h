@@ -15,6 +15,7 @@
 #include "core/io/sequence.h"
 #include "core/recognition/model.h"
 #include "core/recognition/recogniser.h"
+#include "core/recognition/segments.h"
 #include "core/sceneflow/scene_flow.h"
 #include "core/tracking/tracker.h"
 #include "core/util/error.h"
@@ -96,7 +97,7 @@ struct RunResult {
   std::vector<RecognitionFrame> recognition;  // stage 3, when a model was given
   std::vector<std::string> classes;           // of the model, for recognition.csv
   int window = 0;                             // of the model
-  std::vector<std::string> cycle;             // of the model's task, for segments.csv
+  SegmentTask segment_task;                   // of the model, for segments.csv
   int frames = 0;
   double seconds = 0.0;
 };
@@ -136,9 +137,11 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
 
 // Writes recognition.csv and segments.csv into `dir`, each atomically.
 // `window`: the model's W; segments are moved back by W/2 frames, the middle of the window.
-// `cycle`: the model's task's (see segmentsFromFrames).
+// `task`: the model's, for the sequence's frame rate (see segmentsFromFrames).
 void writeRecognitionResult(const std::string& dir, const std::vector<std::string>& classes,
-                            const std::vector<RecognitionFrame>& frames, int window,
-                            const std::vector<std::string>& cycle);
+                            const std::vector<RecognitionFrame>& frames, int window, const SegmentTask& task);
+
+// The time from one frame number to the next of `sequence` (its mean over the sequence), ms.
+double frameIntervalMs(const Sequence& sequence);
 
 }  // namespace triact

@@ -1,6 +1,7 @@
 #include "core/recognition/segments.h"
 
 #include <algorithm>
+#include <cmath>
 #include <optional>
 
 #include "core/io/task.h"
@@ -70,8 +71,22 @@ bool followsItself(const std::vector<std::string>& cycle, const std::string& act
 }
 }  // namespace
 
+SegmentTask segmentTask(const RecognitionModel& model, double frame_interval_ms) {
+  SegmentTask t;
+  t.cycle = model.task.cycle;
+  const auto names = model.task.classNames();
+  const auto transfer = std::find(names.begin(), names.end(), kTransfer) - names.begin();
+  for (const HmmState& s : model.states) {
+    if (s.class_index != transfer || s.next < 0 || s.next >= static_cast<int>(model.states.size())) continue;
+    t.arrival_frames[model.states[static_cast<size_t>(s.next)].name] =
+        frame_interval_ms > 0.0 ? static_cast<int>(std::lround(s.duration_s * 1000.0 / frame_interval_ms)) : 0;
+  }
+  return t;
+}
+
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames, int lag,
-                                        int window, const std::vector<std::string>& cycle) {
+                                        int window, const SegmentTask& task) {
+  const std::vector<std::string>& cycle = task.cycle;
   std::vector<Segment> runs;
   // The frames before the first one with a full window of some track (no relevant track) are
   // the start-up, in which nothing was recognised: they are no segment, not even unknown.
@@ -142,6 +157,32 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
     }
   }
   out = std::move(merged);
+  // [ours] The way back from an interruption is the transfer to the action it arrives at; the
+  // recogniser reads it as one only once its window no longer holds the interruption, so the way
+  // back recognised is short at its start (20 test sequences, seed 1: 0-18 frames against 11-36
+  // true), or not at all. It lasts at least the trained duration of that transfer, and one not
+  // recognised at all (the unknown segment ends at the action) is put before the action so.
+  // Over seeds 1-3: tracked S + D + I 13.7 -> 12.0, frame accuracy 88.6 -> 90.0 %; true hand
+  // 5.3 -> 4.7, 92.7 -> 94.0 %; at seed 1 the unknown segments' mean end offset 1.04 -> 0.55 s
+  // tracked, 0.47 -> 0.11 s true. (Lengthening alone: every count as before.)
+  for (size_t k = 1; k < out.size(); ++k) {
+    if (out[k - 1].action != kUnknown) continue;
+    const bool back_seen = out[k].action == kTransfer && k + 1 < out.size();
+    const auto arrival = task.arrival_frames.find(out[back_seen ? k + 1 : k].action);
+    if (arrival == task.arrival_frames.end()) continue;
+    if (!back_seen)
+      out.insert(out.begin() + static_cast<long>(k), Segment{out[k].begin_frame, out[k - 1].end_frame, kTransfer});
+    Segment &unknown = out[k - 1], &back = out[k];
+    const int end = back_seen ? back.end_frame : unknown.end_frame;
+    const int begin = std::max(unknown.begin_frame + std::max(1, min_frames), end - arrival->second + 1);
+    if (begin <= end && begin < back.begin_frame) {
+      unknown.end_frame = begin - 1;
+      back.begin_frame = begin;
+      back.end_frame = end;
+    } else if (!back_seen) {
+      out.erase(out.begin() + static_cast<long>(k));  // the unknown segment is too short to give any
+    }
+  }
   if (lag > 0 && !out.empty()) {
     // After a start-up the first segment moves back too; else it begins at the first frame.
     const int first = frames.front().frame, last = out.back().end_frame;

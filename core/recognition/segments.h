@@ -1,6 +1,7 @@
 #pragma once
 // Recognised segments (segments.csv) from the per-frame recognition.
 
+#include <map>
 #include <string>
 #include <vector>
 
@@ -24,11 +25,20 @@ namespace triact {
 // before the first regular frame, while evidence builds up (frames in safety mode that
 // recognise nothing: a transfer not yet confirmed is no start-up), belongs to the start-up as well,
 // and the first segment after a start-up begins where the window of its first decision began,
-// window - 1 frames earlier. With the task's `cycle` (its working actions in order), a transfer
-// between two segments of one action of the cycle that the cycle does not follow by itself is
-// that action's own motion read as a transfer: the three are one segment of the action (a
-// transfer leads to the next action of the cycle, never back to the one it left).
+// window - 1 frames earlier. With the task (SegmentTask): a transfer between two segments of
+// one action of the cycle that the cycle does not follow by itself is that action's own motion
+// read as a transfer, and the three are one segment of the action (a transfer leads to the next
+// action of the cycle, never back to the one it left); and the way back from an interruption,
+// a transfer to the action it arrives at, lasts at least that transfer's trained duration (the
+// recogniser reads it only once its window has left the interruption): frames at the unknown
+// segment's end, which keeps min_frames, go to it.
+struct SegmentTask {
+  std::vector<std::string> cycle;             // the task's working actions in order
+  std::map<std::string, int> arrival_frames;  // per action: the trained mean duration of the transfer to it, frames
+};
+// The model's, for a sequence of `frame_interval_ms` per frame number.
+SegmentTask segmentTask(const RecognitionModel& model, double frame_interval_ms);
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames = 3, int lag = 0,
-                                        int window = 0, const std::vector<std::string>& cycle = {});
+                                        int window = 0, const SegmentTask& task = {});
 
 }  // namespace triact

@@ -116,7 +116,7 @@ TEST(Segments, ATransferBackToTheActionItLeftIsPartOfThatActionUnlessTheCycleRep
   for (const auto& part :
        {repeat("screw", 10), repeat("transfer", 7), repeat("screw", 10), repeat("transfer", 8), repeat("plug", 10)})
     a.insert(a.end(), part.begin(), part.end());
-  const auto merged = segmentsFromFrames(framesOf(a), 4, 0, 0, {"screw", "plug"});
+  const auto merged = segmentsFromFrames(framesOf(a), 4, 0, 0, SegmentTask{{"screw", "plug"}, {}});
   ASSERT_EQ(merged.size(), 3u);
   EXPECT_EQ(merged[0].action, "screw");
   EXPECT_EQ(merged[0].begin_frame, 0);
@@ -126,11 +126,54 @@ TEST(Segments, ATransferBackToTheActionItLeftIsPartOfThatActionUnlessTheCycleRep
   EXPECT_EQ(merged[2].action, "plug");
   for (const std::vector<std::string>& cycle :
        {std::vector<std::string>{}, {"screw", "screw", "plug"}, {"plug", "clean"}}) {
-    const auto kept = segmentsFromFrames(framesOf(a), 4, 0, 0, cycle);
+    const auto kept = segmentsFromFrames(framesOf(a), 4, 0, 0, SegmentTask{cycle, {}});
     ASSERT_EQ(kept.size(), 5u) << cycle.size();
     EXPECT_EQ(kept[1].action, "transfer");
     EXPECT_EQ(kept[1].begin_frame, 10);
   }
+}
+
+// The way back from an interruption is the transfer to the action it arrives at, and lasts at
+// least that transfer's trained duration (here 10 frames to plug, 12 to screw): a way back
+// recognised for its last 4 frames begins 6 frames earlier, and one not recognised at all is
+// put before the action, out of the unknown segment's end; an unknown segment keeps min_frames.
+TEST(Segments, TheWayBackFromAnInterruptionLastsAtLeastItsTransfersTrainedDuration) {
+  std::vector<std::string> a;
+  for (const auto& part : {repeat("screw", 10), repeat("unknown", 30), repeat("transfer", 4), repeat("plug", 20),
+                           repeat("transfer", 8), repeat("screw", 10), repeat("unknown", 30), repeat("screw", 10),
+                           repeat("transfer", 8), repeat("plug", 10), repeat("unknown", 6), repeat("screw", 10)})
+    a.insert(a.end(), part.begin(), part.end());
+  const SegmentTask task{{"screw", "plug"}, {{"plug", 10}, {"screw", 12}}};
+  const auto s = segmentsFromFrames(framesOf(a), 4, 0, 0, task);
+  const std::vector<Segment> expected = {
+      {0, 9, "screw"},    {10, 33, "unknown"},   {34, 43, "transfer"},   {44, 63, "plug"},    {64, 71, "transfer"},
+      {72, 81, "screw"},  {82, 99, "unknown"},   {100, 111, "transfer"}, {112, 121, "screw"}, {122, 129, "transfer"},
+      {130, 139, "plug"}, {140, 143, "unknown"}, {144, 145, "transfer"}, {146, 155, "screw"}};
+  ASSERT_EQ(s.size(), expected.size());
+  for (size_t k = 0; k < s.size(); ++k) {
+    EXPECT_EQ(s[k].action, expected[k].action) << k;
+    EXPECT_EQ(s[k].begin_frame, expected[k].begin_frame) << k;
+    EXPECT_EQ(s[k].end_frame, expected[k].end_frame) << k;
+  }
+  // Without the transfers' durations the segments are the frames' own.
+  const auto plain = segmentsFromFrames(framesOf(a), 4, 0, 0, SegmentTask{task.cycle, {}});
+  ASSERT_EQ(plain.size(), 12u);
+  EXPECT_EQ(plain[1].end_frame, 39);
+  EXPECT_EQ(plain[2].begin_frame, 40);
+}
+
+// The model's way-back durations: each transfer state's trained duration, in frames of the
+// sequence's frame interval, under the action it leads to.
+TEST(Segments, TheTaskOfAModelHasItsCycleAndTheDurationOfTheTransferToEachAction) {
+  RecognitionModel m;
+  m.task = Task::defaultTask();
+  m.states = taskStates(m.task);
+  for (auto& st : m.states) st.duration_s = st.name == transferStateName("clean", "plug") ? 1.0 : 3.0;
+  const SegmentTask t = segmentTask(m, 1000.0 / 14.0);
+  EXPECT_EQ(t.cycle, m.task.cycle);
+  ASSERT_EQ(t.arrival_frames.size(), m.task.cycle.size());
+  EXPECT_EQ(t.arrival_frames.at("plug"), 14);
+  EXPECT_EQ(t.arrival_frames.at(m.task.cycle.front()), 42);
 }
 
 TEST(Segments, TheFirstDecisionAfterTheStartUpCoversTheWindowItWasMadeOn) {

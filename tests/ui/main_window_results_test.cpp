@@ -207,7 +207,7 @@ TEST_F(MainWindowResultsTest, RecognisedActionsAndTheLabelsAreLanesOverThePlot) 
     r.likelihood.assign(classes.size(), 1.0 / classes.size());
     frames.push_back(r);
   }
-  writeRecognitionResult(copy.file("triact"), classes, frames, 2, {});
+  writeRecognitionResult(copy.file("triact"), classes, frames, 2, SegmentTask{});
 
   ASSERT_TRUE(window_.openSequence(QString::fromStdString(copy.path())));
   ASSERT_TRUE(window_.results());
