@@ -63,7 +63,7 @@ RunResult RunController::run(const Progress& progress) {
     recogniser = std::make_unique<Recogniser>(*model_, seq.task(), up, options_.recognition);
     result.classes = model_->classNames();
     result.window = model_->window;
-    result.segment_task = segmentTask(*model_, frameIntervalMs(seq));
+    result.segment_task = segmentTask(*model_, seq.rig().frame_interval_ms);
   }
   std::vector<int> frames = seq.frames();
   if (options_.max_frames > 0 && frames.size() > static_cast<size_t>(options_.max_frames))
@@ -115,12 +115,6 @@ RunResults toRunResults(const RunResult& result) {
 bool modelFitsSequence(const RecognitionModel& model, const Sequence& sequence) {
   return sequence.hasTask() && sequence.task().cycle == model.task.cycle &&
          sequence.task().classNames() == model.task.classNames();
-}
-
-double frameIntervalMs(const Sequence& sequence) {
-  const auto& f = sequence.frames();
-  if (f.size() < 2 || f.back() == f.front()) return 0.0;
-  return (sequence.timeMs(f.back()) - sequence.timeMs(f.front())) / (f.back() - f.front());
 }
 
 void writeRecognitionResult(const std::string& dir, const std::vector<std::string>& classes,

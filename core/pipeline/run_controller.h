@@ -137,11 +137,8 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
 
 // Writes recognition.csv and segments.csv into `dir`, each atomically.
 // `window`: the model's W; segments are moved back by W/2 frames, the middle of the window.
-// `task`: the model's, for the sequence's frame rate (see segmentsFromFrames).
+// `task`: the model's, for the sequence's rig.frame_interval_ms (see segmentsFromFrames).
 void writeRecognitionResult(const std::string& dir, const std::vector<std::string>& classes,
                             const std::vector<RecognitionFrame>& frames, int window, const SegmentTask& task);
-
-// The time from one frame number to the next of `sequence` (its mean over the sequence), ms.
-double frameIntervalMs(const Sequence& sequence);
 
 }  // namespace triact

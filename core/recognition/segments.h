@@ -36,7 +36,7 @@ struct SegmentTask {
   std::vector<std::string> cycle;             // the task's working actions in order
   std::map<std::string, int> arrival_frames;  // per action: the trained mean duration of the transfer to it, frames
 };
-// The model's, for a sequence of `frame_interval_ms` per frame number.
+// The model's, for a sequence of `frame_interval_ms` per frame number (its Rig's).
 SegmentTask segmentTask(const RecognitionModel& model, double frame_interval_ms);
 std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& frames, int min_frames = 3, int lag = 0,
                                         int window = 0, const SegmentTask& task = {});

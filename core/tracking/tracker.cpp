@@ -569,18 +569,17 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
       out.wrist_features = wristFeatures(grid, {palm_, hand_axis_, hidden_steps_, shift_residual_mm_}, sf.points,
                                          options_.hand_halo_change, rig_.cam(0));
     }
-    if (wrist_model_) {
-      const Eigen::Vector3d correction = rig_.cam(0).R.transpose() * wrist_model_->correction(out.wrist_features);
-      *out.hand += correction;
-      const bool observed =
-          std::any_of(tracks_.begin(), tracks_.end(), [&](const Track& t) { return t.id == hand_id_ && t.observed; });
-      if (observed || out.hand_reinitialised || !out.hand_step) hand_correction_ = correction;
-    }
+    if (wrist_model_) *out.hand += rig_.cam(0).R.transpose() * wrist_model_->correction(out.wrist_features);
   }
   out.tracks = tracks_;
-  if (hand_id_ >= 0 && wrist_model_ && options_.hand_track_corrected)
-    for (auto& t : out.tracks)
-      if (t.id == hand_id_) t.ellipsoid.center += hand_correction_;
+  // The hand's track as reported (hand_track_corrected): an unobserved hand keeps its last
+  // correction; one chosen or re-initialised in this step (no hand step) takes this one.
+  const auto hand =
+      std::find_if(out.tracks.begin(), out.tracks.end(), [&](const Track& t) { return t.id == hand_id_; });
+  if (wrist_model_ && hand != out.tracks.end()) {
+    if (hand->observed || !out.hand_step) hand_correction_ = *out.hand - *out.raw_hand;
+    if (options_.hand_track_corrected) hand->ellipsoid.center += hand_correction_;
+  }
   return out;
 }
 

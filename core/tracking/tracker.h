@@ -192,7 +192,8 @@ struct TrackerOptions {
   // at the palm moved by the wrist model's correction of the wrist estimate (with a wrist model;
   // the tracker itself goes on from the uncorrected palm, see WristModel). An unobserved hand
   // keeps the correction of its last observed step, so that it stays where it was. Stage 3 reads
-  // the palm: over the 20 test sequences and seeds 1-3, frame accuracy 84.4 -> 87.7 %.
+  // the palm: over the 20 test sequences and seeds 1-3, with the recognition model retrained on
+  // hands tracked so, tracked S + D + I 26.0 -> 19.7 and frame accuracy 84.4 -> 88.4 %.
   bool hand_track_corrected = true;
   double cluster_pull = 0.5;         // [ours] after the mean shifts, a track moves this fraction of the
                                      // way to the nearest detected object within pull_distance_mm (0: off)
