@@ -14,7 +14,7 @@ namespace triact {
 // before it (the recogniser's flicker is no segment of its own), the first such run the one
 // after it; except a transfer from an unknown segment to a known action, the hand coming back
 // from an interruption (both at least min_frames long), and the last run, which the recording
-// ends in, from 2 frames on. A transfer never confirmed (in safety mode) that leads into an
+// ends in, however short. A transfer never confirmed (in safety mode) that leads into an
 // unknown run of at least min_frames was the way out into that interruption: it is unknown
 // too, unknown flicker on the way included; the way back is a transfer, up to the known action
 // it arrives at when it is unknown for at most `window` frames before it. The start-up, the

@@ -300,8 +300,8 @@ TEST(Segments, AnUnconfirmedTransferIntoAnInterruptionBelongsToIt) {
 }
 
 // The run a recording ends in is the recogniser's present, not flicker: no action follows
-// it to show that it was one. From 2 frames on it is a segment; a single last frame is not.
-TEST(Segments, TheRunTheRecordingEndsInIsASegmentFromTwoFramesOn) {
+// it to show that it was one. It is a segment however short, a single last frame too.
+TEST(Segments, TheRunTheRecordingEndsInIsASegmentHoweverShort) {
   const auto ends = segmentsFromFrames(framesOf([] {
                                          auto a = repeat("screw", 10);
                                          for (const auto& s : repeat("clean", 3)) a.push_back(s);
@@ -317,9 +317,12 @@ TEST(Segments, TheRunTheRecordingEndsInIsASegmentFromTwoFramesOn) {
   auto blip = repeat("screw", 10);
   blip.push_back("clean");
   const auto one = segmentsFromFrames(framesOf(blip), 6, 4);
-  ASSERT_EQ(one.size(), 1u);
+  ASSERT_EQ(one.size(), 2u);
   EXPECT_EQ(one[0].action, "screw");
-  EXPECT_EQ(one[0].end_frame, 10);
+  EXPECT_EQ(one[0].end_frame, 9 - 4);
+  EXPECT_EQ(one[1].action, "clean");
+  EXPECT_EQ(one[1].begin_frame, 10 - 4);
+  EXPECT_EQ(one[1].end_frame, 10);
   // The same 3 frames before the end are flicker when the action before them goes on.
   auto inside = repeat("screw", 10);
   for (const auto& s : {"clean", "clean", "clean", "screw", "screw"}) inside.push_back(s);
