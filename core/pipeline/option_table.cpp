@@ -61,6 +61,9 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
           "hand-track-corrected", "Hand",
           "The hand's track (tracks.csv, stage 3) lies at the palm moved by the wrist model's correction (1/0)",
           Kind::kBool, 0, 1, tracker.hand_track_corrected),
+      TRIACT_FIELD("wrist-smoothing", "Hand",
+                   "Fraction of the way the wrist model's correction moves to each frame's own (1: no smoothing)",
+                   Kind::kDouble, 0.01, 1, tracker.wrist_smoothing),
       TRIACT_FIELD("hand-flow", "Hand", "The palm moves with the scene flow around it before its mean shift (1/0)",
                    Kind::kBool, 0, 1, tracker.hand_flow),
       TRIACT_FIELD("hand-depth-flow", "Hand",
@@ -119,6 +122,9 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    "The hand moves at most this fast; a moving point whose depth changed by more in a step lies at an "
                    "outline over the background and does not move it, mm/s",
                    Kind::kDouble, 100, 100000, tracker.hand_max_speed_mm_s),
+      TRIACT_FIELD("hand-max-depth-speed", "Hand",
+                   "... and a moving point whose depth changed faster than this does not move it either, mm/s",
+                   Kind::kDouble, 100, 100000, tracker.hand_max_depth_speed_mm_s),
       TRIACT_FIELD("hand-hidden-steps", "Hand",
                    "Steps the hand is unseen (no moving points, not holding still) before it is re-initialised from a "
                    "moving track near it",

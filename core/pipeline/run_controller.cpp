@@ -167,7 +167,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   hand_sigma_mm: " << o.tracker.hand_sigma_mm << "\n   hand_distal_bias: " << o.tracker.hand_distal_bias
       << "\n   hand_appearance: " << (o.tracker.hand_appearance ? 1 : 0)
       << "\n   hand_track_corrected: " << (o.tracker.hand_track_corrected ? 1 : 0)
-      << "\n   hand_flow: " << (o.tracker.hand_flow ? 1 : 0)
+      << "\n   wrist_smoothing: " << o.tracker.wrist_smoothing << "\n   hand_flow: " << (o.tracker.hand_flow ? 1 : 0)
       << "\n   hand_depth_flow: " << (o.tracker.hand_depth_flow ? 1 : 0)
       << "\n   hand_shift_gain: " << o.tracker.hand_shift_gain
       << "\n   hand_fine_flow: " << (o.tracker.hand_fine_flow ? 1 : 0)
@@ -183,6 +183,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
       << "\n   hand_still_grey_tolerance: " << o.tracker.hand_still_grey_tolerance
       << "\n   hand_still_fraction: " << o.tracker.hand_still_fraction
       << "\n   hand_max_speed_mm_s: " << o.tracker.hand_max_speed_mm_s
+      << "\n   hand_max_depth_speed_mm_s: " << o.tracker.hand_max_depth_speed_mm_s
       << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm
       << "\n   hand_handover_steps: " << o.hand_handover_steps

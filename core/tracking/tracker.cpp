@@ -24,7 +24,10 @@ void TrackerOptions::check() const {
   if (!(hand_moving_speed_mm_s >= 0.0)) throw Error("tracker option hand_moving_speed_mm_s: expected a speed >= 0");
   if (!(hand_velocity_sigma_mm_s >= 0.0))
     throw Error("tracker option hand_velocity_sigma_mm_s: expected a speed >= 0 (0: off)");
-  if (!(hand_max_speed_mm_s > 0.0)) throw Error("tracker option hand_max_speed_mm_s: expected a speed > 0");
+  if (!(hand_max_speed_mm_s > 0.0) || !(hand_max_depth_speed_mm_s > 0.0))
+    throw Error("tracker options hand_max_speed_mm_s, hand_max_depth_speed_mm_s: expected speeds > 0");
+  if (!(wrist_smoothing > 0.0) || wrist_smoothing > 1.0)
+    throw Error("tracker option wrist_smoothing: expected a fraction in (0, 1]");
   if (!(hand_axis_rate > 0.0) || hand_axis_rate > 1.0) throw Error("tracker option hand_axis_rate: expected a fraction in (0, 1]");
   if (!(hand_still_tolerance_mm > 0.0) || !(hand_still_grey_tolerance > 0.0) || !(hand_still_fraction > 0.0) ||
       hand_still_fraction > 1.0)
@@ -215,14 +218,14 @@ Tracker::FlowStep Tracker::flowDisplacement(const MovingPoints& moving, double d
   // and, at the hand's outline, sometimes one of the background's.
   const double sigma = options_.hand_sigma_mm;
   const double limit2 = std::pow(options_.hand_truncation * sigma, 2);
-  const double max_step = maxHandStep(dt_s);
+  const double max_depth_step = options_.hand_max_depth_speed_mm_s * dt_s;
   const Eigen::Vector3d depth_axis = rig_.cam(0).opticalAxis();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double mass = 0.0;
   std::vector<std::pair<double, double>> depth_steps;  // (step, weight)
   for (size_t n = 0; n < moving.points.size(); ++n) {
     const double dz = moving.depth_steps[n];
-    if (std::abs(dz) > max_step) continue;  // an outline over the background, see hand_max_speed_mm_s
+    if (std::abs(dz) > max_depth_step) continue;  // an outline over the background, see hand_max_depth_speed_mm_s
     const bool in_depth = options_.hand_depth_flow && std::isfinite(dz);
     const Eigen::Vector3d lateral = moving.velocities[n].cast<double>() * dt_s;
     const Eigen::Vector3d step = in_depth ? Eigen::Vector3d(lateral + dz * depth_axis) : lateral;
@@ -446,6 +449,7 @@ void Tracker::adoptHand(Track& t, bool reinitialised, TrackerFrame& out) {
   hand_own_cells_ = 0;
   shift_residual_mm_ = 0.0;
   axis_reversed_steps_ = 0;
+  wrist_correction_.reset();
   out.hand_reinitialised = reinitialised;
 }
 
@@ -569,7 +573,14 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
       out.wrist_features = wristFeatures(grid, {palm_, hand_axis_, hidden_steps_, shift_residual_mm_}, sf.points,
                                          options_.hand_halo_change, rig_.cam(0));
     }
-    if (wrist_model_) *out.hand += rig_.cam(0).R.transpose() * wrist_model_->correction(out.wrist_features);
+    if (wrist_model_) {
+      const Eigen::Vector3d now = wrist_model_->correction(out.wrist_features);
+      wrist_correction_ =
+          wrist_correction_
+              ? Eigen::Vector3d(*wrist_correction_ + options_.wrist_smoothing * (now - *wrist_correction_))
+              : now;
+      *out.hand += rig_.cam(0).R.transpose() * *wrist_correction_;
+    }
   }
   out.tracks = tracks_;
   // The hand's track as reported (hand_track_corrected): an unobserved hand keeps its last

@@ -177,6 +177,17 @@ struct TrackerOptions {
   // hand's arm gone from under its kernel, the background behind took the palm 1.6 m deeper
   // in one step, and the hand followed a distractor for the rest of the sequence.
   double hand_max_speed_mm_s = 3000.0;
+  // [ours] A moving point whose depth changed faster than this since the previous frame lies at
+  // an outline over the background (hand_max_speed_mm_s) as far as the hand's flow step goes: a
+  // hand moves mostly across cam0's view, in depth slower (the benchmark's palms: at most 2.0
+  // m/s, in depth 0.65 m/s). At 3 m/s the background the hand uncovered as it was raised to the
+  // face stepped the palm 110 and 135 mm deeper in two frames (track_06). At 1.5 m/s (with
+  // wrist_smoothing 0.8): Fig. 5 track_06 40.8 / 29.9 -> 40.5 / 25.6 mm, the others within 0.3
+  // mm; the 20 test sequences 43.9 -> 43.3 mm, the 10 validation ones better on 2 (val_01 41.5
+  // -> 38.1), worse on one (val_02 33.0 -> 33.7); but tracked S + D + I over seeds 1-3 11.7 ->
+  // 14.3, and with the recognition model retrained on its tracks the true hand's too, 3.7 ->
+  // 6.3. 1.0 and 1.2 m/s lost track_06's hand for longer (std 37.5 mm), 0.7 m/s track_04's.
+  double hand_max_depth_speed_mm_s = 3000.0;
   double arm_radius_mm = 250.0;      // the arm around the hand: which end of the hand's axis is the wrist
   Eigen::Vector3d hand_axes_mm = Eigen::Vector3d(90.0, 60.0, 45.0);  // the hand track's ellipsoid
   int max_hand_hidden_steps = 28;    // hidden for longer (2 s at 14 fps) it is re-initialised; with 5 steps a hand
@@ -195,6 +206,15 @@ struct TrackerOptions {
   // the palm: over the 20 test sequences and seeds 1-3, with the recognition model retrained on
   // hands tracked so, tracked S + D + I 26.0 -> 19.7 and frame accuracy 84.4 -> 88.4 %.
   bool hand_track_corrected = true;
+  // [ours] The wrist model's correction is a regression per frame, its error from one frame to
+  // the next nearly independent, while the estimate's true error changes slowly (track_09,
+  // frames 196-209: the palm still, the correction 50-70 mm apart from one frame to the next):
+  // the correction applied moves this fraction of the way to each frame's (1: each frame's own).
+  // 0.8: Fig. 5 mean 25.4 -> 25.2 mm, every sequence's mean and std the same or lower (track_09
+  // std 25.0 -> 24.5 mm); the 20 test sequences 44.2 -> 43.9 mm; tracked S + D + I over seeds
+  // 1-3 11.0 -> 11.7, the true hand's the same. 0.7 and 0.6 lowered the stds a little more and
+  // raised the means.
+  double wrist_smoothing = 0.8;
   double cluster_pull = 0.5;         // [ours] after the mean shifts, a track moves this fraction of the
                                      // way to the nearest detected object within pull_distance_mm (0: off)
   double pull_distance_mm = 90.0;    // see cluster_pull
@@ -337,6 +357,7 @@ class Tracker {
   double still_change_ = 0.0;
   std::shared_ptr<const WristModel> wrist_model_;
   Eigen::Vector3d hand_correction_ = Eigen::Vector3d::Zero();  // the reported hand track's (hand_track_corrected)
+  std::optional<Eigen::Vector3d> wrist_correction_;            // the smoothed correction (wrist_smoothing), cam0's axes
   bool record_wrist_features_ = false;
   std::optional<HandStep> hand_step_;       // this step's, from moveHand
   std::shared_ptr<OpticalFlow> hand_flow_;  // hand_fine_flow's

@@ -338,12 +338,15 @@ TEST(Tracker, DepthStepsFasterThanAHandDoNotMoveItAndItMovesNoFasterThanOne) {
     addMovingGrid(sf, w + Eigen::Vector3d(-40.0, -40.0, 1500.0), 20, 20, Eigen::Vector3f(60.0f, 0.0f, 0.0f), 1500.0f,
                   5.0f);
   };
-  for (const double max_speed : {3000.0, 1e5}) {
+  // The depth steps of the uncovered background, 1500 mm in a step: over the depth speed limit
+  // they do not move the hand, whatever its speed limit across; without either, they do.
+  for (const auto& [max_speed, max_depth_speed] : {std::pair{3000.0, 1500.0}, {1e5, 1500.0}, {1e5, 1e5}}) {
     TrackerOptions o;
     o.hand_max_speed_mm_s = max_speed;
+    o.hand_max_depth_speed_mm_s = max_depth_speed;
     const auto [first, last] = followArm(o, motion, 6, uncovered);
-    if (max_speed < 1e4)
-      EXPECT_NEAR(last.z(), first.z(), 20.0) << "the uncovered background moved the hand";
+    if (max_depth_speed < 1e4)
+      EXPECT_NEAR(last.z(), first.z(), 20.0) << "the uncovered background moved the hand at " << max_speed;
     else
       EXPECT_GT(last.z() - first.z(), 500.0)
           << "no speed limit, and the background did not move it (is the test still one?)";
@@ -750,7 +753,7 @@ TEST(Tracker, AHandHoldingStillIsObservedAndOneThatHasGoneIsNot) {
 // hand that has gone keeps its last observed correction, so that it stays where it was (an
 // unobserved track does not move). The model here: 20 mm along cam0's x plus 3000 mm times the
 // hidden-steps feature, so that the correction of a hidden hand changes every step.
-TEST(Tracker, TheHandsTrackIsMovedByTheWristModelsCorrectionAndHeldWhileItIsGone) {
+std::shared_ptr<const WristModel> hiddenStepsWristModel() {
   const WristGrid grid;
   const int hidden_feature = 2 * grid.cells() + grid.nx * grid.ny + 3;  // see wristFeatures
   std::mt19937 rng(3);
@@ -765,8 +768,11 @@ TEST(Tracker, TheHandsTrackIsMovedByTheWristModelsCorrectionAndHeldWhileItIsGone
   WristForestOptions forest;
   forest.trees = 10;
   forest.active_features = 200;
-  const auto model = std::make_shared<const WristModel>(WristModel::fit(grid, x, y, forest));
+  return std::make_shared<const WristModel>(WristModel::fit(grid, x, y, forest));
+}
 
+TEST(Tracker, TheHandsTrackIsMovedByTheWristModelsCorrectionAndHeldWhileItIsGone) {
+  const auto model = hiddenStepsWristModel();
   TrackerOptions o;
   o.max_hand_hidden_steps = 10;
   TrackerOptions uncorrected_track = o;
@@ -805,6 +811,41 @@ TEST(Tracker, TheHandsTrackIsMovedByTheWristModelsCorrectionAndHeldWhileItIsGone
       EXPECT_NEAR((moved - last_correction).norm(), 0.0, 1e-9) << "frame " << frame;
     }
   }
+}
+
+// The correction applied moves wrist_smoothing of the way to each frame's own, from the first
+// frame's own; the tracker itself is the same.
+TEST(Tracker, TheWristModelsCorrectionIsSmoothedOverFrames) {
+  const auto model = hiddenStepsWristModel();
+  TrackerOptions own, smoothed;
+  own.wrist_smoothing = 1.0;
+  smoothed.wrist_smoothing = 0.5;
+  own.max_hand_hidden_steps = smoothed.max_hand_hidden_steps = 10;
+  Tracker a(idealRig(), own), b(idealRig(), smoothed);
+  a.setWristModel(model);
+  b.setWristModel(model);
+  Eigen::Vector3d w(0, 0, 2500);
+  a.setHandSeed(w);
+  b.setHandSeed(w);
+  const auto images = test::uniformImages(128), other_grey = test::uniformImages(90);
+  std::optional<Eigen::Vector3d> applied;
+  double changed = 0.0;
+  for (int frame = 0; frame < 8; ++frame) {
+    const bool gone = frame >= 3;  // hidden: the model's correction changes every step
+    SceneFlowFrame sf = frameWithObjects(frame, {});
+    addArm(sf, w, gone ? Eigen::Vector3d::Zero() : Eigen::Vector3d(10.0, 0.0, 0.0), !gone);
+    if (!gone) w += Eigen::Vector3d(10.0, 0.0, 0.0);
+    const TrackerFrame fa = a.step(sf, gone ? other_grey : images), fb = b.step(sf, gone ? other_grey : images);
+    ASSERT_TRUE(fa.hand && fb.hand && fa.raw_hand && fb.raw_hand) << "frame " << frame;
+    EXPECT_TRUE(fa.raw_hand->isApprox(*fb.raw_hand, 1e-9)) << "frame " << frame;
+    const Eigen::Vector3d own_correction = *fa.hand - *fa.raw_hand, correction = *fb.hand - *fb.raw_hand;
+    const Eigen::Vector3d expected =
+        applied ? Eigen::Vector3d(*applied + 0.5 * (own_correction - *applied)) : own_correction;
+    EXPECT_NEAR((correction - expected).norm(), 0.0, 1e-6) << "frame " << frame;
+    changed = std::max(changed, (correction - own_correction).norm());
+    applied = correction;
+  }
+  EXPECT_GT(changed, 20.0) << "the model's correction did not change (is the test still one?)";
 }
 
 TEST(Tracker, AHiddenHandWithNoMovingTrackNearIsKeptNotHandedToAFarOne) {
