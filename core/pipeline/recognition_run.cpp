@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <map>
 #include <tuple>
 
@@ -97,6 +99,19 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const 
       writeRunResult(results.string(), result, pipeline, dir);
       if (log) log("tracked " + dir + " (" + std::to_string(result.frames) + " frames) into " + results.string());
     } else if (log) {
+      // Its tracks are what training learns from: say when they were tracked otherwise than now.
+      if (fs::exists(results / "options.yaml")) {
+        std::ifstream in(results / "options.yaml", std::ios::binary);
+        const std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+        const auto changed = trackingOptionsChanged(yaml, tracking);
+        if (!changed.empty()) {
+          std::string list;
+          for (size_t i = 0; i < changed.size() && i < 5; ++i) list += (i ? "; " : "") + changed[i];
+          if (changed.size() > 5) list += "; and " + std::to_string(changed.size() - 5) + " more";
+          log("note: the run in " + results.string() + " tracked with other options than these: " + list +
+              "; training learns from its tracks (remove it, or run again, to track anew)");
+        }
+      }
       const int run_frames = readRunFrames(results.string());
       if (lastRunFrame(run_frames, seq->frames()) < seq->frames().back())
         log("note: the run in " + results.string() + " tracked " + std::to_string(run_frames) + " of " +

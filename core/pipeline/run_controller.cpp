@@ -3,6 +3,7 @@
 #include <chrono>
 #include <filesystem>
 #include <future>
+#include <map>
 #include <sstream>
 
 #include "core/io/csv.h"
@@ -10,6 +11,7 @@
 #include "core/pipeline/recognition_run.h"
 #include "core/recognition/segments.h"
 #include "core/util/error.h"
+#include "core/util/strings.h"
 
 namespace triact {
 
@@ -133,9 +135,67 @@ void writeRecognitionResult(const std::string& dir, const std::vector<std::strin
               segmentsFromFrames(frames, 6, window / 2, window, task));
 }
 
+namespace {
+// options.yaml's "section.key" -> value, of its stages 1-2 (the sections before recognition:).
+std::map<std::string, std::string> trackingEntries(const std::string& yaml) {
+  std::map<std::string, std::string> entries;
+  std::istringstream in(yaml);
+  std::string line, section;
+  bool started = false;
+  while (std::getline(in, line)) {
+    if (line.rfind("stereo:", 0) == 0) started = true;
+    if (line.rfind("recognition:", 0) == 0) break;
+    if (!started || line.empty()) continue;
+    const auto colon = line.find(':');
+    if (colon == std::string::npos) continue;
+    const bool nested = line[0] == ' ';
+    const std::string key = trim(line.substr(0, colon)), value = trim(line.substr(colon + 1));
+    if (!nested && value.empty())
+      section = key;
+    else
+      entries[nested ? section + "." + key : key] = value;
+  }
+  return entries;
+}
+}  // namespace
+
+std::vector<std::string> trackingOptionsChanged(const std::string& options_yaml, const PipelineOptions& now) {
+  const auto before = trackingEntries(options_yaml), after = trackingEntries(runOptionsYaml({}, now, ""));
+  std::vector<std::string> changed;
+  for (const auto& [key, value] : after) {
+    const auto it = before.find(key);
+    if (it == before.end())
+      changed.push_back(key + ": not set (now " + value + ")");
+    else if (it->second != value)
+      changed.push_back(key + ": " + it->second + " (now " + value + ")");
+  }
+  return changed;
+}
+
 void writeRunResult(const std::string& dir, const RunResult& result, const PipelineOptions& o,
                     const std::string& sequence_path) {
   createDirectories(dir);
+  if (!result.classes.empty()) {
+    writeRecognitionResult(dir, result.classes, result.recognition, result.window, result.segment_task);
+  } else {
+    // Stage 3 of an earlier run would not fit these tracks.
+    std::error_code ec;  // a file that is not there is fine
+    for (const char* stale : {"recognition.csv", "segments.csv"})
+      std::filesystem::remove(std::filesystem::path(dir) / stale, ec);
+  }
+  writeTracksCsv((std::filesystem::path(dir) / "tracks.csv").string(), result.tracks);
+  writeHandCsv((std::filesystem::path(dir) / "hand.csv").string(), result.hand);
+  const std::string trace = (std::filesystem::path(dir) / "hand_trace.csv").string();
+  if (o.hand_trace) {
+    writeHandTraceCsv(trace, result.hand_trace);
+  } else {
+    std::error_code ec;  // an earlier run's trace would not fit these tracks
+    std::filesystem::remove(trace, ec);
+  }
+  writeFileAtomic((std::filesystem::path(dir) / "options.yaml").string(), runOptionsYaml(result, o, sequence_path));
+}
+
+std::string runOptionsYaml(const RunResult& result, const PipelineOptions& o, const std::string& sequence_path) {
   std::ostringstream opt;
   opt << "%YAML:1.0\n---\n"
       << "sequence: \"" << sequence_path << "\"\n"
@@ -206,23 +266,7 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
         << "\n   regular_after_other_track: " << o.recognition.regular_after_other_track
         << "\n   regular_after_lost_track: " << o.recognition.regular_after_lost_track
         << "\n   seed: " << o.recognition.seed << "\n";
-  if (!result.classes.empty()) {
-    writeRecognitionResult(dir, result.classes, result.recognition, result.window, result.segment_task);
-  } else {
-    // Stage 3 of an earlier run would not fit these tracks.
-    std::error_code ec;  // a file that is not there is fine
-    for (const char* stale : {"recognition.csv", "segments.csv"}) std::filesystem::remove(std::filesystem::path(dir) / stale, ec);
-  }
-  writeTracksCsv((std::filesystem::path(dir) / "tracks.csv").string(), result.tracks);
-  writeHandCsv((std::filesystem::path(dir) / "hand.csv").string(), result.hand);
-  const std::string trace = (std::filesystem::path(dir) / "hand_trace.csv").string();
-  if (o.hand_trace) {
-    writeHandTraceCsv(trace, result.hand_trace);
-  } else {
-    std::error_code ec;  // an earlier run's trace would not fit these tracks
-    std::filesystem::remove(trace, ec);
-  }
-  writeFileAtomic((std::filesystem::path(dir) / "options.yaml").string(), opt.str());
+  return opt.str();
 }
 
 }  // namespace triact
