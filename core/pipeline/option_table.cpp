@@ -118,12 +118,11 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    0.1, 255, tracker.hand_still_grey_tolerance),
       TRIACT_FIELD("hand-still-fraction", "Hand", "... in at least this fraction of its cells (else it has gone)",
                    Kind::kDouble, 0.01, 1, tracker.hand_still_fraction),
-      TRIACT_FIELD("hand-max-speed", "Hand",
-                   "The hand moves at most this fast; a moving point whose depth changed by more in a step lies at an "
-                   "outline over the background and does not move it, mm/s",
-                   Kind::kDouble, 100, 100000, tracker.hand_max_speed_mm_s),
+      TRIACT_FIELD("hand-max-speed", "Hand", "The hand moves at most this fast, mm/s", Kind::kDouble, 100, 100000,
+                   tracker.hand_max_speed_mm_s),
       TRIACT_FIELD("hand-max-depth-speed", "Hand",
-                   "... and a moving point whose depth changed faster than this does not move it either, mm/s",
+                   "A moving point whose depth changed faster than this lies at an outline over the background and "
+                   "does not move the hand, mm/s",
                    Kind::kDouble, 100, 100000, tracker.hand_max_depth_speed_mm_s),
       TRIACT_FIELD("hand-hidden-steps", "Hand",
                    "Steps the hand is unseen (no moving points, not holding still) before it is re-initialised from a "

@@ -2,8 +2,6 @@
 
 #include <algorithm>
 #include <filesystem>
-#include <fstream>
-#include <iterator>
 #include <map>
 #include <tuple>
 
@@ -101,9 +99,7 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const 
     } else if (log) {
       // Its tracks are what training learns from: say when they were tracked otherwise than now.
       if (fs::exists(results / "options.yaml")) {
-        std::ifstream in(results / "options.yaml", std::ios::binary);
-        const std::string yaml((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        const auto changed = trackingOptionsChanged(yaml, tracking);
+        const auto changed = trackingOptionsChanged((results / "options.yaml").string(), tracking);
         if (!changed.empty()) {
           std::string list;
           for (size_t i = 0; i < changed.size() && i < 5; ++i) list += (i ? "; " : "") + changed[i];

@@ -8,10 +8,10 @@
 
 #include "core/io/csv.h"
 #include "core/io/labels.h"
+#include "core/io/yaml.h"
 #include "core/pipeline/recognition_run.h"
 #include "core/recognition/segments.h"
 #include "core/util/error.h"
-#include "core/util/strings.h"
 
 namespace triact {
 
@@ -136,31 +136,36 @@ void writeRecognitionResult(const std::string& dir, const std::vector<std::strin
 }
 
 namespace {
-// options.yaml's "section.key" -> value, of its stages 1-2 (the sections before recognition:).
-std::map<std::string, std::string> trackingEntries(const std::string& yaml) {
+// A value of options.yaml as it writes it: strings quoted.
+std::string entryText(const cv::FileNode& n) {
+  if (n.isString()) return "\"" + static_cast<std::string>(n) + "\"";
+  if (n.isInt()) return std::to_string(static_cast<int>(n));
+  return formatNumber(static_cast<double>(n));
+}
+
+// options.yaml's stage 1-2 entries ("section.key" -> value): all but the run's own (sequence,
+// frames, seconds) and recognition.
+std::map<std::string, std::string> trackingEntries(const cv::FileStorage& yaml) {
   std::map<std::string, std::string> entries;
-  std::istringstream in(yaml);
-  std::string line, section;
-  bool started = false;
-  while (std::getline(in, line)) {
-    if (line.rfind("stereo:", 0) == 0) started = true;
-    if (line.rfind("recognition:", 0) == 0) break;
-    if (!started || line.empty()) continue;
-    const auto colon = line.find(':');
-    if (colon == std::string::npos) continue;
-    const bool nested = line[0] == ' ';
-    const std::string key = trim(line.substr(0, colon)), value = trim(line.substr(colon + 1));
-    if (!nested && value.empty())
-      section = key;
-    else
-      entries[nested ? section + "." + key : key] = value;
+  const cv::FileNode root = yaml.root();
+  for (auto it = root.begin(); it != root.end(); ++it) {
+    const cv::FileNode node = *it;
+    const std::string name = node.name();
+    if (name == "sequence" || name == "frames" || name == "seconds" || name == "recognition") continue;
+    if (!node.isMap()) {
+      entries[name] = entryText(node);
+      continue;
+    }
+    for (auto sub = node.begin(); sub != node.end(); ++sub) entries[name + "." + (*sub).name()] = entryText(*sub);
   }
   return entries;
 }
 }  // namespace
 
-std::vector<std::string> trackingOptionsChanged(const std::string& options_yaml, const PipelineOptions& now) {
-  const auto before = trackingEntries(options_yaml), after = trackingEntries(runOptionsYaml({}, now, ""));
+std::vector<std::string> trackingOptionsChanged(const std::string& options_path, const PipelineOptions& now) {
+  const auto before = trackingEntries(openYaml(options_path));
+  const auto after =
+      trackingEntries(cv::FileStorage(runOptionsYaml({}, now, ""), cv::FileStorage::READ | cv::FileStorage::MEMORY));
   std::vector<std::string> changed;
   for (const auto& [key, value] : after) {
     const auto it = before.find(key);

@@ -136,9 +136,10 @@ void writeRunResult(const std::string& dir, const RunResult& result, const Pipel
                     const std::string& sequence_path);
 // The text of a run's options.yaml.
 std::string runOptionsYaml(const RunResult& result, const PipelineOptions& options, const std::string& sequence_path);
-// The stage 1-2 options (options.yaml's sections before recognition:) that a run's
-// options.yaml, `options_yaml`, has otherwise than `now` would: "section.key: old (now new)".
-std::vector<std::string> trackingOptionsChanged(const std::string& options_yaml, const PipelineOptions& now);
+// The stage 1-2 options (all of options.yaml but the run's sequence, frames, seconds and
+// recognition) that the run's options.yaml at `options_path` has otherwise than `now` would:
+// "section.key: old (now new)". Throws triact::Error naming the file when it is not YAML.
+std::vector<std::string> trackingOptionsChanged(const std::string& options_path, const PipelineOptions& now);
 
 // Writes recognition.csv and segments.csv into `dir`, each atomically.
 // `window`: the model's W; segments are moved back by W/2 frames, the middle of the window.

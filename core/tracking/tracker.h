@@ -170,16 +170,14 @@ struct TrackerOptions {
   // lost again).
   double hand_probe_mm = 120.0;
   // [ours] A hand moves at most this fast (the benchmark's wrists: at most 1.24 m/s; people
-  // reach at up to about 3 m/s). A moving point whose depth changed by more than a step at this
-  // speed since the previous frame sees a surface that was hidden or has just come in front (an
-  // outline moving over the background): it says nothing of how the hand moved and is left out
-  // of its flow step; and the palm moves at most that far in a step. test_11: with the
+  // reach at up to about 3 m/s): the palm moves at most that far in a step. test_11: with the
   // hand's arm gone from under its kernel, the background behind took the palm 1.6 m deeper
   // in one step, and the hand followed a distractor for the rest of the sequence.
   double hand_max_speed_mm_s = 3000.0;
-  // [ours] A moving point whose depth changed faster than this since the previous frame lies at
-  // an outline over the background (hand_max_speed_mm_s) as far as the hand's flow step goes: a
-  // hand moves mostly across cam0's view, in depth slower (the benchmark's palms: at most 2.0
+  // [ours] A moving point whose depth changed faster than this since the previous frame sees a
+  // surface that was hidden or has just come in front (an outline moving over the background):
+  // it says nothing of how the hand moved and is left out of its flow step. A hand moves mostly
+  // across cam0's view, in depth slower (the benchmark's palms: at most 2.0
   // m/s, in depth 0.65 m/s). At 3 m/s the background the hand uncovered as it was raised to the
   // face stepped the palm 110 and 135 mm deeper in two frames (track_06). At 1.5 m/s (with
   // wrist_smoothing 0.8): Fig. 5 track_06 40.8 / 29.9 -> 40.5 / 25.6 mm, the others within 0.3
