@@ -124,6 +124,9 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    "A moving point whose depth changed faster than this lies at an outline over the background and "
                    "does not move the hand, mm/s",
                    Kind::kDouble, 100, 100000, tracker.hand_max_depth_speed_mm_s),
+      TRIACT_FIELD("hand-max-recede-speed", "Hand",
+                   "... and one whose depth grew faster than this (away from cam0: what the hand uncovered), mm/s",
+                   Kind::kDouble, 100, 100000, tracker.hand_max_recede_speed_mm_s),
       TRIACT_FIELD("hand-hidden-steps", "Hand",
                    "Steps the hand is unseen (no moving points, not holding still) before it is re-initialised from a "
                    "moving track near it",

@@ -164,15 +164,21 @@ std::map<std::string, std::string> trackingEntries(const cv::FileStorage& yaml) 
 
 std::vector<std::string> trackingOptionsChanged(const std::string& options_path, const PipelineOptions& now) {
   const auto before = trackingEntries(openYaml(options_path));
-  const auto after =
-      trackingEntries(cv::FileStorage(runOptionsYaml({}, now, ""), cv::FileStorage::READ | cv::FileStorage::MEMORY));
+  const auto entries = [](const PipelineOptions& o) {
+    return trackingEntries(cv::FileStorage(runOptionsYaml({}, o, ""), cv::FileStorage::READ | cv::FileStorage::MEMORY));
+  };
+  const auto after = entries(now);
+  const auto defaults = entries(PipelineOptions{});
   std::vector<std::string> changed;
   for (const auto& [key, value] : after) {
     const auto it = before.find(key);
-    if (it == before.end())
-      changed.push_back(key + ": not set (now " + value + ")");
-    else if (it->second != value)
+    if (it == before.end()) {
+      // An option newer than the run: its default is what runs did before it existed.
+      const auto d = defaults.find(key);
+      if (d == defaults.end() || d->second != value) changed.push_back(key + ": not set (now " + value + ")");
+    } else if (it->second != value) {
       changed.push_back(key + ": " + it->second + " (now " + value + ")");
+    }
   }
   return changed;
 }
@@ -249,6 +255,7 @@ std::string runOptionsYaml(const RunResult& result, const PipelineOptions& o, co
       << "\n   hand_still_fraction: " << o.tracker.hand_still_fraction
       << "\n   hand_max_speed_mm_s: " << o.tracker.hand_max_speed_mm_s
       << "\n   hand_max_depth_speed_mm_s: " << o.tracker.hand_max_depth_speed_mm_s
+      << "\n   hand_max_recede_speed_mm_s: " << o.tracker.hand_max_recede_speed_mm_s
       << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm
       << "\n   hand_handover_steps: " << o.hand_handover_steps

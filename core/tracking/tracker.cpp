@@ -24,8 +24,10 @@ void TrackerOptions::check() const {
   if (!(hand_moving_speed_mm_s >= 0.0)) throw Error("tracker option hand_moving_speed_mm_s: expected a speed >= 0");
   if (!(hand_velocity_sigma_mm_s >= 0.0))
     throw Error("tracker option hand_velocity_sigma_mm_s: expected a speed >= 0 (0: off)");
-  if (!(hand_max_speed_mm_s > 0.0) || !(hand_max_depth_speed_mm_s > 0.0))
-    throw Error("tracker options hand_max_speed_mm_s, hand_max_depth_speed_mm_s: expected speeds > 0");
+  if (!(hand_max_speed_mm_s > 0.0) || !(hand_max_depth_speed_mm_s > 0.0) || !(hand_max_recede_speed_mm_s > 0.0))
+    throw Error(
+        "tracker options hand_max_speed_mm_s, hand_max_depth_speed_mm_s, hand_max_recede_speed_mm_s: expected speeds > "
+        "0");
   if (!(wrist_smoothing > 0.0) || wrist_smoothing > 1.0)
     throw Error("tracker option wrist_smoothing: expected a fraction in (0, 1]");
   if (!(hand_axis_rate > 0.0) || hand_axis_rate > 1.0) throw Error("tracker option hand_axis_rate: expected a fraction in (0, 1]");
@@ -219,13 +221,15 @@ Tracker::FlowStep Tracker::flowDisplacement(const MovingPoints& moving, double d
   const double sigma = options_.hand_sigma_mm;
   const double limit2 = std::pow(options_.hand_truncation * sigma, 2);
   const double max_depth_step = options_.hand_max_depth_speed_mm_s * dt_s;
+  const double max_recede_step = options_.hand_max_recede_speed_mm_s * dt_s;
   const Eigen::Vector3d depth_axis = rig_.cam(0).opticalAxis();
   Eigen::Vector3d sum = Eigen::Vector3d::Zero();
   double mass = 0.0;
   std::vector<std::pair<double, double>> depth_steps;  // (step, weight)
   for (size_t n = 0; n < moving.points.size(); ++n) {
     const double dz = moving.depth_steps[n];
-    if (std::abs(dz) > max_depth_step) continue;  // an outline over the background, see hand_max_depth_speed_mm_s
+    // An outline over the background, see hand_max_depth_speed_mm_s and hand_max_recede_speed_mm_s.
+    if (std::abs(dz) > max_depth_step || dz > max_recede_step) continue;
     const bool in_depth = options_.hand_depth_flow && std::isfinite(dz);
     const Eigen::Vector3d lateral = moving.velocities[n].cast<double>() * dt_s;
     const Eigen::Vector3d step = in_depth ? Eigen::Vector3d(lateral + dz * depth_axis) : lateral;

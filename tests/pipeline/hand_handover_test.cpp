@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/pipeline/run_controller.h"
+#include "tests/support/temp_dir.h"
 
 namespace triact {
 namespace {
@@ -47,6 +48,29 @@ TEST(HandHandover, NotForTheHandsOwnTrackATransferUnknownSafetyModeOrAnotherTrac
 TEST(HandHandover, ZeroStepsIsOff) {
   HandHandover handover(0);
   for (int i = 0; i < 20; ++i) EXPECT_FALSE(handover.update(recognised("screw", 7), 1));
+}
+
+// A run's options.yaml against the options a run would track with now: each stage 1-2 option
+// it has otherwise is named; one it does not have (the run is older than the option) counts
+// as at the option's default, which is what runs did before it existed.
+TEST(RunOptions, TheTrackingOptionsARunHadOtherwiseAreNamedAMissingOneIsAtItsDefault) {
+  test::TempDir dir;
+  const PipelineOptions defaults;
+  std::string text = runOptionsYaml({}, defaults, "seq");
+  const std::string key = "\n   hand_max_recede_speed_mm_s: ";
+  const size_t at = text.find(key);
+  ASSERT_NE(at, std::string::npos) << text;
+  const std::string older = text.substr(0, at) + text.substr(text.find('\n', at + 1));
+  test::writeText(dir.file("older.yaml"), older);
+  test::writeText(dir.file("same.yaml"), text);
+  EXPECT_TRUE(trackingOptionsChanged(dir.file("same.yaml"), defaults).empty());
+  EXPECT_TRUE(trackingOptionsChanged(dir.file("older.yaml"), defaults).empty());
+  PipelineOptions now = defaults;
+  now.tracker.hand_max_recede_speed_mm_s = 1500.0;
+  now.tracker.hand_sigma_mm = 50.0;
+  EXPECT_EQ(trackingOptionsChanged(dir.file("older.yaml"), now),
+            (std::vector<std::string>{"tracker.hand_max_recede_speed_mm_s: not set (now 1500)",
+                                      "tracker.hand_sigma_mm: 45 (now 50)"}));  // by name
 }
 
 }  // namespace

@@ -344,6 +344,7 @@ TEST(Tracker, DepthStepsFasterThanAHandDoNotMoveItAndItMovesNoFasterThanOne) {
     TrackerOptions o;
     o.hand_max_speed_mm_s = max_speed;
     o.hand_max_depth_speed_mm_s = max_depth_speed;
+    o.hand_max_recede_speed_mm_s = max_depth_speed;  // (deeper steps have a limit of their own)
     const auto [first, last] = followArm(o, motion, 6, uncovered);
     if (max_depth_speed < 1e4)
       EXPECT_NEAR(last.z(), first.z(), 20.0) << "the uncovered background moved the hand at " << max_speed;
@@ -357,6 +358,33 @@ TEST(Tracker, DepthStepsFasterThanAHandDoNotMoveItAndItMovesNoFasterThanOne) {
   const auto [first, last] = followArm(slow, Eigen::Vector3d(25.0, 0.0, 0.0), 6);
   EXPECT_LE((last - first).norm(), 6 * 100.0 * kFrameMs / 1000.0 + 1.0);
   EXPECT_GT((last - first).norm(), 6 * 5.0);
+}
+
+// A hand raised or drawn back uncovers a surface not far behind it (the torso), whose depth
+// steps are slower than hand_max_depth_speed_mm_s: with hand_max_recede_speed_mm_s under them
+// they do not move the hand deeper; a surface coming nearer as fast still moves it.
+TEST(Tracker, DepthStepsAwayFasterThanTheRecedeLimitDoNotMoveTheHand) {
+  const Eigen::Vector3d motion(4.0, 0.0, 0.0);
+  const double step_mm = 150.0;  // 2.1 m/s: under the 3 m/s of hand_max_depth_speed_mm_s
+  for (const double sign : {1.0, -1.0}) {
+    auto surface = [&](SceneFlowFrame& sf, const Eigen::Vector3d& w) {
+      addMovingGrid(sf, w + Eigen::Vector3d(-40.0, -40.0, sign * step_mm), 20, 20, Eigen::Vector3f(60.0f, 0.0f, 0.0f),
+                    static_cast<float>(sign * step_mm), 5.0f);
+    };
+    for (const double recede : {1500.0, 3000.0}) {
+      TrackerOptions o;
+      o.hand_max_recede_speed_mm_s = recede;
+      const auto [first, last] = followArm(o, motion, 6, surface);
+      const double moved = last.z() - first.z();
+      // Taken for the hand's, the surface's step moves it onto the surface (then its points lie
+      // behind the kernel's reach).
+      if (sign > 0 && recede < 2000.0)
+        EXPECT_NEAR(moved, 0.0, 20.0) << "the uncovered surface moved the hand deeper";
+      else
+        EXPECT_NEAR(sign * moved, step_mm, 20.0) << "the surface did not move the hand (sign " << sign << ", limit "
+                                                 << recede << "): is the test still one?";
+    }
+  }
 }
 
 // The synthetic arm of addArm with its wrist 75 mm above `palm`, mirrored about the palm: the
