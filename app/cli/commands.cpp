@@ -286,6 +286,12 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
                    "... and from this many copies of it with a simulated tracking error")
       ->capture_default_str()
       ->check(CLI::Range(0, 1000));
+  train
+      ->add_option("--lost-hand", train_cmd.options.lost_hand_mm,
+                   "... and leave out the frames where the run's hand lies farther than this from the true wrist, "
+                   "mm (0: none)")
+      ->capture_default_str()
+      ->check(CLI::Range(0.0, 10000.0));
 
   RecogniseCommand recognise_cmd;
   auto* recognise = app.add_subcommand("recognise", "Stage 3 alone over the tracks of an earlier run (SEQ/triact/tracks.csv): "

@@ -43,7 +43,7 @@ int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ost
   for (size_t s = 0; s < model.states.size(); ++s) {
     int refs = 0;
     for (const auto& r : model.references) refs += r.state == static_cast<int>(s);
-    out << "  " << model.states[s].name << ": " << refs << " references, mean "
+    out << "  " << model.states[s].name << ": " << refs << (refs == 1 ? " reference" : " references") << ", mean "
         << formatNumber(std::round(model.states[s].duration_s * 100) / 100) << " s\n";
   }
   return 0;

@@ -1,10 +1,12 @@
 #include "core/pipeline/recognition_run.h"
 
 #include <algorithm>
+#include <cmath>
 #include <filesystem>
 #include <map>
 #include <tuple>
 
+#include "core/io/csv.h"
 #include "core/io/sequence.h"
 #include "core/pipeline/run_controller.h"
 #include "core/util/error.h"
@@ -28,8 +30,15 @@ TrainingSequence labelledSequence(const Sequence& seq, const std::string& name) 
 
 }  // namespace
 
-TrainingSequence trainingSequence(const Sequence& seq, const std::string& results_dir, int window) {
+TrainingSequence trainingSequence(const Sequence& seq, const std::string& results_dir, int window,
+                                  double lost_hand_mm) {
   TrainingSequence t = labelledSequence(seq, seq.name());
+  const bool with_truth = lost_hand_mm > 0.0 && seq.hasGroundTruth();
+  const GroundTruth& truth = seq.groundTruth();
+  auto trueHand = [&](int frame) -> const HandGroundTruth* {
+    const auto it = truth.find(frame);
+    return with_truth && it != truth.end() && it->second.hasWristAndFingertip() ? &it->second : nullptr;
+  };
   const RunResults results = readRunResults(results_dir);
   std::map<std::pair<int, int>, Eigen::Vector3d> centres;  // frame, track id -> centre
   for (const auto& r : results.tracks) centres[{r.frame, r.track_id}] = r.ellipsoid.center;
@@ -43,9 +52,15 @@ TrainingSequence trainingSequence(const Sequence& seq, const std::string& result
     t.frames.push_back(h.frame);
     t.times_s.push_back(seq.timeMs(h.frame) / 1000.0);
     t.points.push_back(it->second);
+    const HandGroundTruth* g = trueHand(h.frame);
+    if (with_truth) {
+      t.lost.push_back(g && (h.wrist - g->wrist).norm() > lost_hand_mm);
+      t.truth.push_back(g ? truePalm(*g) : Eigen::Vector3d::Constant(std::nan("")));
+    }
     hand_at[h.frame] = {h.track_id, it->second};
   }
-  // The other tracks' windows, every 8th frame, where they are 250 mm or more from the hand.
+  // The other tracks' windows, every 8th frame, where they are 250 mm or more from the hand
+  // (and, with ground truth, from the true palm: the hand may be one of them).
   std::map<int, std::tuple<std::vector<int>, std::vector<double>, Trajectory>> by_track;
   for (const auto& [key, centre] : centres) {
     auto hand = hand_at.find(key.first);
@@ -55,7 +70,9 @@ TrainingSequence trainingSequence(const Sequence& seq, const std::string& result
     times.push_back(seq.timeMs(key.first) / 1000.0);
     points.push_back(centre);
     Window w;
+    const HandGroundTruth* g = trueHand(key.first);
     if (frames.size() % 8 == 0 && (centre - hand->second.second).norm() >= 250.0 &&
+        (!g || (centre - truePalm(*g)).norm() >= 250.0) &&
         windowAt(frames, times, points, frames.size() - 1, window, 2, w))
       t.others.push_back(std::move(w));
   }
@@ -114,7 +131,16 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const 
             std::to_string(seq->frames().size()) +
             " frames; training learns from those (run it again without --max-frames for all)");
     }
-    sequences.push_back(trainingSequence(*seq, results.string(), options.window));
+    sequences.push_back(
+        trainingSequence(*seq, results.string(), options.window, with_truth ? options.lost_hand_mm : 0.0));
+    if (log && with_truth) {
+      const auto& lost = sequences.back().lost;
+      const auto n = std::count(lost.begin(), lost.end(), true);
+      if (n > 0)
+        log("note: " + dir + ": the run's hand was lost (over " + formatRounded(options.lost_hand_mm, 1) +
+            " mm from the true wrist) in " + std::to_string(n) + " of its " + std::to_string(lost.size()) +
+            " frames; training leaves them out");
+    }
   }
   if (with_truth) {
     unsigned seed = 1;

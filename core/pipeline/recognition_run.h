@@ -22,8 +22,11 @@ class Sequence;
 
 // The relevant trajectory of a run for training: the centre of the hand's track in every
 // frame with a hand estimate (tracks.csv, hand.csv in `results_dir`), and the other tracks'
-// windows away from the hand as unknown examples.
-TrainingSequence trainingSequence(const Sequence& sequence, const std::string& results_dir, int window = 8);
+// windows away from the hand as unknown examples. With `lost_hand_mm` > 0 and ground truth,
+// the frames whose wrist estimate lies farther than that from the true wrist are lost
+// (TrainingSequence::lost), and other tracks within 250 mm of the true palm are no examples.
+TrainingSequence trainingSequence(const Sequence& sequence, const std::string& results_dir, int window = 8,
+                                  double lost_hand_mm = 0.0);
 // The ground-truth hand's trajectory (the palm, where the hand's track centres are) of a
 // sequence with groundtruth.csv, as classifier training data; no references, no others.
 TrainingSequence truthSequence(const Sequence& sequence);

@@ -65,6 +65,66 @@ TrainingSequence withTrackingError(const TrainingSequence& truth, const Training
 
 namespace {
 
+bool isLost(const TrainingSequence& seq, size_t i) { return i < seq.lost.size() && seq.lost[i]; }
+
+// Whether any frame from index `begin` to `end` (inclusive) of `seq` is lost.
+bool anyLost(const TrainingSequence& seq, size_t begin, size_t end) {
+  for (size_t i = begin; i <= end; ++i)
+    if (isLost(seq, i)) return true;
+  return false;
+}
+
+// A labelled segment of a state, wholly inside the sequence (not cut off by its start or end)
+// and of 3 frames or more: the trajectory over it, its duration, whether the hand was lost in it.
+struct CutSegment {
+  ReferenceTrajectory reference;
+  double duration_s = 0.0;
+  bool lost = false;
+};
+
+std::vector<CutSegment> cutSegments(const TrainingSequence& seq, const std::vector<HmmState>& states) {
+  std::vector<CutSegment> cuts;
+  if (seq.frames.empty()) return cuts;
+  std::map<int, size_t> index_of_frame;
+  for (size_t i = 0; i < seq.frames.size(); ++i) index_of_frame[seq.frames[i]] = i;
+  for (size_t i = 0; i < seq.labels.size(); ++i) {
+    const int s = segmentState(states, seq.labels, i);
+    if (s < 0) continue;
+    const Segment& segment = seq.labels[i];
+    CutSegment cut;
+    ReferenceTrajectory& ref = cut.reference;
+    ref.state = s;
+    ref.sequence = seq.name;
+    ref.begin_frame = segment.begin_frame;
+    ref.end_frame = segment.end_frame;
+    double t0 = 0, t1 = 0;
+    for (auto it = index_of_frame.lower_bound(segment.begin_frame);
+         it != index_of_frame.end() && it->first <= segment.end_frame; ++it) {
+      if (ref.points.empty()) t0 = seq.times_s[it->second];
+      t1 = seq.times_s[it->second];
+      ref.points.push_back(seq.points[it->second]);
+      cut.lost = cut.lost || isLost(seq, it->second);
+    }
+    const bool whole = segment.begin_frame > seq.frames.front() && segment.end_frame < seq.frames.back();
+    if (ref.points.size() < 3 || !whole) continue;
+    cut.duration_s = std::max(t1 - t0, 1e-3);
+    if (cut.lost && seq.truth.size() == seq.frames.size()) {
+      // The true hand's trajectory over the segment, where it has one all along.
+      Trajectory truth;
+      for (auto it = index_of_frame.lower_bound(segment.begin_frame);
+           it != index_of_frame.end() && it->first <= segment.end_frame; ++it)
+        truth.push_back(seq.truth[it->second]);
+      if (std::all_of(truth.begin(), truth.end(), [](const Eigen::Vector3d& p) { return p.allFinite(); })) {
+        ref.points = std::move(truth);
+        ref.sequence = seq.name + " (ground truth)";
+        cut.lost = false;
+      }
+    }
+    cuts.push_back(std::move(cut));
+  }
+  return cuts;
+}
+
 // Each action state's reach: the quantile of the hand's distance from the action's location
 // (the sequence's own task.yaml) over the frames labelled with it, from the ground-truth
 // trajectories when there are any (the tracked one also carries the tracker's excursions).
@@ -78,7 +138,7 @@ void learnReach(const std::vector<TrainingSequence>& sequences, double quantile,
                                        [&](const TaskAction& a) { return a.name == state.name; });
       if (action == seq.task.actions.end()) break;  // a transfer
       for (size_t i = 0; i < seq.frames.size(); ++i)
-        if (labelAt(seq.labels, seq.frames[i]) == state.name)
+        if (!isLost(seq, i) && labelAt(seq.labels, seq.frames[i]) == state.name)
           distances.push_back((seq.points[i] - action->location).norm());
     }
     if (distances.empty()) continue;
@@ -117,6 +177,7 @@ RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, cons
     Window w;
     for (size_t end = 0; end < seq.frames.size(); ++end) {
       if (!windowAt(seq.frames, seq.times_s, seq.points, end, o.window, o.max_frame_gap, w)) continue;
+      if (anyLost(seq, end + 1 - static_cast<size_t>(o.window), end)) continue;
       const std::string label = labelAt(seq.labels, seq.frames[end]);
       if (label.empty()) continue;
       const bool known = label != kUnknown;
@@ -146,32 +207,21 @@ RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, cons
       known_y.push_back(0);
     }
     if (!seq.references) continue;
-    // Reference trajectories and durations from the labelled segments.
-    std::map<int, size_t> index_of_frame;
-    for (size_t i = 0; i < seq.frames.size(); ++i) index_of_frame[seq.frames[i]] = i;
-    for (size_t i = 0; i < seq.labels.size(); ++i) {
-      const int s = segmentState(m.states, seq.labels, i);
-      if (s < 0) continue;
-      const Segment& segment = seq.labels[i];
-      ReferenceTrajectory ref;
-      ref.state = s;
-      ref.sequence = seq.name;
-      ref.begin_frame = segment.begin_frame;
-      ref.end_frame = segment.end_frame;
-      double t0 = 0, t1 = 0;
-      for (auto it = index_of_frame.lower_bound(segment.begin_frame);
-           it != index_of_frame.end() && it->first <= segment.end_frame; ++it) {
-        if (ref.points.empty()) t0 = seq.times_s[it->second];
-        t1 = seq.times_s[it->second];
-        ref.points.push_back(seq.points[it->second]);
-      }
-      // A segment cut off by the sequence's start or end gives neither reference nor duration.
-      const bool whole = segment.begin_frame > seq.frames.front() && segment.end_frame < seq.frames.back();
-      if (ref.points.size() < 3 || !whole) continue;
-      duration_sum[s] += std::max(t1 - t0, 1e-3);
-      ++duration_count[s];
-      m.references.push_back(std::move(ref));
+    // Reference trajectories and durations from the labelled segments; a segment where the
+    // hand was lost gives its duration only.
+    for (auto& cut : cutSegments(seq, m.states)) {
+      duration_sum[cut.reference.state] += cut.duration_s;
+      ++duration_count[cut.reference.state];
+      if (!cut.lost) m.references.push_back(std::move(cut.reference));
     }
+  }
+  // A state whose every tracked segment lost the hand takes its references from the true hand.
+  std::vector<bool> referenced(m.states.size(), false);
+  for (const auto& r : m.references) referenced[r.state] = true;
+  for (const auto& seq : sequences) {
+    if (!seq.ground_truth) continue;
+    for (auto& cut : cutSegments(seq, m.states))
+      if (!referenced[cut.reference.state] && !cut.lost) m.references.push_back(std::move(cut.reference));
   }
   for (size_t s = 0; s < m.states.size(); ++s) {
     if (duration_count[s] == 0)

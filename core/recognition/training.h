@@ -27,6 +27,13 @@ struct TrainingSequence {
   std::vector<Window> others;
   bool references = true;  // cut reference trajectories and durations from it (false: classifier data only)
   bool ground_truth = false;  // the true hand's trajectory (the actions' reach is learned from these when any)
+  // Per frame (empty: none): the tracked hand was lost there, off the true one (see
+  // TrainingOptions::lost_hand_mm). Its labels do not tell what the track did: no window or
+  // reference that holds such a frame is learned from.
+  std::vector<bool> lost;
+  // Per frame, with `lost`: the true palm (NaN where there is none). A segment where the hand
+  // was lost takes its reference from it.
+  Trajectory truth;
 };
 
 struct TrainingOptions {
@@ -42,6 +49,13 @@ struct TrainingOptions {
   // are applied to the tracked hand, which is 50-100 mm off on average and seldom for a
   // single frame. 20 test sequences, frame accuracy: true hand 89.4 -> 90.5 %, tracked
   // 77.6 -> 79.5 % (4 copies: 89.8 / 79.3; noise 50 mm: 88.5 / 79.4).
+  // [ours] With ground truth, a tracked hand farther than this from the true wrist is lost in
+  // that frame (TrainingSequence::lost), and the other tracks there are no unknown examples
+  // within 250 mm of the true palm either (one of them may be the hand). The benchmark's
+  // train_02 lost its hand for 68 % of its frames (mean wrist error 327 mm), and the
+  // classifiers learned its actions from another body part's windows, its references were
+  // cut from them, and the hand's own track was an example of unknown motion. 0: off.
+  double lost_hand_mm = 150.0;
   int noisy_copies = 8;
   double noise_mm = 35.0;
   double noise_correlation = 0.9;

@@ -4,6 +4,7 @@
 
 #include <filesystem>
 
+#include "core/io/run_results.h"
 #include "core/io/sequence.h"
 #include "tests/support/expect_error.h"
 #include "tests/support/temp_dir.h"
@@ -96,6 +97,35 @@ TEST(RecognitionRun, ATrackThatHasNotMovedSinceItsPreviousRowWasNotObserved) {
   ASSERT_EQ(by_frame.at(2).size(), 2u);
   EXPECT_EQ(by_frame.at(2)[1].id, 9);
   EXPECT_TRUE(by_frame.at(2)[1].observed);
+}
+
+// With ground truth and a distance, a frame whose wrist estimate lies farther than that from
+// the true wrist is lost, and carries the true palm; without either, none is.
+TEST(RecognitionRun, ATrainingSequenceMarksTheFramesWhereTheRunLostTheHand) {
+  test::TempDir dir;
+  const std::string path = test::writeTinySequence(dir.file("seq"));  // frames 0-4, with ground truth
+  const auto seq = Sequence::open(path);
+  RunResults r;
+  for (int f = 0; f < 5; ++f) {
+    const HandGroundTruth& g = seq->groundTruth().at(f);
+    const double off = f == 2 ? 200.0 : 20.0;  // lost in frame 2 alone
+    r.hand.push_back({f, 1, g.wrist + Eigen::Vector3d(off, 0, 0), false});
+    TrackRecord t;
+    t.frame = f;
+    t.track_id = 1;
+    t.ellipsoid.center = g.wrist;
+    r.tracks.push_back(t);
+  }
+  const std::string results = dir.file("seq/triact");
+  std::filesystem::create_directories(results);
+  writeTracksCsv(results + "/tracks.csv", r.tracks);
+  writeHandCsv(results + "/hand.csv", r.hand);
+  const TrainingSequence t = trainingSequence(*seq, results, 8, 150.0);
+  EXPECT_EQ(t.lost, (std::vector<bool>{false, false, true, false, false}));
+  ASSERT_EQ(t.truth.size(), 5u);
+  EXPECT_TRUE(t.truth[2].isApprox(truePalm(seq->groundTruth().at(2))));
+  EXPECT_TRUE(trainingSequence(*seq, results, 8, 0.0).lost.empty());
+  EXPECT_EQ(trainingSequence(*seq, results, 8, 250.0).lost, std::vector<bool>(5, false));
 }
 
 TEST(RecognitionRun, TheTrueHandReplacesTheHandsTrackAndEstimateOnly) {

@@ -44,6 +44,61 @@ TEST(Training, AnActionsReachIsAHighQuantileOfTheHandsDistanceFromItsLocation) {
   EXPECT_THROW(trainModel({tracked}, bad), Error);
 }
 
+// Where the tracked hand was lost (TrainingSequence::lost: it followed something else), the
+// labels do not tell what the track did: its windows are not learned from, and a segment
+// there takes its reference from the true hand, or gives none without one; its duration
+// counts either way.
+TEST(Training, WhereTheHandWasLostItsWindowsAreLeftOutAndTheTrueHandGivesTheReference) {
+  const TrainingSequence clean = test::scriptedSequence(4, -1, 1);
+  const RecognitionModel before = trainModel({clean}, TrainingOptions{});
+  const int fasten = stateNamed(before, "fasten");
+  // The second fasten segment: lost, the track 500 mm off.
+  const Segment* lost_segment = nullptr;
+  int seen = 0;
+  for (const auto& seg : clean.labels)
+    if (seg.action == "fasten" && ++seen == 2) lost_segment = &seg;
+  ASSERT_NE(lost_segment, nullptr);
+  TrainingSequence tracked = clean;
+  tracked.lost.assign(tracked.frames.size(), false);
+  tracked.truth = clean.points;
+  for (size_t i = 0; i < tracked.frames.size(); ++i)
+    if (tracked.frames[i] >= lost_segment->begin_frame && tracked.frames[i] <= lost_segment->end_frame) {
+      tracked.lost[i] = true;
+      tracked.points[i].x() += 500.0;
+    }
+  const auto referenceOf = [&](const RecognitionModel& m) -> const ReferenceTrajectory* {
+    for (const auto& r : m.references)
+      if (r.begin_frame == lost_segment->begin_frame) return &r;
+    return nullptr;
+  };
+  const RecognitionModel m = trainModel({tracked}, TrainingOptions{});
+  const ReferenceTrajectory* ref = referenceOf(m);
+  ASSERT_NE(ref, nullptr);
+  EXPECT_EQ(ref->sequence, "scripted (ground truth)");
+  EXPECT_EQ(ref->points, referenceOf(before)->points);  // the true hand's, not the track 500 mm off
+  EXPECT_EQ(m.references.size(), before.references.size());
+  EXPECT_DOUBLE_EQ(m.states[fasten].duration_s, before.states[fasten].duration_s);
+  // The lost frames are not the hand's distance from the location either (the reach).
+  EXPECT_NEAR(m.states[fasten].reach_mm, before.states[fasten].reach_mm, 5.0);
+  tracked.lost.assign(tracked.frames.size(), false);
+  EXPECT_GT(trainModel({tracked}, TrainingOptions{}).states[fasten].reach_mm, 400.0) << "is the test still one?";
+
+  // Without the true hand the segment gives no reference; its duration still counts.
+  for (size_t i = 0; i < tracked.frames.size(); ++i)
+    tracked.lost[i] = tracked.frames[i] >= lost_segment->begin_frame && tracked.frames[i] <= lost_segment->end_frame;
+  tracked.truth.clear();
+  const RecognitionModel untrue = trainModel({tracked}, TrainingOptions{});
+  EXPECT_EQ(referenceOf(untrue), nullptr);
+  EXPECT_EQ(untrue.references.size(), before.references.size() - 1);
+  EXPECT_DOUBLE_EQ(untrue.states[fasten].duration_s, before.states[fasten].duration_s);
+
+  // Lost in every fasten frame, no window teaches the classifiers a fasten.
+  for (size_t i = 0; i < tracked.frames.size(); ++i)
+    tracked.lost[i] = labelAt(tracked.labels, tracked.frames[i]) == "fasten";
+  tracked.truth = clean.points;
+  EXPECT_THROW(trainModel({tracked}, TrainingOptions{}), Error);
+}
+
 TEST(Training, ASimulatedTrackingErrorDriftsWithTheGivenSpreadAndIsReproducible) {
   TrainingSequence truth = test::scriptedSequence(20, -1, 1);  // 2,480 frames
   truth.ground_truth = true;
