@@ -1304,8 +1304,16 @@ bool MainWindow::retrain() {
     labelsChanged();
     if (had_score) agreement_->setPrevious(before);
     showFrame(navigator_->index());
-    end("finished", results_error.isEmpty() ? tr("Retrained from %1 sequences and recognised again").arg(project_.sequences.size())
-                                            : results_error);
+    retrain_notes_.clear();
+    for (const auto& note : retrain_thread_->notes()) retrain_notes_ << QString::fromStdString(note);
+    QString status = results_error.isEmpty()
+                         ? tr("Retrained from %1 sequences and recognised again").arg(project_.sequences.size())
+                         : results_error;
+    if (!retrain_notes_.isEmpty())
+      status += tr(" (%n note(s): %1)", "", retrain_notes_.size()).arg(retrain_notes_.front());
+    end("finished", status);
+    if (!retrain_notes_.isEmpty() && error_dialogs_)
+      QMessageBox::information(this, tr("Retrained"), tr("Training noted:") + "\n\n" + retrain_notes_.join("\n\n"));
   });
   connect(retrain_thread_, &RetrainThread::cancelled, this, [end] { end("cancelled", tr("Retrain cancelled")); });
   connect(retrain_thread_, &RetrainThread::failed, this, [this, end](const QString& message) {

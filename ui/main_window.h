@@ -14,6 +14,7 @@
 #include <QMainWindow>
 #include <QMessageBox>
 #include <QString>
+#include <QStringList>
 #include <array>
 #include <atomic>
 #include <functional>
@@ -169,6 +170,9 @@ class MainWindow : public QMainWindow {
   // Returns at once (retrainFinished); false when it cannot start.
   bool retrain();
   bool isRetraining() const { return retrain_thread_ != nullptr; }
+  // What the last retrain's training noted (frames left out where a sequence's hand was lost,
+  // tracks made with other options); shown in a dialog, and the first in the status bar.
+  const QStringList& retrainNotes() const { return retrain_notes_; }
   ModelDocument* modelDocument() const { return model_doc_; }
   ReferencesPanel* referencesPanel() const { return references_; }
   OptionsPanel* optionsPanel() const { return options_panel_; }
@@ -194,7 +198,7 @@ class MainWindow : public QMainWindow {
   void setReferencesVisible(bool visible);
 
   // Message boxes are modal and would block a test; tests turn them off and watch
-  // errorReported instead. On by default.
+  // errorReported (and retrainNotes) instead. On by default.
   void setErrorDialogsEnabled(bool enabled) { error_dialogs_ = enabled; }
 
   CameraView* cameraView(int camera) const { return camera_views_.at(camera); }
@@ -297,6 +301,7 @@ class MainWindow : public QMainWindow {
   std::shared_ptr<const Sequence> sequence_;
   std::shared_ptr<const RunResults> results_;
   bool error_dialogs_ = true;
+  QStringList retrain_notes_;
   std::array<CameraView*, kNumCameras> camera_views_{};
   DepthCloudView* depth_view_ = nullptr;
   FrameNavigator* navigator_ = nullptr;

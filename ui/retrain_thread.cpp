@@ -31,7 +31,11 @@ void RetrainThread::run() {
                             &stop_};
     TrainingOptions options;
     options.window = keep_from_.window;
-    model_ = trainFromSequences(project_.sequences, options, /*with_truth=*/true, options_, progress, {}, &keep_from_);
+    notes_.clear();
+    const auto log = [this](const std::string& line) {
+      if (line.rfind("note: ", 0) == 0) notes_.push_back(line.substr(6));
+    };
+    model_ = trainFromSequences(project_.sequences, options, /*with_truth=*/true, options_, progress, log, &keep_from_);
     if (stop_) {
       emit cancelled();
       return;

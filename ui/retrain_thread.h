@@ -9,6 +9,7 @@
 #include <atomic>
 #include <memory>
 #include <string>
+#include <vector>
 
 #include "core/pipeline/project.h"
 #include "core/pipeline/recognition_run.h"
@@ -28,6 +29,9 @@ class RetrainThread : public QThread {
   void stop() { stop_ = true; }
   // The new model, once succeeded was sent.
   const RecognitionModel& model() const { return model_; }
+  // What training said of the sequences on the way (as `triact train` prints it: frames it
+  // left out where the hand was lost, tracks made with other options), once succeeded was sent.
+  const std::vector<std::string>& notes() const { return notes_; }
 
  signals:
   void progressed(int done, int total, const QString& what);
@@ -41,6 +45,7 @@ class RetrainThread : public QThread {
  private:
   Project project_;
   RecognitionModel keep_from_, model_;
+  std::vector<std::string> notes_;
   std::shared_ptr<const Sequence> sequence_;
   std::string results_dir_;
   PipelineOptions options_;

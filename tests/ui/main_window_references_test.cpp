@@ -7,6 +7,7 @@
 
 #include <QAction>
 #include <QSignalSpy>
+#include <QStatusBar>
 #include <QTableWidget>
 #include <QUndoStack>
 #include <filesystem>
@@ -103,6 +104,8 @@ TEST(MainWindowReferencesTest, ARecordedReferenceIsKeptByRetrainingAndTheScoresA
   // and then this test fails).
   PipelineOptions options = window.pipelineOptions();
   options.recognition.reach_softness_mm = 0.0;
+  // The run above tracked with the defaults; training with these says so (retrainNotes).
+  options.tracker.hand_sigma_mm = 50.0;
   window.setPipelineOptions(options);
   ASSERT_TRUE(window.openSequence(QString::fromStdString(seq)));
   Project project;
@@ -121,6 +124,11 @@ TEST(MainWindowReferencesTest, ARecordedReferenceIsKeptByRetrainingAndTheScoresA
       << (errors.isEmpty() ? "" : errors.at(0).at(1).toString().toStdString());
   ASSERT_TRUE(window.modelDocument()->isLoaded());
   EXPECT_TRUE(fs::exists(dir.file("model/model.json")));
+  ASSERT_FALSE(window.retrainNotes().isEmpty());
+  EXPECT_TRUE(window.retrainNotes().front().contains("tracker.hand_sigma_mm: 45 (now 50)"))
+      << window.retrainNotes().front().toStdString();
+  EXPECT_TRUE(window.statusBar()->currentMessage().contains("note"))
+      << window.statusBar()->currentMessage().toStdString();
   ASSERT_TRUE(window.agreementView()->hasScore());
   EXPECT_FALSE(window.agreementView()->hasPrevious());
   const std::string first = test::readText(seq + "/triact/recognition.csv");
