@@ -197,6 +197,7 @@ struct TrackerOptions {
   // over seeds 1-3 rose 11.7 -> 14.7 with the built-in recognition model, and with models
   // retrained on each tracker's own training tracks (200 / 400 trees) 11.0 / 12.3 -> 13.0 / 14.3
   // (more unknown insertions), so it is off. 1.0 and 1.2 m/s lost track_06's hand for longer.
+  // (All with the built-in wrist model, which learned the errors of the tracker without it.)
   double hand_max_recede_speed_mm_s = 3000.0;
   double arm_radius_mm = 250.0;      // the arm around the hand: which end of the hand's axis is the wrist
   Eigen::Vector3d hand_axes_mm = Eigen::Vector3d(90.0, 60.0, 45.0);  // the hand track's ellipsoid
