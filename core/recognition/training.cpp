@@ -97,23 +97,21 @@ std::vector<CutSegment> cutSegments(const TrainingSequence& seq, const std::vect
     ref.sequence = seq.name;
     ref.begin_frame = segment.begin_frame;
     ref.end_frame = segment.end_frame;
-    double t0 = 0, t1 = 0;
+    std::vector<size_t> indices;  // of the segment's frames
     for (auto it = index_of_frame.lower_bound(segment.begin_frame);
-         it != index_of_frame.end() && it->first <= segment.end_frame; ++it) {
-      if (ref.points.empty()) t0 = seq.times_s[it->second];
-      t1 = seq.times_s[it->second];
-      ref.points.push_back(seq.points[it->second]);
-      cut.lost = cut.lost || isLost(seq, it->second);
-    }
+         it != index_of_frame.end() && it->first <= segment.end_frame; ++it)
+      indices.push_back(it->second);
     const bool whole = segment.begin_frame > seq.frames.front() && segment.end_frame < seq.frames.back();
-    if (ref.points.size() < 3 || !whole) continue;
-    cut.duration_s = std::max(t1 - t0, 1e-3);
+    if (indices.size() < 3 || !whole) continue;
+    cut.duration_s = std::max(seq.times_s[indices.back()] - seq.times_s[indices.front()], 1e-3);
+    for (size_t i : indices) {
+      ref.points.push_back(seq.points[i]);
+      cut.lost = cut.lost || isLost(seq, i);
+    }
     if (cut.lost && seq.truth.size() == seq.frames.size()) {
       // The true hand's trajectory over the segment, where it has one all along.
       Trajectory truth;
-      for (auto it = index_of_frame.lower_bound(segment.begin_frame);
-           it != index_of_frame.end() && it->first <= segment.end_frame; ++it)
-        truth.push_back(seq.truth[it->second]);
+      for (size_t i : indices) truth.push_back(seq.truth[i]);
       if (std::all_of(truth.begin(), truth.end(), [](const Eigen::Vector3d& p) { return p.allFinite(); })) {
         ref.points = std::move(truth);
         ref.sequence = seq.name + " (ground truth)";
@@ -214,14 +212,6 @@ RecognitionModel trainModel(const std::vector<TrainingSequence>& sequences, cons
       ++duration_count[cut.reference.state];
       if (!cut.lost) m.references.push_back(std::move(cut.reference));
     }
-  }
-  // A state whose every tracked segment lost the hand takes its references from the true hand.
-  std::vector<bool> referenced(m.states.size(), false);
-  for (const auto& r : m.references) referenced[r.state] = true;
-  for (const auto& seq : sequences) {
-    if (!seq.ground_truth) continue;
-    for (auto& cut : cutSegments(seq, m.states))
-      if (!referenced[cut.reference.state] && !cut.lost) m.references.push_back(std::move(cut.reference));
   }
   for (size_t s = 0; s < m.states.size(); ++s) {
     if (duration_count[s] == 0)
