@@ -32,8 +32,8 @@ void RetrainThread::run() {
     TrainingOptions options;
     options.window = keep_from_.window;
     notes_.clear();
-    const auto log = [this](const std::string& line) {
-      if (line.rfind("note: ", 0) == 0) notes_.push_back(line.substr(6));
+    const auto log = [this](TrainingMessage kind, const std::string& text) {
+      if (kind == TrainingMessage::kNote) notes_.push_back(text);
     };
     model_ = trainFromSequences(project_.sequences, options, /*with_truth=*/true, options_, progress, log, &keep_from_);
     if (stop_) {

@@ -31,10 +31,10 @@ int runTrain(const TrainCommand& cmd, bool progress, std::ostream& out, std::ost
   setWristModel(tracking, cmd.wrist_model);
   ProgressPrinter printer(err, progress);
   Progress p{printer.callback(), &stopFlag()};
-  const RecognitionModel model =
-      trainFromSequences(cmd.sequences, cmd.options, cmd.with_truth, tracking, p, [&](const std::string& line) {
+  const RecognitionModel model = trainFromSequences(
+      cmd.sequences, cmd.options, cmd.with_truth, tracking, p, [&](TrainingMessage kind, const std::string& text) {
         printer.finish();
-        out << line << "\n";
+        out << (kind == TrainingMessage::kNote ? "note: " : "") << text << "\n";
       });
   printer.finish();
   saveModel(cmd.model, model);

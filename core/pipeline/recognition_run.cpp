@@ -94,8 +94,10 @@ TrainingSequence truthSequence(const Sequence& seq) {
 
 RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const TrainingOptions& options,
                                     bool with_truth, const PipelineOptions& tracking, const Progress& progress,
-                                    const std::function<void(const std::string&)>& log,
-                                    const RecognitionModel* keep_from) {
+                                    const TrainingLog& log, const RecognitionModel* keep_from) {
+  const auto note = [&](const std::string& text) {
+    if (log) log(TrainingMessage::kNote, text);
+  };
   std::vector<TrainingSequence> sequences;
   std::vector<std::shared_ptr<const Sequence>> opened;
   for (size_t k = 0; k < dirs.size(); ++k) {
@@ -112,7 +114,9 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const 
       RunController controller(seq, pipeline, HandSelection{});
       const RunResult result = controller.run(progress);  // throws when stopped
       writeRunResult(results.string(), result, pipeline, dir);
-      if (log) log("tracked " + dir + " (" + std::to_string(result.frames) + " frames) into " + results.string());
+      if (log)
+        log(TrainingMessage::kInfo,
+            "tracked " + dir + " (" + std::to_string(result.frames) + " frames) into " + results.string());
     } else if (log) {
       // Its tracks are what training learns from: say when they were tracked otherwise than now.
       if (fs::exists(results / "options.yaml")) {
@@ -121,15 +125,15 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const 
           std::string list;
           for (size_t i = 0; i < changed.size() && i < 5; ++i) list += (i ? "; " : "") + changed[i];
           if (changed.size() > 5) list += "; and " + std::to_string(changed.size() - 5) + " more";
-          log("note: the run in " + results.string() + " tracked with other options than these: " + list +
-              "; training learns from its tracks (remove it, or run again, to track anew)");
+          note("the run in " + results.string() + " tracked with other options than these: " + list +
+               "; training learns from its tracks (remove it, or run again, to track anew)");
         }
       }
       const int run_frames = readRunFrames(results.string());
       if (lastRunFrame(run_frames, seq->frames()) < seq->frames().back())
-        log("note: the run in " + results.string() + " tracked " + std::to_string(run_frames) + " of " +
-            std::to_string(seq->frames().size()) +
-            " frames; training learns from those (run it again without --max-frames for all)");
+        note("the run in " + results.string() + " tracked " + std::to_string(run_frames) + " of " +
+             std::to_string(seq->frames().size()) +
+             " frames; training learns from those (run it again without --max-frames for all)");
     }
     sequences.push_back(
         trainingSequence(*seq, results.string(), options.window, with_truth ? options.lost_hand_mm : 0.0));
@@ -137,9 +141,9 @@ RecognitionModel trainFromSequences(const std::vector<std::string>& dirs, const 
       const auto& lost = sequences.back().lost;
       const auto n = std::count(lost.begin(), lost.end(), true);
       if (n > 0)
-        log("note: " + dir + ": the run's hand was lost (over " + formatRounded(options.lost_hand_mm, 1) +
-            " mm from the true wrist) in " + std::to_string(n) + " of its " + std::to_string(lost.size()) +
-            " frames; training leaves them out");
+        note(dir + ": the run's hand was lost (over " + formatRounded(options.lost_hand_mm, 1) +
+             " mm from the true wrist) in " + std::to_string(n) + " of its " + std::to_string(lost.size()) +
+             " frames; training leaves them out");
     }
   }
   if (with_truth) {

@@ -34,16 +34,19 @@ TrainingSequence truthSequence(const Sequence& sequence);
 // Trains a model from labelled sequences (folders). A sequence without a run's tracks is
 // tracked first (stages 1-2 with `tracking`, which should be what runs use, the wrist model
 // included: the hand's track is where it puts it, see TrackerOptions::hand_track_corrected)
-// and its results kept in SEQ/triact; `log` hears about it. With `with_truth`, the
+// and its results kept in SEQ/triact; `log` hears about it (a kInfo message). It hears, as a
+// kNote, of what a user should know about the data learned from: runs tracked with other
+// options or not to the end, frames where a run lost the hand. With `with_truth`, the
 // ground-truth hand of sequences that have one is classifier data too, with
 // options.noisy_copies copies of it that carry a simulated tracking error, and the actions'
 // reach is learned from it. The references recorded by a user in `keep_from` (if given) are
 // kept. Throws triact::Error (a sequence without labels or task, a state without any labelled
 // segment) and when stopped.
+enum class TrainingMessage { kInfo, kNote };
+using TrainingLog = std::function<void(TrainingMessage, const std::string&)>;
 RecognitionModel trainFromSequences(const std::vector<std::string>& sequence_dirs, const TrainingOptions& options,
                                     bool with_truth, const PipelineOptions& tracking, const Progress& progress = {},
-                                    const std::function<void(const std::string&)>& log = {},
-                                    const RecognitionModel* keep_from = nullptr);
+                                    const TrainingLog& log = {}, const RecognitionModel* keep_from = nullptr);
 
 // Appends the references that a user recorded in `from` to `model`, by state name (those
 // of states `model` lacks are dropped).

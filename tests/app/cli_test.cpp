@@ -412,8 +412,11 @@ TEST(Cli, TrainRecogniseAndEvalTheRecognition) {
   EXPECT_EQ(same.out.find("other options"), std::string::npos) << same.out;
   const Result unlike = run({"train", seq, "--model", dir.file("other"), "--wrist-model", "none"});
   ASSERT_EQ(unlike.status, 0) << unlike.err;
-  EXPECT_NE(unlike.out.find("tracked with other options than these: tracker.wrist_model: "), std::string::npos)
-      << unlike.out;
+  // A note (training's TrainingMessage::kNote) is a line that starts "note: ".
+  const size_t note = unlike.out.find("note: the run in " + seq +
+                                      "/triact tracked with other options than these: tracker.wrist_model: ");
+  ASSERT_NE(note, std::string::npos) << unlike.out;
+  EXPECT_TRUE(note == 0 || unlike.out[note - 1] == '\n') << unlike.out;
   EXPECT_NE(unlike.out.find("(now \"none\")"), std::string::npos) << unlike.out;
   for (const char* f : {"model.json", "task.yaml", "references.json", "transfer.yaml", "action.yaml", "known.yaml"})
     EXPECT_TRUE(std::filesystem::exists(model + "/" + f)) << f;
@@ -480,7 +483,8 @@ TEST(Cli, TrainRecogniseAndEvalTheRecognition) {
   EXPECT_NE(no_results.err.find("r_none/tracks.csv"), std::string::npos) << no_results.err;
   // Training from that run learns from its 20 frames only, and says so (here too few for every state).
   const Result partial = run({"train", seq, "--model", dir.file("model20")});
-  EXPECT_NE(partial.out.find("tracked 20 of 330 frames"), std::string::npos) << partial.out;
+  EXPECT_NE(partial.out.find("note: the run in " + seq + "/triact tracked 20 of 330 frames"), std::string::npos)
+      << partial.out;
   test::writeText(model + "/model.json", "{\"format\": \"triact-model\", \"version\": 2}");
   const Result bad = run({"recognise", seq, "--model", model});
   EXPECT_EQ(bad.status, 1);
