@@ -168,14 +168,16 @@ std::vector<std::string> trackingOptionsChanged(const std::string& options_path,
     return trackingEntries(cv::FileStorage(runOptionsYaml({}, o, ""), cv::FileStorage::READ | cv::FileStorage::MEMORY));
   };
   const auto after = entries(now);
-  const auto defaults = entries(PipelineOptions{});
+  auto unset = entries(PipelineOptions{});
+  // An option newer than the run: what runs did before it existed, which is its default but
+  // for options whose default changed since they were added.
+  unset["tracker.hand_max_recede_speed_mm_s"] = "3000";  // added off (3000), on (1500) since
   std::vector<std::string> changed;
   for (const auto& [key, value] : after) {
     const auto it = before.find(key);
     if (it == before.end()) {
-      // An option newer than the run: its default is what runs did before it existed.
-      const auto d = defaults.find(key);
-      if (d == defaults.end() || d->second != value) changed.push_back(key + ": not set (now " + value + ")");
+      const auto d = unset.find(key);
+      if (d == unset.end() || d->second != value) changed.push_back(key + ": not set (now " + value + ")");
     } else if (it->second != value) {
       changed.push_back(key + ": " + it->second + " (now " + value + ")");
     }

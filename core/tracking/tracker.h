@@ -186,19 +186,21 @@ struct TrackerOptions {
   // 14.3, and with the recognition model retrained on its tracks the true hand's too, 3.7 ->
   // 6.3. 1.0 and 1.2 m/s lost track_06's hand for longer (std 37.5 mm), 0.7 m/s track_04's.
   double hand_max_depth_speed_mm_s = 3000.0;
-  // [ours, off by default: as hand_max_depth_speed_mm_s] ... and one whose depth grew faster
+  // [ours] ... and one whose depth grew faster
   // than this (away from cam0) is left out too. A hand raised or drawn back uncovers what lay
   // behind it (the torso, 100-200 mm deeper: slower than hand_max_depth_speed_mm_s), and its
-  // points there step deeper, never nearer. At 1.5 m/s, asymmetric: Fig. 5 mean 25.2 -> 25.0
-  // mm (track_06 40.8 / 29.9 -> 39.5 / 25.7 mm, none worse by more than 0.2 mm), the 20 test
-  // sequences 43.9 -> 41.4 mm (test_07 77.5 -> 40.0, test_09 48.5 -> 29.4; test_18 27.4 ->
-  // 32.4), the 10 validation sequences better on 3 (val_01 41.6 -> 38.7), worse on one (val_02
-  // 32.7 -> 33.4); the same limit both ways left test_07 lost (78.6 mm). But tracked S + D + I
-  // over seeds 1-3 rose 11.7 -> 14.7 with the built-in recognition model, and with models
-  // retrained on each tracker's own training tracks (200 / 400 trees) 11.0 / 12.3 -> 13.0 / 14.3
-  // (more unknown insertions), so it is off. 1.0 and 1.2 m/s lost track_06's hand for longer.
-  // (All with the built-in wrist model, which learned the errors of the tracker without it.)
-  double hand_max_recede_speed_mm_s = 3000.0;
+  // points there step deeper, never nearer. At 1.5 m/s, asymmetric, with the wrist model
+  // retrained on the tracker with it (scripts/train-wrist-model.sh): Fig. 5 mean 25.2 -> 25.0
+  // mm, std under 25 mm on 8 of the 9 sequences instead of 7 (track_06 40.8 / 29.9 -> 38.1 /
+  // 24.9 mm; track_04 28.0 / 28.4 -> 27.8 / 28.1; none worse by more than 0.8 mm), the 20 test
+  // sequences 43.9 -> 41.4 mm (test_07 77.5 -> 40.1, test_09 48.5 -> 28.8; test_18 27.4 ->
+  // 32.7), the 10 validation sequences 45.4 -> 42.5 mm (val_05 62.5 -> 39.7), tracked S + D + I
+  // over seeds 1-3 11.7 -> 11.3 on the test sequences and 12.3 -> 10.7 on the validation ones
+  // (the built-in recognition model; but safety held within 0.5 s on 17 of the 20 test
+  // interruptions instead of 19). With the wrist model of the tracker without it, S + D + I
+  // rose 11.7 -> 14.7 instead. The same limit both ways left test_07 lost (78.6 mm); 1.0 and
+  // 1.2 m/s lost track_06's hand for longer. 3 m/s (hand_max_depth_speed_mm_s) is off.
+  double hand_max_recede_speed_mm_s = 1500.0;
   double arm_radius_mm = 250.0;      // the arm around the hand: which end of the hand's axis is the wrist
   Eigen::Vector3d hand_axes_mm = Eigen::Vector3d(90.0, 60.0, 45.0);  // the hand track's ellipsoid
   int max_hand_hidden_steps = 28;    // hidden for longer (2 s at 14 fps) it is re-initialised; with 5 steps a hand

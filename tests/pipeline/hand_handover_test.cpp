@@ -52,25 +52,35 @@ TEST(HandHandover, ZeroStepsIsOff) {
 
 // A run's options.yaml against the options a run would track with now: each stage 1-2 option
 // it has otherwise is named; one it does not have (the run is older than the option) counts
-// as at the option's default, which is what runs did before it existed.
-TEST(RunOptions, TheTrackingOptionsARunHadOtherwiseAreNamedAMissingOneIsAtItsDefault) {
+// as what runs did before the option existed: its default, or for an option whose default
+// changed since it was added (hand_max_recede_speed_mm_s: added off, at 3000) its first one.
+TEST(RunOptions, TheTrackingOptionsARunHadOtherwiseAreNamedAMissingOneIsAtItsFirstDefault) {
   test::TempDir dir;
   const PipelineOptions defaults;
-  std::string text = runOptionsYaml({}, defaults, "seq");
-  const std::string key = "\n   hand_max_recede_speed_mm_s: ";
-  const size_t at = text.find(key);
-  ASSERT_NE(at, std::string::npos) << text;
-  const std::string older = text.substr(0, at) + text.substr(text.find('\n', at + 1));
-  test::writeText(dir.file("older.yaml"), older);
+  const std::string text = runOptionsYaml({}, defaults, "seq");
+  const auto without = [&](const std::string& key) {
+    const size_t at = text.find("\n   " + key + ": ");
+    EXPECT_NE(at, std::string::npos) << key << " in " << text;
+    return at == std::string::npos ? text : text.substr(0, at) + text.substr(text.find('\n', at + 1));
+  };
   test::writeText(dir.file("same.yaml"), text);
+  test::writeText(dir.file("no_fraction.yaml"), without("hand_still_fraction"));
+  test::writeText(dir.file("no_recede.yaml"), without("hand_max_recede_speed_mm_s"));
   EXPECT_TRUE(trackingOptionsChanged(dir.file("same.yaml"), defaults).empty());
-  EXPECT_TRUE(trackingOptionsChanged(dir.file("older.yaml"), defaults).empty());
+  EXPECT_TRUE(trackingOptionsChanged(dir.file("no_fraction.yaml"), defaults).empty());
+  EXPECT_EQ(trackingOptionsChanged(dir.file("no_recede.yaml"), defaults),
+            std::vector<std::string>{"tracker.hand_max_recede_speed_mm_s: not set (now 1500)"});
   PipelineOptions now = defaults;
-  now.tracker.hand_max_recede_speed_mm_s = 1500.0;
+  now.tracker.hand_max_recede_speed_mm_s = 3000.0;
   now.tracker.hand_sigma_mm = 50.0;
-  EXPECT_EQ(trackingOptionsChanged(dir.file("older.yaml"), now),
-            (std::vector<std::string>{"tracker.hand_max_recede_speed_mm_s: not set (now 1500)",
-                                      "tracker.hand_sigma_mm: 45 (now 50)"}));  // by name
+  now.tracker.hand_still_fraction = 0.9;
+  EXPECT_EQ(trackingOptionsChanged(dir.file("no_recede.yaml"), now),
+            (std::vector<std::string>{"tracker.hand_sigma_mm: 45 (now 50)",
+                                      "tracker.hand_still_fraction: 0.5 (now 0.9)"}));  // by name
+  EXPECT_EQ(trackingOptionsChanged(dir.file("no_fraction.yaml"), now),
+            (std::vector<std::string>{"tracker.hand_max_recede_speed_mm_s: 1500 (now 3000)",
+                                      "tracker.hand_sigma_mm: 45 (now 50)",
+                                      "tracker.hand_still_fraction: not set (now 0.9)"}));
 }
 
 }  // namespace
