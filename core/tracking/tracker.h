@@ -186,10 +186,9 @@ struct TrackerOptions {
   // 14.3, and with the recognition model retrained on its tracks the true hand's too, 3.7 ->
   // 6.3. 1.0 and 1.2 m/s lost track_06's hand for longer (std 37.5 mm), 0.7 m/s track_04's.
   double hand_max_depth_speed_mm_s = 3000.0;
-  // [ours] ... and one whose depth grew faster
-  // than this (away from cam0) is left out too. A hand raised or drawn back uncovers what lay
-  // behind it (the torso, 100-200 mm deeper: slower than hand_max_depth_speed_mm_s), and its
-  // points there step deeper, never nearer. At 1.5 m/s, asymmetric, with the wrist model
+  // [ours] ... and one whose depth grew faster than this (away from cam0) is left out too. A
+  // hand raised or drawn back uncovers what lay behind it (the torso, 100-200 mm deeper: slower
+  // than hand_max_depth_speed_mm_s), and its points there step deeper, never nearer. At 1.5 m/s, asymmetric, with the wrist model
   // retrained on the tracker with it (scripts/train-wrist-model.sh): Fig. 5 mean 25.2 -> 25.0
   // mm, std under 25 mm on 8 of the 9 sequences instead of 7 (track_06 40.8 / 29.9 -> 38.1 /
   // 24.9 mm; track_04 28.0 / 28.4 -> 27.8 / 28.1; none worse by more than 0.8 mm), the 20 test
