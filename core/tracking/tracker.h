@@ -188,17 +188,18 @@ struct TrackerOptions {
   double hand_max_depth_speed_mm_s = 3000.0;
   // [ours] ... and one whose depth grew faster than this (away from cam0) is left out too. A
   // hand raised or drawn back uncovers what lay behind it (the torso, 100-200 mm deeper: slower
-  // than hand_max_depth_speed_mm_s), and its points there step deeper, never nearer. At 1.5 m/s, asymmetric, with the wrist model
-  // retrained on the tracker with it (scripts/train-wrist-model.sh): Fig. 5 mean 25.2 -> 25.0
-  // mm, std under 25 mm on 8 of the 9 sequences instead of 7 (track_06 40.8 / 29.9 -> 38.1 /
-  // 24.9 mm; track_04 28.0 / 28.4 -> 27.8 / 28.1; none worse by more than 0.8 mm), the 20 test
-  // sequences 43.9 -> 41.4 mm (test_07 77.5 -> 40.1, test_09 48.5 -> 28.8; test_18 27.4 ->
-  // 32.7), the 10 validation sequences 45.4 -> 42.5 mm (val_05 62.5 -> 39.7), tracked S + D + I
-  // over seeds 1-3 11.7 -> 11.3 on the test sequences and 12.3 -> 10.7 on the validation ones
-  // (the built-in recognition model; but safety held within 0.5 s on 17 of the 20 test
-  // interruptions instead of 19). With the wrist model of the tracker without it, S + D + I
-  // rose 11.7 -> 14.7 instead. The same limit both ways left test_07 lost (78.6 mm); 1.0 and
-  // 1.2 m/s lost track_06's hand for longer. 3 m/s (hand_max_depth_speed_mm_s) is off.
+  // than hand_max_depth_speed_mm_s), and its points there step deeper, never nearer. At 1.5
+  // m/s, asymmetric, with the wrist model retrained on the tracker with it
+  // (scripts/train-wrist-model.sh): Fig. 5 mean 25.2 -> 25.0 mm, std under 25 mm on 8 of the 9
+  // sequences instead of 7 (track_06 40.8 / 29.9 -> 38.1 / 24.9 mm; track_04 28.0 / 28.4 ->
+  // 27.8 / 28.1; none worse by more than 0.8 mm), the 20 test sequences 43.9 -> 41.4 mm
+  // (test_07 77.5 -> 40.1, test_09 48.5 -> 28.8; test_18 27.4 -> 32.7), the 10 validation
+  // sequences 45.4 -> 42.5 mm (val_05 62.5 -> 39.7), tracked S + D + I over seeds 1-3 11.7 ->
+  // 11.3 on the test sequences and 12.3 -> 10.7 on the validation ones (the built-in
+  // recognition model; but safety held within 0.5 s on 17 of the 20 test interruptions instead
+  // of 19). With the wrist model of the tracker without it, S + D + I rose 11.7 -> 14.7
+  // instead. The same limit both ways left test_07 lost (78.6 mm); 1.0 and 1.2 m/s lost
+  // track_06's hand for longer. 3 m/s (hand_max_depth_speed_mm_s) is off.
   double hand_max_recede_speed_mm_s = 1500.0;
   double arm_radius_mm = 250.0;      // the arm around the hand: which end of the hand's axis is the wrist
   Eigen::Vector3d hand_axes_mm = Eigen::Vector3d(90.0, 60.0, 45.0);  // the hand track's ellipsoid
