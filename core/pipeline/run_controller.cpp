@@ -168,10 +168,11 @@ std::vector<std::string> trackingOptionsChanged(const std::string& options_path,
     return trackingEntries(cv::FileStorage(runOptionsYaml({}, o, ""), cv::FileStorage::READ | cv::FileStorage::MEMORY));
   };
   const auto after = entries(now);
-  auto unset = entries(PipelineOptions{});
-  // An option newer than the run: what runs did before it existed, which is its default but
-  // for options whose default changed since they were added.
-  unset["tracker.hand_max_recede_speed_mm_s"] = "3000";  // added off (3000), on (1500) since
+  // An option newer than the run is at what runs did before it existed: its default, but for
+  // an option whose default changed since it was added, the one it was added with.
+  PipelineOptions before_added;
+  before_added.tracker.hand_max_recede_speed_mm_s = 3000.0;  // added off, on at 1500 since
+  const auto unset = entries(before_added);
   std::vector<std::string> changed;
   for (const auto& [key, value] : after) {
     const auto it = before.find(key);

@@ -139,8 +139,8 @@ std::string runOptionsYaml(const RunResult& result, const PipelineOptions& optio
 // The stage 1-2 options (all of options.yaml but the run's sequence, frames, seconds and
 // recognition) that the run's options.yaml at `options_path` has otherwise than `now` would:
 // "section.key: old (now new)"; one it does not have (the run is older than the option) is
-// at what runs did before it existed: its default, or the first one where that changed. Throws triact::Error naming the
-// file when it is not YAML.
+// at what runs did before it existed: its default, or the default it was added with where
+// that changed since. Throws triact::Error naming the file when it is not YAML.
 std::vector<std::string> trackingOptionsChanged(const std::string& options_path, const PipelineOptions& now);
 
 // Writes recognition.csv and segments.csv into `dir`, each atomically.

@@ -91,6 +91,8 @@ std::vector<CutSegment> cutSegments(const TrainingSequence& seq, const std::vect
     const int s = segmentState(states, seq.labels, i);
     if (s < 0) continue;
     const Segment& segment = seq.labels[i];
+    // A segment cut off by the sequence's start or end gives neither reference nor duration.
+    if (segment.begin_frame <= seq.frames.front() || segment.end_frame >= seq.frames.back()) continue;
     CutSegment cut;
     ReferenceTrajectory& ref = cut.reference;
     ref.state = s;
@@ -101,8 +103,7 @@ std::vector<CutSegment> cutSegments(const TrainingSequence& seq, const std::vect
     for (auto it = index_of_frame.lower_bound(segment.begin_frame);
          it != index_of_frame.end() && it->first <= segment.end_frame; ++it)
       indices.push_back(it->second);
-    const bool whole = segment.begin_frame > seq.frames.front() && segment.end_frame < seq.frames.back();
-    if (indices.size() < 3 || !whole) continue;
+    if (indices.size() < 3) continue;
     cut.duration_s = std::max(seq.times_s[indices.back()] - seq.times_s[indices.front()], 1e-3);
     for (size_t i : indices) {
       ref.points.push_back(seq.points[i]);
