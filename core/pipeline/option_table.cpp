@@ -131,6 +131,12 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    "Steps the hand is unseen (no moving points, not holding still) before it is re-initialised from a "
                    "moving track near it",
                    Kind::kInt, 1, 10000, tracker.max_hand_hidden_steps),
+      TRIACT_FIELD("hand-rebirth", "Hand",
+                   "A hand unseen (no moving points, not holding still by its own cells) moves to a track born this "
+                   "near its palm, mm (0: off)",
+                   Kind::kDouble, 0, 10000, tracker.hand_rebirth_mm),
+      TRIACT_FIELD("hand-rebirth-steps", "Hand", "... when unseen for this many steps in a row", Kind::kInt, 1, 10000,
+                   tracker.hand_rebirth_steps),
       TRIACT_FIELD("particles", "Recognition", "Particles N of the recogniser", Kind::kInt, 1, 100000,
                    recognition.particles),
       TRIACT_FIELD("fresh-particles", "Recognition", "New particles M spread each step", Kind::kInt, 0, 100000,

@@ -172,6 +172,7 @@ std::vector<std::string> trackingOptionsChanged(const std::string& options_path,
   // an option whose default changed since it was added, the one it was added with.
   PipelineOptions before_added;
   before_added.tracker.hand_max_recede_speed_mm_s = 3000.0;  // added off, on at 1500 since
+  before_added.tracker.hand_rebirth_mm = 0.0;                // added on; runs before had none
   const auto unset = entries(before_added);
   std::vector<std::string> changed;
   for (const auto& [key, value] : after) {
@@ -261,6 +262,8 @@ std::string runOptionsYaml(const RunResult& result, const PipelineOptions& o, co
       << "\n   hand_max_recede_speed_mm_s: " << o.tracker.hand_max_recede_speed_mm_s
       << "\n   max_hand_hidden_steps: " << o.tracker.max_hand_hidden_steps
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm
+      << "\n   hand_rebirth_mm: " << o.tracker.hand_rebirth_mm
+      << "\n   hand_rebirth_steps: " << o.tracker.hand_rebirth_steps
       << "\n   hand_handover_steps: " << o.hand_handover_steps
       << "\n   handover_min_distance_mm: " << o.tracker.handover_min_distance_mm << "\n   wrist_model: \""
       << (o.wrist_model ? o.wrist_model_path : std::string("none")) << "\"\n";

@@ -45,6 +45,8 @@ void TrackerOptions::check() const {
   if (!(hand_halo_change >= 0.0)) throw Error("tracker option hand_halo_change: expected a ratio >= 0 (0: off)");
   if (!(hand_axis_prior <= 1.0))
     throw Error("tracker option hand_axis_prior: expected a cosine up to 1 (negative: off)");
+  if (!(hand_rebirth_mm >= 0.0) || hand_rebirth_steps < 1)
+    throw Error("tracker options hand_rebirth_*: expected a distance >= 0 (0: off) and at least 1 step");
   if (!(handover_min_distance_mm >= 0.0))
     throw Error("tracker option handover_min_distance_mm: expected a distance >= 0");
 }
@@ -401,6 +403,11 @@ bool Tracker::moveHand(Ellipsoid& e, const TargetModel& model, const SceneFlowFr
   } else {
     ++hidden_steps_;
   }
+  // Seen: moving, or holding still by its own cells (halo cells see still surfaces whether the
+  // hand is there or not).
+  const bool seen =
+      shift.found || (record.held_still && hand_own_cells_ >= static_cast<size_t>(options_.hand_min_points));
+  unseen_steps_ = seen ? 0 : unseen_steps_ + 1;
   // No faster than a hand moves (after a gap, dt_s = 0: however far).
   const Eigen::Vector3d moved = palm_ - start;
   const double max_step = maxHandStep(dt_s);
@@ -453,6 +460,7 @@ void Tracker::adoptHand(Track& t, bool reinitialised, TrackerFrame& out) {
   hand_own_cells_ = 0;
   shift_residual_mm_ = 0.0;
   axis_reversed_steps_ = 0;
+  unseen_steps_ = 0;
   wrist_correction_.reset();
   out.hand_reinitialised = reinitialised;
 }
@@ -557,6 +565,27 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
       tracks_.erase(std::remove_if(tracks_.begin(), tracks_.end(), [&](const Track& t) { return t.id == old_id; }),
                     tracks_.end());
       out.deleted.push_back(old_id);
+    }
+  } else if (hand_id_ >= 0 && options_.hand_rebirth_mm > 0.0 && unseen_steps_ >= options_.hand_rebirth_steps) {
+    // A hand unseen for long, and near it a cluster that no track explains (hand_rebirth_mm).
+    int best = -1;
+    double best_d = options_.hand_rebirth_mm;
+    for (size_t i = 0; i < tracks_.size(); ++i) {
+      const double d = (tracks_[i].ellipsoid.center - palm_).norm();
+      const bool born_now = std::find(out.born.begin(), out.born.end(), tracks_[i].id) != out.born.end();
+      if (born_now && d < best_d) best_d = d, best = static_cast<int>(i);
+    }
+    if (best >= 0) {
+      // The hand's own track moves there (the same hand, found again), the new one goes.
+      const int born_id = tracks_[static_cast<size_t>(best)].id;
+      const Eigen::Vector3d found = tracks_[static_cast<size_t>(best)].ellipsoid.center;
+      tracks_.erase(tracks_.begin() + best);
+      out.born.erase(std::remove(out.born.begin(), out.born.end(), born_id), out.born.end());
+      for (auto& t : tracks_)
+        if (t.id == hand_id_) {
+          t.ellipsoid.center = found;
+          adoptHand(t, true, out);
+        }
     }
   }
   if (pending_handover_ >= 0 && pending_handover_ != hand_id_) {

@@ -206,6 +206,26 @@ struct TrackerOptions {
   int max_hand_hidden_steps = 28;    // hidden for longer (2 s at 14 fps) it is re-initialised; with 5 steps a hand
                                      // holding still at the plug was handed to the other arm (track_05: 166 -> 53 mm)
   double reinit_distance_mm = 300.0; // ... from a moving track within this of its last position
+  // [ours] A hand unseen for hand_rebirth_steps steps in a row (no moving points under its
+  // kernel, and not holding still by its own cells: cells of halo points see still surfaces
+  // whether the hand is there or not) moves to a track born in this step within
+  // hand_rebirth_mm of its palm, which goes; recorded as a re-initialisation, the hand's track
+  // id kept (0: off). An untextured hand that went behind the workpiece and came out over it,
+  // towards cam0, had no stereo points of its own for 10 steps, and its palm held still on
+  // the halo cells it had left (track_04, frames 65-74: up to 239 mm off), while the cluster
+  // of its wrist coming into view started a track 32 mm from the wrist. Births near a hand are
+  // mostly pieces of the same body or of the other arm: of the 25 in the 29 benchmark
+  // sequences within 300 mm of a palm without moving points under its kernel, 3 were nearer
+  // to the true palm than the palm was, and only those came after 3 such steps and within
+  // 200 mm (births lie at least birth_distance_mm from every track); one more, in the
+  // validation sequences, took a hand holding still by its own cells (val_04, 23 -> 198 mm).
+  // Fig. 5 track_04 27.8 / 28.1 -> 24.8 / 15.8 mm (mean / std), the others unchanged; the 20
+  // test sequences: test_06 33.2 / 40.2 -> 28.0 / 24.8 mm, the others and the validation
+  // sequences unchanged; tracked S + D + I over seeds 1-3 the same (11 / 13 / 10). With the
+  // hand taking the new track's id instead, test_06's recognition read an unknown segment
+  // where the id changed (S + D + I +1 on each seed).
+  double hand_rebirth_mm = 200.0;
+  int hand_rebirth_steps = 4;
   // [ours] handOver() names a track for the hand: taken only when it lies farther than this from
   // the palm. Nearer, it is a piece of the same arm (the forearm, the fingers), where the hand's
   // own mean shift is the better measurement: on test_19 stage 3 read a plug for 8 steps on a
@@ -357,6 +377,7 @@ class Tracker {
   double last_time_ms_ = -1.0;
   int axis_reversed_steps_ = 0;  // steps in a row whose measured axis pointed against hand_axis_
   int hidden_steps_ = 0;                                          // steps without points under the hand's kernel
+  int unseen_steps_ = 0;                                          // steps in a row unseen (see hand_rebirth_mm)
   // The cells of the hand's own points when it last moved (nearest depth, mean grey of cam0),
   // and the median change of their depth since then, as far as the palm has followed it.
   struct HandCell {

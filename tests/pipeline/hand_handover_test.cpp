@@ -53,7 +53,8 @@ TEST(HandHandover, ZeroStepsIsOff) {
 // A run's options.yaml against the options a run would track with now: each stage 1-2 option
 // it has otherwise is named; one it does not have (the run is older than the option) counts
 // as what runs did before the option existed: its default, or for an option whose default
-// changed since it was added (hand_max_recede_speed_mm_s: added off, at 3000) its first one.
+// changed since it was added its first one (hand_max_recede_speed_mm_s: added off, at 3000;
+// hand_rebirth_mm: added on, but runs before it had none of it, as at 0).
 TEST(RunOptions, TheTrackingOptionsARunHadOtherwiseAreNamedAMissingOneIsAtItsFirstDefault) {
   test::TempDir dir;
   const PipelineOptions defaults;
@@ -66,10 +67,16 @@ TEST(RunOptions, TheTrackingOptionsARunHadOtherwiseAreNamedAMissingOneIsAtItsFir
   test::writeText(dir.file("same.yaml"), text);
   test::writeText(dir.file("no_fraction.yaml"), without("hand_still_fraction"));
   test::writeText(dir.file("no_recede.yaml"), without("hand_max_recede_speed_mm_s"));
+  test::writeText(dir.file("no_rebirth.yaml"), without("hand_rebirth_mm"));
   EXPECT_TRUE(trackingOptionsChanged(dir.file("same.yaml"), defaults).empty());
   EXPECT_TRUE(trackingOptionsChanged(dir.file("no_fraction.yaml"), defaults).empty());
   EXPECT_EQ(trackingOptionsChanged(dir.file("no_recede.yaml"), defaults),
             std::vector<std::string>{"tracker.hand_max_recede_speed_mm_s: not set (now 1500)"});
+  EXPECT_EQ(trackingOptionsChanged(dir.file("no_rebirth.yaml"), defaults),
+            std::vector<std::string>{"tracker.hand_rebirth_mm: not set (now 200)"});
+  PipelineOptions off = defaults;
+  off.tracker.hand_rebirth_mm = 0.0;
+  EXPECT_TRUE(trackingOptionsChanged(dir.file("no_rebirth.yaml"), off).empty());
   PipelineOptions now = defaults;
   now.tracker.hand_max_recede_speed_mm_s = 3000.0;
   now.tracker.hand_sigma_mm = 50.0;

@@ -743,11 +743,12 @@ TEST(Tracker, AHandHoldingStillIsObservedAndOneThatHasGoneIsNot) {
   w -= motion;
   const int hand_id = f.hand_track;
   const double z = handTrack(f).ellipsoid.center.z();
-  // Holding still, 8 mm deeper than when it last moved; a track born 210 mm away after the
-  // hidden limit does not take it over.
+  // Holding still, 8 mm deeper than when it last moved; a track born 190 mm away after the
+  // hidden limit and hand_rebirth_steps does not take it over.
   for (; frame < 9; ++frame) {
-    SceneFlowFrame sf = frameWithObjects(frame, frame == 8 ? std::vector<Eigen::Vector3d>{w + Eigen::Vector3d(210, 75, 0)}
-                                                           : std::vector<Eigen::Vector3d>{});
+    SceneFlowFrame sf =
+        frameWithObjects(frame, frame == 8 ? std::vector<Eigen::Vector3d>{w + Eigen::Vector3d(190, 75, 0)}
+                                           : std::vector<Eigen::Vector3d>{});
     addArm(sf, w + Eigen::Vector3d(0, 0, 8), none, false);
     const Eigen::Vector3d before = handTrack(f).ellipsoid.center;
     f = tracker.step(sf, images);
@@ -874,6 +875,62 @@ TEST(Tracker, TheWristModelsCorrectionIsSmoothedOverFrames) {
     applied = correction;
   }
   EXPECT_GT(changed, 20.0) << "the model's correction did not change (is the test still one?)";
+}
+
+// A hand unseen for hand_rebirth_steps steps (no moving points under its kernel, and not
+// holding still by its own cells) moves to a track born within hand_rebirth_mm of its palm,
+// recorded as a re-initialisation: the hand keeps its track id and the new track goes. Not to a
+// track born before, nor sooner, nor with the rule off. (A hand holding still is not taken:
+// AHandHoldingStillIsObservedAndOneThatHasGoneIsNot.)
+TEST(Tracker, AnUnseenHandMovesToATrackBornNearIt) {
+  for (const double rebirth_mm : {200.0, 0.0}) {
+    TrackerOptions o;
+    o.hand_rebirth_mm = rebirth_mm;
+    o.hand_rebirth_steps = 4;
+    o.max_hand_hidden_steps = 100;  // not the hidden hand's re-initialisation
+    Tracker tracker(idealRig(), o);
+    tracker.setHandSeed(Eigen::Vector3d(0, 0, 2500));
+    const auto images = test::uniformImages(128);
+    TrackerFrame f = tracker.step(frameWithObjects(0, {}), images);
+    const int hand_id = f.hand_track;
+    ASSERT_GE(hand_id, 0);
+    const Eigen::Vector3d palm(0, o.wrist_offset_mm, 2500);  // the seed is the wrist, up the arm
+    for (int step = 1; step <= 2; ++step) f = tracker.step(frameWithObjects(step, {}), images);
+    // Born 185 mm away after 3 steps unseen: too soon.
+    f = tracker.step(frameWithObjects(3, {palm + Eigen::Vector3d(185, 0, 0)}), images);
+    ASSERT_EQ(f.born.size(), 1u);
+    const int early = f.born[0];
+    EXPECT_EQ(f.hand_track, hand_id);
+    EXPECT_FALSE(f.hand_reinitialised);
+    // The 4th step: of the earlier track and one born now, both 185 mm away, the new one takes
+    // the hand; one born 260 mm away does not.
+    const Eigen::Vector3d near = palm + Eigen::Vector3d(-185, 0, 0), far = palm + Eigen::Vector3d(0, 0, -260);
+    f = tracker.step(frameWithObjects(4, {near, far}), images);
+    EXPECT_EQ(f.hand_track, hand_id);
+    const auto at = [&](const Eigen::Vector3d& p) {
+      return std::count_if(f.tracks.begin(), f.tracks.end(), [&](const Track& t) { return t.ellipsoid.center == p; });
+    };
+    EXPECT_EQ(at(far), 1);
+    EXPECT_TRUE(std::any_of(f.tracks.begin(), f.tracks.end(), [&](const Track& t) { return t.id == early; }));
+    if (rebirth_mm == 0.0) {
+      EXPECT_FALSE(f.hand_reinitialised);
+      EXPECT_EQ(f.born.size(), 2u);
+      EXPECT_EQ(at(near), 1);
+      EXPECT_EQ(handTrack(f).ellipsoid.center, palm);
+      continue;
+    }
+    EXPECT_TRUE(f.hand_reinitialised);
+    EXPECT_EQ(f.born.size(), 1u) << "the track born where the hand was found again goes";
+    EXPECT_EQ(f.tracks.size(), 3u);
+    EXPECT_EQ(handTrack(f).ellipsoid.center, near);
+    ASSERT_TRUE(f.hand.has_value());
+    EXPECT_NEAR((*f.hand - (near + o.wrist_offset_mm * Eigen::Vector3d(0, -1, 0))).norm(), 0.0, 1e-6);
+    // And it goes on from there.
+    f = tracker.step(frameWithObjects(5, {}), images);
+    EXPECT_EQ(f.hand_track, hand_id);
+    EXPECT_FALSE(f.hand_reinitialised);
+    EXPECT_EQ(handTrack(f).ellipsoid.center, near);
+  }
 }
 
 TEST(Tracker, AHiddenHandWithNoMovingTrackNearIsKeptNotHandedToAFarOne) {
