@@ -204,6 +204,7 @@ int runEval(const EvalCommand& cmd, std::ostream& out, std::ostream& err) {
     nlohmann::json j;
     if (has_recognition) j["recognition"] = recognition.toJson();
     for (const auto& s : scores) j["tracking"].push_back(s.toJson());
+    if (!scores.empty()) j["tracking_summary"] = summarizeTracking(scores).toJson();
     for (const auto& [name, list] : events) {
       nlohmann::json& of = j["events"][name];
       of = nlohmann::json::array();

@@ -232,6 +232,34 @@ std::string alongArmTable(const std::vector<TrackingScore>& scores) {
 
 }  // namespace
 
+TrackingSummary summarizeTracking(const std::vector<TrackingScore>& scores) {
+  TrackingSummary sum;
+  for (const auto& s : scores) {
+    if (s.frames == 0) continue;
+    const bool first = sum.sequences++ == 0;
+    sum.mean_of_means_mm += s.mean_error_mm;
+    sum.min_mean_mm = first ? s.mean_error_mm : std::min(sum.min_mean_mm, s.mean_error_mm);
+    sum.max_mean_mm = first ? s.mean_error_mm : std::max(sum.max_mean_mm, s.mean_error_mm);
+    sum.min_std_mm = first ? s.std_error_mm : std::min(sum.min_std_mm, s.std_error_mm);
+    sum.max_std_mm = first ? s.std_error_mm : std::max(sum.max_std_mm, s.std_error_mm);
+    sum.reinitialisations += s.reinitialisations;
+    sum.frames += s.frames;
+    sum.estimated += s.estimated;
+  }
+  if (sum.sequences > 0) sum.mean_of_means_mm /= sum.sequences;
+  return sum;
+}
+
+nlohmann::json TrackingSummary::toJson() const {
+  return {{"sequences", sequences},
+          {"mean_of_means_mm", mean_of_means_mm},
+          {"mean_error_mm_range", {min_mean_mm, max_mean_mm}},
+          {"std_error_mm_range", {min_std_mm, max_std_mm}},
+          {"reinitialisations", reinitialisations},
+          {"frames", frames},
+          {"estimated", estimated}};
+}
+
 std::string formatTrackingScores(const std::vector<TrackingScore>& scores) {
   char line[256];
   const std::string far = ">" + formatNumber(TrackingScore{}.far_error_mm) + " mm";
@@ -250,6 +278,15 @@ std::string formatTrackingScores(const std::vector<TrackingScore>& scores) {
       out += line;
     }
     out += "\n";
+  }
+  if (const TrackingSummary sum = summarizeTracking(scores); sum.sequences > 1) {
+    std::snprintf(line, sizeof(line),
+                  "over the %d: mean error %.1f mm (the sequences' means %.1f-%.1f), std %.1f-%.1f mm, %d "
+                  "re-initialisation%s, a hand estimate in %.1f%% of the frames\n",
+                  sum.sequences, sum.mean_of_means_mm, sum.min_mean_mm, sum.max_mean_mm, sum.min_std_mm, sum.max_std_mm,
+                  sum.reinitialisations, sum.reinitialisations == 1 ? "" : "s",
+                  sum.frames ? 100.0 * sum.estimated / sum.frames : 0.0);
+    out += line;
   }
   // The actions of all labels, in the order they first occur.
   std::vector<std::string> actions;

@@ -75,7 +75,19 @@ std::map<int, bool> handHiddenInCam0(const GroundTruth& gt, const Camera& cam0,
 // empty) the hidden and visible errors.
 TrackingScore scoreTracking(const std::string& name, const std::vector<HandEstimate>& hand, const GroundTruth& gt,
                             const std::vector<Segment>& labels = {}, const std::map<int, bool>& hidden = {});
-// The Fig. 5 table; below it, when a score has labels, the mean error per action and sequence.
+// Over several sequences' scores (those with ground truth): the range and mean of their mean
+// errors, the range of their standard deviations, all re-initialisations and the coverage.
+struct TrackingSummary {
+  int sequences = 0;
+  double mean_of_means_mm = 0.0, min_mean_mm = 0.0, max_mean_mm = 0.0, min_std_mm = 0.0, max_std_mm = 0.0;
+  int reinitialisations = 0;
+  int frames = 0, estimated = 0;
+  nlohmann::json toJson() const;
+};
+TrackingSummary summarizeTracking(const std::vector<TrackingScore>& scores);
+
+// The Fig. 5 table, with a summary line below when there are several sequences; below it, when
+// a score has labels, the mean error per action and sequence.
 std::string formatTrackingScores(const std::vector<TrackingScore>& scores);
 
 }  // namespace triact

@@ -134,5 +134,36 @@ TEST(TrackingScore, SaysWhereAlongTheArmTheEstimatesLie) {
   EXPECT_EQ(formatTrackingScores({none}).find("up the forearm"), std::string::npos);
 }
 
+// Several sequences: a line over all of them (the Fig. 5 figures a user compares runs by),
+// leaving out a sequence without ground truth; none for one sequence.
+TEST(TrackingScore, ALineSumsUpSeveralSequences) {
+  const auto score = [](const std::string& name, int frames, int estimated, double mean, double std, int reinit) {
+    TrackingScore s;
+    s.name = name;
+    s.frames = frames;
+    s.estimated = estimated;
+    s.mean_error_mm = mean;
+    s.std_error_mm = std;
+    s.reinitialisations = reinit;
+    return s;
+  };
+  const std::vector<TrackingScore> scores = {score("a", 100, 100, 20.0, 15.0, 1), score("b", 300, 200, 40.0, 5.0, 2),
+                                             score("no_truth", 0, 0, 0.0, 0.0, 0)};
+  const TrackingSummary sum = summarizeTracking(scores);
+  EXPECT_EQ(sum.sequences, 2);
+  EXPECT_DOUBLE_EQ(sum.mean_of_means_mm, 30.0);
+  EXPECT_EQ(sum.reinitialisations, 3);
+  const std::string text = formatTrackingScores(scores);
+  EXPECT_NE(text.find("over the 2: mean error 30.0 mm (the sequences' means 20.0-40.0), std 5.0-15.0 mm, 3 "
+                      "re-initialisations, a hand estimate in 75.0% of the frames\n"),
+            std::string::npos)
+      << text;
+  const nlohmann::json j = sum.toJson();
+  EXPECT_EQ(j["std_error_mm_range"][0], 5.0);
+  EXPECT_EQ(j["std_error_mm_range"][1], 15.0);
+  EXPECT_EQ(j["estimated"], 300);
+  EXPECT_EQ(formatTrackingScores({scores[0]}).find("over the"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace triact
