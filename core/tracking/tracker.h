@@ -5,7 +5,8 @@
 // explains start new tracks; duplicates are merged; a track that has not moved for more
 // than `max_static_steps` steps is deleted. The hand is one of the tracks: chosen at the
 // start by a point, and re-initialised with the track nearest its last position when its
-// track is lost, or with a track the caller names (handOver: stage 3 found the hand there).
+// track is lost, with a track born near it after it has been unseen for a few steps
+// (hand_rebirth_mm), or with a track the caller names (handOver: stage 3 found the hand there).
 // Its wrist estimate, the palm plus wrist_offset_mm along the hand's axis, is corrected by a
 // learned model of that estimate's error when one is set (setWristModel, see WristModel).
 
@@ -221,9 +222,10 @@ struct TrackerOptions {
   // validation sequences, took a hand holding still by its own cells (val_04, 23 -> 198 mm).
   // Fig. 5 track_04 27.8 / 28.1 -> 24.8 / 15.8 mm (mean / std), the others unchanged; the 20
   // test sequences: test_06 33.2 / 40.2 -> 28.0 / 24.8 mm, the others and the validation
-  // sequences unchanged; tracked S + D + I over seeds 1-3 the same (11 / 13 / 10). With the
-  // hand taking the new track's id instead, test_06's recognition read an unknown segment
-  // where the id changed (S + D + I +1 on each seed).
+  // sequences unchanged; tracked S + D + I over seeds 1-3 the same (11 / 13 / 10); on the 8
+  // sequences of scripts/make-validation-set.sh --tracking it acted once (v_03 48.1 -> 47.1
+  // mm). With the hand taking the new track's id instead, test_06's recognition read an
+  // unknown segment where the id changed (S + D + I +1 on each seed).
   double hand_rebirth_mm = 200.0;
   int hand_rebirth_steps = 4;
   // [ours] handOver() names a track for the hand: taken only when it lies farther than this from
