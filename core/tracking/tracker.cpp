@@ -82,10 +82,12 @@ Tracker::MovingPoints Tracker::handPoints(const SceneFlowFrame& sf, const cv::Ma
   return moving;
 }
 
-int Tracker::nearestTrack(const Eigen::Vector3d& point, double max_distance) const {
+int Tracker::nearestTrack(const Eigen::Vector3d& point, double max_distance,
+                          const std::function<bool(const Track&)>& keep) const {
   int best = -1;
   double best_d = max_distance;
   for (size_t i = 0; i < tracks_.size(); ++i) {
+    if (keep && !keep(tracks_[i])) continue;
     const double d = (tracks_[i].ellipsoid.center - point).norm();
     if (d <= best_d) best_d = d, best = static_cast<int>(i);
   }
@@ -553,12 +555,8 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
     }
     hand_seed_.reset();
   } else if (hand_id_ >= 0 && hidden_steps_ > options_.max_hand_hidden_steps) {
-    int best = -1;
-    double best_d = options_.reinit_distance_mm;
-    for (size_t i = 0; i < tracks_.size(); ++i) {
-      const double d = (tracks_[i].ellipsoid.center - palm_).norm();
-      if (tracks_[i].id != hand_id_ && tracks_[i].static_steps == 0 && d < best_d) best_d = d, best = static_cast<int>(i);
-    }
+    const int best = nearestTrack(palm_, options_.reinit_distance_mm,
+                                  [&](const Track& t) { return t.id != hand_id_ && t.static_steps == 0; });
     if (best >= 0) {
       const int old_id = hand_id_;
       adoptHand(tracks_[best], true, out);
@@ -568,13 +566,9 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
     }
   } else if (hand_id_ >= 0 && options_.hand_rebirth_mm > 0.0 && unseen_steps_ >= options_.hand_rebirth_steps) {
     // A hand unseen for long, and near it a cluster that no track explains (hand_rebirth_mm).
-    int best = -1;
-    double best_d = options_.hand_rebirth_mm;
-    for (size_t i = 0; i < tracks_.size(); ++i) {
-      const double d = (tracks_[i].ellipsoid.center - palm_).norm();
-      const bool born_now = std::find(out.born.begin(), out.born.end(), tracks_[i].id) != out.born.end();
-      if (born_now && d < best_d) best_d = d, best = static_cast<int>(i);
-    }
+    const int best = nearestTrack(palm_, options_.hand_rebirth_mm, [&](const Track& t) {
+      return std::find(out.born.begin(), out.born.end(), t.id) != out.born.end();
+    });
     if (best >= 0) {
       // The hand's own track moves there (the same hand, found again), the new one goes.
       const int born_id = tracks_[static_cast<size_t>(best)].id;

@@ -12,6 +12,7 @@
 
 #include <Eigen/Core>
 #include <array>
+#include <functional>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -355,7 +356,10 @@ class Tracker {
   // A new track on `e`, its model from the frame's images; recorded as born in `out`.
   Track& startTrack(const Ellipsoid& e, const std::array<cv::Mat, 3>& images, int frame, TrackerFrame& out);
   void adoptHand(Track& t, bool reinitialised, TrackerFrame& out);
-  int nearestTrack(const Eigen::Vector3d& point, double max_distance) const;
+  // The index of the track nearest `point`, within max_distance, of those `keep` accepts (none
+  // given: all); -1 when there is none.
+  int nearestTrack(const Eigen::Vector3d& point, double max_distance,
+                   const std::function<bool(const Track&)>& keep = {}) const;
   // How far the palm lies down the hand's axis beyond where hand_tip_mm puts it (see there):
   // negative when the palm is too far up, else 0 (also with too few points).
   double palmBeyondTip(const std::vector<Eigen::Vector3f>& points) const;
