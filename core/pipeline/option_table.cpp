@@ -150,7 +150,8 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    Kind::kDouble, 0, 1, recognition.min_likelihood),
       TRIACT_FIELD("min-class-share", "Recognition",
                    "Safety mode while the recognised class has less than this share of the class likelihoods: the "
-                   "system cannot decide (the action is still recognised; 0: off)",
+                   "system cannot decide (the action is still recognised), and regular mode again only after 2 steps "
+                   "in a row that have it (0: off)",
                    Kind::kDouble, 0, 1, recognition.min_class_share),
       TRIACT_FIELD("fresh-weight", "Recognition", "How much the M new particles' likelihood counts", Kind::kDouble, 0,
                    1, recognition.fresh_weight),

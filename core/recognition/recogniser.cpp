@@ -177,6 +177,7 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
     // Nothing to decide on: safety, and the particles start afresh when tracks come back.
     safety_ = true;
     evidence_steps_ = 0;
+    decided_steps_ = 0;
     last_class_ = -1;
     out.safety = true;
     out.action = kUnknown;
@@ -272,6 +273,7 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   double state_likelihood = 0.0;  // the best match of the recognised state and track
   for (const auto& p : particles_)
     if (p.state == best && p.track == relevant) state_likelihood = std::max(state_likelihood, p.likelihood);
+  const int recognised_class = model_.states[best].class_index;
   const bool evidence =
       !dropped && unknown <= options_.unknown_threshold && state_likelihood >= options_.min_likelihood;
   evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
@@ -279,7 +281,6 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   if (safety_ && working_track_ >= 0 && relevant != working_track_)
     needed = working_seen ? options_.regular_after_other_track : options_.regular_after_lost_track;
   safety_ = evidence_steps_ < needed;
-  const int recognised_class = model_.states[best].class_index;
   if (!safety_ && recognised_class != transfer_class_) working_track_ = relevant;
   // A transfer begun is not yet told from the way out of an interruption (see
   // confirm_transfer_steps): safety mode, the transfer still the recognised action. A transfer
@@ -291,7 +292,14 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   const bool unconfirmed = recognised_class == transfer_class_ &&
                            (options_.confirm_transfer_steps < 0 || class_steps_ <= options_.confirm_transfer_steps);
   const bool undecided = out.likelihood[recognised_class] < options_.min_class_share;
-  out.safety = safety_ || unconfirmed || undecided;
+  // Regular mode only after regular_after steps in a row that allow it (see min_class_share).
+  if (!evidence || undecided)
+    decided_steps_ = 0;
+  else if (unconfirmed)
+    decided_steps_ = std::max(decided_steps_, options_.regular_after - 1);
+  else
+    ++decided_steps_;
+  out.safety = safety_ || unconfirmed || decided_steps_ < options_.regular_after;
   out.track_id = relevant;
   out.action = safety_ ? kUnknown : classes[recognised_class];
   return out;

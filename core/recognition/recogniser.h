@@ -80,8 +80,20 @@ struct RecognitionOptions {
   // safety mode in 27.1 -> 31.6 % of the known actions' frames (tracked 33.2 -> 39.9 %). (0.5:
   // 19.2 / 17.6 of 20, 27.3 / 33.6 %; 0.6: 19.8 / 18.0, 28.2 / 35.0 %; 0.7: 19.8 / 19.2, 29.3
   // / 36.8 %. Counted as no evidence instead, 0.6: S + D + I 5.4 -> 12.6, tracked 37.8 -> 47.8.)
-  double min_class_share = 0.8;
-  int regular_after = 2;           // steps with evidence before leaving safety mode
+  // 0.9 instead of 0.8, with regular mode only after regular_after steps in a row that have the
+  // share (before, one: the mode flickered back to regular for a step while the share
+  // wavered, test_08): 20 test sequences, seeds 1-3, tracked, held within 0.5 s in 17/17/16 ->
+  // 20/20/20 of 20, after 437 -> 302 ms on average (seed 1, at most 710 -> 497 ms), regular
+  // mode in 32 -> 12 of the frames after safety was first entered; true hand 20 of 20 as
+  // before, 288 -> 202 ms; 10 validation sequences 8 -> 9 of 10; every count of Table 1 as
+  // before, at the cost of safety mode in 32.0 -> 41.1 % of the known actions' frames
+  // (tracked; the working actions' 15.8 -> 26.2 %). (0.85: 18 of 20, 37.5 %; 0.9 alone: 19,
+  // 37.6 %; 0.95 alone: 19, 43.7 %.)
+  double min_class_share = 0.9;
+  // Steps with evidence before leaving safety mode; and regular mode is shown only after this
+  // many steps in a row with evidence and min_class_share (a transfer's unconfirmed steps,
+  // safety of their own, do not hold back the action after it).
+  int regular_after = 2;
   // [ours] ... when the evidence is for another track than the working hand's (the track of the
   // last working action recognised in regular mode; a transfer does not make a track the
   // working one): during an interruption other tracks (the other hand at rest near an action's
@@ -200,6 +212,7 @@ class Recogniser {
   int last_frame_ = -1;
   double last_time_ = 0.0;
   int evidence_steps_ = 0;
+  int decided_steps_ = 0;    // steps in a row that allow regular mode: see regular_after
   int transfer_class_ = -1;  // the transfer's index in the model's classes
   // The recognised class and relevant track of the last step (class -1 after safety mode for
   // want of evidence), and for how many steps in a row they have been so.

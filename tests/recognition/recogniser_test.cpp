@@ -436,7 +436,9 @@ TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
 }
 
 // While the recognised class has less than min_class_share of the class likelihoods the system
-// cannot decide: safety mode, the recognised actions and tracks as without.
+// cannot decide: safety mode, the recognised actions and tracks as without. Regular mode comes
+// back only after regular_after (2) steps in a row that have the share: the step after an
+// undecided one is still in safety mode.
 TEST(Recogniser, IsInSafetyModeWhileItCannotDecide) {
   const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
   const TrainingSequence s = test::scriptedSequence(3, 1, 42);
@@ -451,24 +453,34 @@ TEST(Recogniser, IsInSafetyModeWhileItCannotDecide) {
     return out;
   };
   const auto off = run(0.0), on = run(0.9);
-  int undecided = 0;
+  auto share = [&](size_t i) {
+    const auto k = std::find(classes.begin(), classes.end(), on[i].action) - classes.begin();
+    return on[i].likelihood[k];
+  };
+  int undecided = 0, after_undecided = 0;
   for (size_t i = 0; i < off.size(); ++i) {
     EXPECT_EQ(on[i].action, off[i].action) << "frame " << i;
     EXPECT_EQ(on[i].track_id, off[i].track_id) << "frame " << i;
     if (on[i].safety == off[i].safety) continue;
     EXPECT_TRUE(on[i].safety) << "frame " << i;
-    const auto k = std::find(classes.begin(), classes.end(), on[i].action) - classes.begin();
-    EXPECT_LT(on[i].likelihood[k], 0.9) << "frame " << i;
-    ++undecided;
-  }
-  EXPECT_GT(undecided, 0);
-  // Where the recognised class has the share, the mode is as without.
-  for (size_t i = 0; i < off.size(); ++i) {
-    const auto k = std::find(classes.begin(), classes.end(), on[i].action) - classes.begin();
-    if (on[i].likelihood[k] >= 0.9) {
-      EXPECT_EQ(on[i].safety, off[i].safety) << "frame " << i;
+    if (share(i) < 0.9) {
+      ++undecided;
+    } else {
+      // The step after an undecided one, in safety mode although it has the share.
+      ASSERT_GT(i, 0u);
+      EXPECT_LT(share(i - 1), 0.9) << "frame " << i;
+      EXPECT_TRUE(on[i - 1].safety) << "frame " << i;
+      ++after_undecided;
     }
   }
+  EXPECT_GT(undecided, 0);
+  EXPECT_GT(after_undecided, 0);
+  // Where the recognised class has the share in this step and the one before, the mode is as
+  // without.
+  for (size_t i = 1; i < off.size(); ++i)
+    if (share(i) >= 0.9 && share(i - 1) >= 0.9 && on[i].action == on[i - 1].action) {
+      EXPECT_EQ(on[i].safety, off[i].safety) << "frame " << i;
+    }
 }
 
 // New particles go to the working hand's track (fresh_on_working). What that gains shows on the
