@@ -87,7 +87,7 @@ struct RecognitionOptions {
   // mode in 32 -> 12 of the frames after safety was first entered; true hand 20 of 20 as
   // before, 288 -> 202 ms; 10 validation sequences 8 -> 9 of 10; every count of Table 1 as
   // before, at the cost of safety mode in 32.0 -> 41.1 % of the known actions' frames
-  // (tracked; the working actions' 15.8 -> 26.2 %). (0.85: 18 of 20, 37.5 %; 0.9 alone: 19,
+  // (tracked; the working actions' 15.8 -> 26.3 %). (0.85: 18 of 20, 37.5 %; 0.9 alone: 19,
   // 37.6 %; 0.95 alone: 19, 43.7 %.)
   double min_class_share = 0.9;
   // Steps with evidence before leaving safety mode; and regular mode is shown only after this
