@@ -273,7 +273,6 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   double state_likelihood = 0.0;  // the best match of the recognised state and track
   for (const auto& p : particles_)
     if (p.state == best && p.track == relevant) state_likelihood = std::max(state_likelihood, p.likelihood);
-  const int recognised_class = model_.states[best].class_index;
   const bool evidence =
       !dropped && unknown <= options_.unknown_threshold && state_likelihood >= options_.min_likelihood;
   evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
@@ -281,6 +280,7 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   if (safety_ && working_track_ >= 0 && relevant != working_track_)
     needed = working_seen ? options_.regular_after_other_track : options_.regular_after_lost_track;
   safety_ = evidence_steps_ < needed;
+  const int recognised_class = model_.states[best].class_index;
   if (!safety_ && recognised_class != transfer_class_) working_track_ = relevant;
   // A transfer begun is not yet told from the way out of an interruption (see
   // confirm_transfer_steps): safety mode, the transfer still the recognised action. A transfer
