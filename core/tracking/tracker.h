@@ -55,6 +55,19 @@ struct TrackerOptions {
   // lateral): reaching towards or away from the camera, the palm no longer lags behind in
   // depth. Over the 9 tracking sequences: mean error 79.0 -> 73.7 mm, track_04 108 -> 82 mm.
   bool hand_depth_flow = true;
+  // The flow step is biased low: over the 9 tracking sequences, in the 2045 steps whose wrist
+  // estimate lay within 40 mm of the true one, the true wrist step is 1.33 (x) and 1.64 (y)
+  // times the flow's, and at true steps of 30-80 mm the flow's median is 19.0 mm against 37.5.
+  // That is where hands are lost: raised to the face or swept at 45-60 mm a step (test_10,
+  // test_11, train_02), the flow gave 14-24 mm and the mean shift went back to the forearm.
+  // Tried and left out (stages 1-2, the wrist model of the tracker without them): the flow
+  // step doubled: test_10 288 -> 42 mm, train_02 187 -> 21, 20 fresh sequences (val_11-val_30
+  // of scripts/make-validation-set.sh) 53.0 -> 49.3, but test_15 and test_17 lost (338, 231
+  // mm) and the 9 tracking sequences 24.6 -> 28.4 mm; the whole correction (gain 1) when the
+  // mean shift ran over 40 mm ahead of the palm within cos 0.8 of a flow step over 12 mm:
+  // test_10 288 -> 38 mm, but test_17 23 -> 229 and the 20 fresh sequences 53.0 -> 57.0 (over
+  // 20 mm: the same; over 25 mm: test_10 lost again); no correction against such a flow step
+  // (cos < -0.5): test_17 lost. Each loses about as many hands as it saves.
   double hand_shift_gain = 0.3;
   // [ours, off by default] The hand's moving points from an optical flow of cam0 of its own, at
   // full resolution (DIS down to pyramid level 0; stage 1's starts at level 2 for speed): its
