@@ -105,6 +105,18 @@ struct TrackerOptions {
   // direction was right in 91-100 % of the frames of every sequence. Fig. 5 mean 69.2 -> 66.4 mm
   // (track_07 79.4 -> 60.9, track_02 62.4 -> 51.0, track_08 63.4 -> 72.9; 0.1: 66.7, 0.4: 68.4).
   double hand_axis_prior = 0.2;
+  // This prior, hand_distal_bias, hand_tip_mm and hand_probe_mm all say that the hand reaches
+  // down to the workpiece. A hand raised to the face breaks all four: its fingertip lies 120-173
+  // mm above the wrist, while in every working action it lies 93 mm or more below. Once the flow
+  // has left the palm behind on the forearm (see hand_shift_gain), all four pull it towards
+  // the elbow, and it stays lost (test_10, test_11, train_02). With all four off, test_10's
+  // palm finds the hand again at the face (frame 190: 56 mm off, against 426). Tried and left
+  // out (the 31 benchmark sequences, stages 1-2): all four off while the palm is 100 mm above an
+  // average of its height: test_10 288 -> 89 mm, test_11 212 -> 50, train_02 187 -> 125, but
+  // the mean 47.6 -> 68.1 mm. Once the priors are off, the palm slides up the arm and stays
+  // "raised". The same hand as a second hypothesis, a track of its own for stage 3: plug 30 of
+  // 30 on the 20 test sequences at seeds 1-3, S + D + I 8 / 10 / 15 (against 11 / 13 / 10), but
+  // the 10 validation sequences 16 / 14 / 17 (against 12 / 9 / 13).
   // [ours] The palm lies at most hand_tip_mm up the hand's axis from the hand's distal end:
   // the hand_tip_quantile of the moving points within hand_tip_radius_mm of the axis, by
   // their position along it (within 250 mm of the palm). A palm farther up moves
