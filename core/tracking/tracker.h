@@ -116,7 +116,8 @@ struct TrackerOptions {
   // the mean 47.6 -> 68.1 mm. Once the priors are off, the palm slides up the arm and stays
   // "raised". The same hand as a second hypothesis, a track of its own for stage 3: plug 30 of
   // 30 on the 20 test sequences at seeds 1-3, S + D + I 8 / 10 / 15 (against 11 / 13 / 10), but
-  // the 10 validation sequences 16 / 14 / 17 (against 12 / 9 / 13).
+  // the 10 validation sequences 16 / 14 / 17 (against 12 / 9 / 13) and 20 fresh ones 39 / 40 /
+  // 32 (against 32 / 32 / 31): one more track changes the particle filter's draws on the others.
   // [ours] The palm lies at most hand_tip_mm up the hand's axis from the hand's distal end:
   // the hand_tip_quantile of the moving points within hand_tip_radius_mm of the axis, by
   // their position along it (within 250 mm of the palm). A palm farther up moves
