@@ -111,6 +111,18 @@ struct RecognitionOptions {
   // score 88.4 -> 89.4. (16 steps while seen: true 5.0, tracked 38.0; 8 steps in both cases:
   // true 7.2, tracked 39.6. With transfers still making their track the working one: 16 steps
   // while seen, true 6.8, tracked 37.8; 8 steps in both cases, true 8.4, tracked 39.8.)
+  // Tried and left out (tracked, seeds 1-3; S + D + I 11 / 13 / 10 before): another track within
+  // 150 mm of the working hand's as that hand (a piece of it): test_12's plug read on the piece
+  // 207 (55-79 mm from the true wrist) instead of unknown, plug 27 -> 28 of 30 at every seed,
+  // but the frames around it unknown segments of their own, S + D + I 11 / 12 / 9 (unknown
+  // insertions 1 -> 3 at seed 1), the 30 validation sequences' S + D + I unchanged (100 or 250
+  // mm: no better). The longer count for a working action also after a step reported in safety
+  // mode (an unconfirmed transfer reports safety after the count's own safety has ended, and
+  // the count applies only within that): test_01's plug on track 168, 300 mm from the hand at
+  // the face, no longer ends its interruption's first 20 frames (the unknown segments' begin
+  // offset std 648 -> 129 ms), but a clean on another track, in safety mode throughout, takes
+  // their end: 13 / 13 / 12 (with regular_after_lost_track 8: 19 / 11 / 11). 6 or 8 steps for
+  // regular_after_lost_track alone: 13 / 13 / 10, 15 / 13 / 10.
   int regular_after_other_track = 8;
   int regular_after_lost_track = 4;
   // [ours] A transfer just begun cannot be told from the way out of an interruption: both leave

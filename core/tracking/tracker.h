@@ -67,7 +67,13 @@ struct TrackerOptions {
   // mean shift ran over 40 mm ahead of the palm within cos 0.8 of a flow step over 12 mm:
   // test_10 288 -> 38 mm, but test_17 23 -> 229 and the 20 fresh sequences 53.0 -> 57.0 (over
   // 20 mm: the same; over 25 mm: test_10 lost again); no correction against such a flow step
-  // (cos < -0.5): test_17 lost. Each loses about as many hands as it saves.
+  // (cos < -0.5): test_17 lost. Each loses about as many hands as it saves. The flow step 1.5
+  // times (31 sequences, stages 1-2): mean 47.6 -> 45.7 mm (train_02 187 -> 46, test_10 288 ->
+  // 141, test_04 31 -> 24; test_17 23 -> 230, test_11 212 -> 251, track_06 38 -> 44); 1.25
+  // times: test_10 lost as before, test_17 lost (with hand_velocity_sigma_mm_s 300 or 600
+  // too). test_17 is where a change of the palm's path shows first: at frames 103-105 the hand
+  // moves 25 mm a step towards -x, its flow reads 5, and the mean shift converges 100 mm on
+  // the other side, on the moving points the hand uncovered there (not halo: the image changed).
   double hand_shift_gain = 0.3;
   // [ours, off by default] The hand's moving points from an optical flow of cam0 of its own, at
   // full resolution (DIS down to pyramid level 0; stage 1's starts at level 2 for speed): its
@@ -118,6 +124,14 @@ struct TrackerOptions {
   // 30 on the 20 test sequences at seeds 1-3, S + D + I 8 / 10 / 15 (against 11 / 13 / 10), but
   // the 10 validation sequences 16 / 14 / 17 (against 12 / 9 / 13) and 20 fresh ones 39 / 40 /
   // 32 (against 32 / 32 / 31): one more track changes the particle filter's draws on the others.
+  // "Up the arm" towards an anchor instead, the mean over the seen steps of the point 450 mm up
+  // the hand's axis (about the elbow): on the true arms of the 31 sequences the fixed direction
+  // points against the forearm in 1129 of 12560 frames (555 of the 556 with a raised hand), the
+  // anchor's in none (cosine at least 0.44). But the hand is lost before the priors matter: a
+  // raise of 120 mm a step leaves the palm behind (see hand_shift_gain), where its kernel no
+  // longer reaches the hand. The anchor only where the fixed direction points away from it:
+  // every figure as before, to 0.1 mm; the anchor always: mean 47.6 -> 58.1 mm (test_17 23
+  // -> 236, test_14 25 -> 69, track_06 38 -> 66; test_10 lost as before).
   // [ours] The palm lies at most hand_tip_mm up the hand's axis from the hand's distal end:
   // the hand_tip_quantile of the moving points within hand_tip_radius_mm of the axis, by
   // their position along it (within 250 mm of the palm). A palm farther up moves
