@@ -74,6 +74,11 @@ struct TrackerOptions {
   // too). test_17 is where a change of the palm's path shows first: at frames 103-105 the hand
   // moves 25 mm a step towards -x, its flow reads 5, and the mean shift converges 100 mm on
   // the other side, on the moving points the hand uncovered there (not halo: the image changed).
+  // The lateral step from matching the palm's patch of the previous cam0 image (its hand cells
+  // as the mask, 27 px across at 3.2 m) within 40 px, where that reads more than 1.5 times the
+  // flow's step and 10 mm: at test_10's raise it reads 20-30 px a step (frames 172-173; the
+  // flow 5) but at an RMS of 21 grey levels, as the rising hand turns; with matches up to RMS 25
+  // taken: test_10 and test_11 lost as before (289, 211 mm), test_17 lost from frame 330 (126).
   double hand_shift_gain = 0.3;
   // [ours, off by default] The hand's moving points from an optical flow of cam0 of its own, at
   // full resolution (DIS down to pyramid level 0; stage 1's starts at level 2 for speed): its
