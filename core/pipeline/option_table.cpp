@@ -89,6 +89,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    Kind::kDouble, 0, 100, tracker.hand_halo_change),
       TRIACT_FIELD("hand-shift-gain", "Hand", "Fraction of the hand's mean-shift correction applied per step",
                    Kind::kDouble, 0, 1, tracker.hand_shift_gain),
+      TRIACT_FIELD("hand-flow-gain", "Hand",
+                   "The palm's lateral flow step is this many times the flow of the points around it (which reads "
+                   "a fast hand short)",
+                   Kind::kDouble, 0.1, 5, tracker.hand_flow_gain),
       TRIACT_FIELD("hand-fine-flow", "Hand",
                    "The hand's moving points come from an optical flow of its own at full resolution, 27 ms per "
                    "frame (1/0)",

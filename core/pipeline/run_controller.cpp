@@ -244,7 +244,7 @@ std::string runOptionsYaml(const RunResult& result, const PipelineOptions& o, co
       << "\n   hand_track_corrected: " << (o.tracker.hand_track_corrected ? 1 : 0)
       << "\n   wrist_smoothing: " << o.tracker.wrist_smoothing << "\n   hand_flow: " << (o.tracker.hand_flow ? 1 : 0)
       << "\n   hand_depth_flow: " << (o.tracker.hand_depth_flow ? 1 : 0)
-      << "\n   hand_shift_gain: " << o.tracker.hand_shift_gain
+      << "\n   hand_shift_gain: " << o.tracker.hand_shift_gain << "\n   hand_flow_gain: " << o.tracker.hand_flow_gain
       << "\n   hand_fine_flow: " << (o.tracker.hand_fine_flow ? 1 : 0)
       << "\n   hand_moving_speed_mm_s: " << o.tracker.hand_moving_speed_mm_s
       << "\n   hand_velocity_sigma_mm_s: " << o.tracker.hand_velocity_sigma_mm_s

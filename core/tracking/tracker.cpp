@@ -22,6 +22,7 @@ void TrackerOptions::check() const {
   if (cluster_pull < 0.0 || cluster_pull > 1.0) throw Error("tracker option cluster_pull: expected 0 to 1");
   if (hand_shift_gain < 0.0 || hand_shift_gain > 1.0) throw Error("tracker option hand_shift_gain: expected 0 to 1");
   if (!(hand_moving_speed_mm_s >= 0.0)) throw Error("tracker option hand_moving_speed_mm_s: expected a speed >= 0");
+  if (!(hand_flow_gain > 0.0)) throw Error("tracker option hand_flow_gain: expected a factor > 0");
   if (!(hand_velocity_sigma_mm_s >= 0.0))
     throw Error("tracker option hand_velocity_sigma_mm_s: expected a speed >= 0 (0: off)");
   if (!(hand_max_speed_mm_s > 0.0) || !(hand_max_depth_speed_mm_s > 0.0) || !(hand_max_recede_speed_mm_s > 0.0))
@@ -247,7 +248,7 @@ Tracker::FlowStep Tracker::flowDisplacement(const MovingPoints& moving, double d
   FlowStep result;
   if (mass <= 0.0) return result;
   Eigen::Vector3d& displacement = result.displacement;
-  displacement = sum / mass;
+  displacement = options_.hand_flow_gain * sum / mass;
   result.lateral_velocity = displacement / dt_s;
   if (!depth_steps.empty()) {
     std::sort(depth_steps.begin(), depth_steps.end());

@@ -73,13 +73,28 @@ struct TrackerOptions {
   // times: test_10 lost as before, test_17 lost (with hand_velocity_sigma_mm_s 300 or 600
   // too). test_17 is where a change of the palm's path shows first: at frames 103-105 the hand
   // moves 25 mm a step towards -x, its flow reads 5, and the mean shift converges 100 mm on
-  // the other side, on the moving points the hand uncovered there (not halo: the image changed).
+  // the other side, on moving points whose flow goes the other way (+4 mm a step in x, the
+  // hand's -6 to -12).
+  // [ours, 1 (off) by default] The palm's lateral flow step is this many times the flow. 1.5,
+  // with hand_velocity_sigma_mm_s 100 (which keeps test_17's palm off those points): the 31
+  // sequences (stages 1-2) 47.6 -> 35.5 mm, far (over 100 mm) in 684 frames instead of 1019
+  // (test_10 288 -> 42, train_02 187 -> 23, test_04 31 -> 21, test_12 31 -> 21; test_05 30 ->
+  // 67, track_08 27 -> 37, train_01 16 -> 23; test_11 lost as before, 200); the 20 test
+  // sequences (triact run) 41.3 -> 37.9 mm. But tracked S + D + I 11 -> 20, unknown insertions
+  // 1 -> 7, most of them in cleaning (test_01, test_17, test_20: the palm overshoots where a
+  // wipe turns, presumably), plug 27 -> 29 of 30; with the recognition model retrained on its
+  // tracks (triact train, train_02 no longer lost) 20 / 19 / 18 over seeds 1-3; on the 10
+  // validation sequences (val_*) 12 -> 14, tracked 42.0 -> 40.0 mm. The wrist model was
+  // not retrained for it (scripts/train-wrist-model.sh, 70 minutes), nor the recogniser's
+  // options. The gain only while the flow keeps its direction (cosine over 0.7 to the previous
+  // step's): test_10 and test_17 lost.
   // The lateral step from matching the palm's patch of the previous cam0 image (its hand cells
   // as the mask, 27 px across at 3.2 m) within 40 px, where that reads more than 1.5 times the
   // flow's step and 10 mm: at test_10's raise it reads 20-30 px a step (frames 172-173; the
   // flow 5) but at an RMS of 21 grey levels, as the rising hand turns; with matches up to RMS 25
   // taken: test_10 and test_11 lost as before (289, 211 mm), test_17 lost from frame 330 (126).
   double hand_shift_gain = 0.3;
+  double hand_flow_gain = 1.0;  // see above
   // [ours, off by default] The hand's moving points from an optical flow of cam0 of its own, at
   // full resolution (DIS down to pyramid level 0; stage 1's starts at level 2 for speed): its
   // points faster than hand_moving_speed_mm_s, with its velocities. At level 2 the flow of a

@@ -298,6 +298,16 @@ TEST(Tracker, HandMovesWithTheSceneFlowOfItsPoints) {
     const Eigen::Vector3d expected = flow ? Eigen::Vector3d(10.0 * motion) : Eigen::Vector3d::Zero();
     EXPECT_LT((last - first - expected).norm(), flow ? 2.0 : 20.0) << "flow " << flow << ": " << (last - first).transpose();
   }
+  // With hand_flow_gain 1.5 (against a flow that reads a fast hand short), the palm runs ahead
+  // of these points, which move exactly with the arm, along it (the mean shift, off here,
+  // brings it back).
+  TrackerOptions o;
+  o.hand_shift_gain = 0.0;
+  o.hand_flow_gain = 1.5;
+  const auto [first, last] = followArm(o, motion, 10);
+  const Eigen::Vector3d moved = last - first;
+  EXPECT_NEAR(moved.norm() / (10.0 * motion.norm()), 1.5, 0.05) << moved.transpose();
+  EXPECT_GT(moved.normalized().dot(motion.normalized()), 0.999) << moved.transpose();
 }
 
 // The same along depth, where the points have no velocity but a depth step: the palm moves
