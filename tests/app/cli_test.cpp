@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <opencv2/imgcodecs.hpp>
@@ -9,6 +11,7 @@
 #include <sstream>
 
 #include "app/cli/commands.h"
+#include "app/cli/progress_printer.h"
 #include "core/eval/tracking_eval.h"
 #include "core/io/csv.h"
 #include "core/io/pfm.h"
@@ -39,6 +42,38 @@ int lines(const std::string& s) {
   int n = 0;
   for (char c : s) n += c == '\n';
   return n;
+}
+
+// The time left is that of the current phase: when a command goes on to its next sequence
+// (the count starting again), it is not estimated from the time the earlier ones took.
+TEST(ProgressPrinter, EstimatesTheTimeLeftOfEachPhaseFromItsOwnStart) {
+  using Clock = ProgressPrinter::Clock;
+  double now_s = 0.0;
+  const auto clock = [&] { return Clock::time_point{} + std::chrono::milliseconds(std::lround(now_s * 1000)); };
+  std::ostringstream err;
+  ProgressPrinter printer(err, true, clock);
+  const auto line = [&](ProgressPrinter& p, size_t done, size_t total, const std::string& what, double at_s) {
+    now_s = at_s;
+    err.str("");
+    p.update(done, total, what);
+    return err.str();
+  };
+  EXPECT_NE(line(printer, 0, 100, "tracking a", 0.0).find("0/100 (  0%)   "), std::string::npos);  // no estimate
+  EXPECT_NE(line(printer, 25, 100, "tracking a", 10.0).find("25/100 ( 25%), 30 s left"), std::string::npos);
+  EXPECT_NE(line(printer, 100, 100, "tracking a", 40.0).find("0 s left"), std::string::npos);
+  // The next sequence began at 40 s: 10 of 50 frames in 5 s, 20 s left (not 40 * 40 / 10).
+  EXPECT_NE(line(printer, 10, 50, "tracking b", 45.0).find("10/50 ( 20%), 20 s left"), std::string::npos);
+  EXPECT_NE(line(printer, 20, 50, "tracking b", 50.0).find("20/50 ( 40%), 15 s left"), std::string::npos);
+  // The same phase begun again (the count goes back): from the last update, at 50 s.
+  EXPECT_NE(line(printer, 5, 50, "tracking b", 60.0).find("5/50 ( 10%), 90 s left"), std::string::npos);
+  // Lines closer than 0.1 s are not printed.
+  EXPECT_EQ(line(printer, 6, 50, "tracking b", 60.05), "");
+
+  // A count that goes on over several phases (synth-set): from where the last phase ended.
+  now_s = 0.0;
+  ProgressPrinter cumulative(err, true, clock);
+  EXPECT_NE(line(cumulative, 10, 100, "rendering x", 10.0).find("10/100 ( 10%), 90 s left"), std::string::npos);
+  EXPECT_NE(line(cumulative, 40, 100, "rendering y", 20.0).find("40/100 ( 40%), 20 s left"), std::string::npos);
 }
 
 // A small generated sequence, shared by the tests of this file (copied before breaking it).
