@@ -84,10 +84,16 @@ struct TrackerOptions {
   // 1 -> 7, most of them in cleaning (test_01, test_17, test_20: the palm overshoots where a
   // wipe turns, presumably), plug 27 -> 29 of 30; with the recognition model retrained on its
   // tracks (triact train, train_02 no longer lost) 20 / 19 / 18 over seeds 1-3; on the 10
-  // validation sequences (val_*) 12 -> 14, tracked 42.0 -> 40.0 mm. The wrist model was
-  // not retrained for it (scripts/train-wrist-model.sh, 70 minutes), nor the recogniser's
-  // options. The gain only while the flow keeps its direction (cosine over 0.7 to the previous
-  // step's): test_10 and test_17 lost.
+  // validation sequences (val_*) 12 -> 14, tracked 42.0 -> 40.0 mm. With the wrist model
+  // retrained for it too (train-wrist with both options on scripts/train-wrist-model.sh's
+  // sequences: 48.4 -> 13.3 mm on their frames) and the recognition model on its tracks: the
+  // 20 tests tracked 41.3 -> 37.2 mm, frame accuracy 89.4 -> 90.8 %, every offset std under
+  // 0.55 s (unknown's end 946 -> 448 ms, plug's 560 -> 116, seed 1), but S + D + I 11 / 13 /
+  // 10 -> 15 / 15 / 18 over seeds 1-3, unknown insertions 1 -> 4 (test_05 lost from frame
+  // 308: as the hand slows, the mean shift converges 90 mm aside, then the depth step reads +66
+  // and -116 mm); validation 12 -> 15, tracked 42.0 -> 35.8 mm. The recogniser's options were
+  // not retuned for it. The gain only while the flow keeps its direction (cosine over 0.7 to
+  // the previous step's): test_10 and test_17 lost.
   // The lateral step from matching the palm's patch of the previous cam0 image (its hand cells
   // as the mask, 27 px across at 3.2 m) within 40 px, where that reads more than 1.5 times the
   // flow's step and 10 mm: at test_10's raise it reads 20-30 px a step (frames 172-173; the
