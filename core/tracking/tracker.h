@@ -92,8 +92,12 @@ struct TrackerOptions {
   // 10 -> 15 / 15 / 18 over seeds 1-3, unknown insertions 1 -> 4 (test_05 lost from frame
   // 308: as the hand slows, the mean shift converges 90 mm aside, then the depth step reads +66
   // and -116 mm); validation 12 -> 15, tracked 42.0 -> 35.8 mm. The recogniser's options were
-  // not retuned for it. The gain only while the flow keeps its direction (cosine over 0.7 to
-  // the previous step's): test_10 and test_17 lost.
+  // not retuned for it. Against test_05's loss (stages 1-2, that wrist model; test_05 / test_17
+  // / test_10 64.6 / 21.0 / 41.2 mm): a floor f under the velocity weight (f + (1 - f) times
+  // it): 0.1 keeps test_05 (36.2) but loses test_17 (228), 0.03 and 0.05 lose test_17 (228)
+  // and not test_05 (63.7), 0.01 changes nothing; the weight's reference velocity without the
+  // gain: 34.9 / 325 / 143. The gain only while the flow keeps its direction (cosine over 0.7
+  // to the previous step's): test_10 and test_17 lost.
   // The lateral step from matching the palm's patch of the previous cam0 image (its hand cells
   // as the mask, 27 px across at 3.2 m) within 40 px, where that reads more than 1.5 times the
   // flow's step and 10 mm: at test_10's raise it reads 20-30 px a step (frames 172-173; the
