@@ -1,8 +1,10 @@
 #include "core/pipeline/run_controller.h"
 
+#include <algorithm>
 #include <chrono>
 #include <filesystem>
 #include <future>
+#include <limits>
 #include <map>
 #include <sstream>
 
@@ -39,6 +41,43 @@ std::optional<int> HandHandover::update(const RecognitionFrame& frame, int hand_
   return frame.track_id;
 }
 
+ArrivalHandover::ArrivalHandover(const PipelineOptions& options, std::vector<Eigen::Vector3d> locations)
+    : radius_(options.arrival_handover_mm),
+      far_(options.arrival_handover_far_mm),
+      max_(options.arrival_handover_max_mm),
+      steps_(options.arrival_handover_steps),
+      locations_(std::move(locations)) {}
+
+double ArrivalHandover::nearestLocation(const Eigen::Vector3d& point) const {
+  double best = std::numeric_limits<double>::infinity();
+  for (const auto& l : locations_) best = std::min(best, (point - l).norm());
+  return best;
+}
+
+std::optional<int> ArrivalHandover::update(const std::vector<Track>& tracks, int hand_track,
+                                           const RecognitionFrame& frame) {
+  if (!(radius_ > 0.0) || locations_.empty()) return std::nullopt;
+  const Track* hand = nullptr;
+  for (const auto& t : tracks)
+    if (t.id == hand_track) hand = &t;
+  const bool lost = hand && frame.safety && nearestLocation(hand->ellipsoid.center) > far_;
+  lost_steps_ = lost ? lost_steps_ + 1 : 0;
+  unknown_.push_back(frame.action == kUnknown);
+  if (static_cast<int>(unknown_.size()) > steps_) unknown_.pop_front();
+  // Most of those frames without a known action: a hand that plugs in safety mode (the
+  // class not clearly ahead) is not lost.
+  const bool unknown = 2 * std::count(unknown_.begin(), unknown_.end(), true) >= steps_;
+  std::optional<int> to;
+  for (const auto& t : tracks) {
+    if (t.id == hand_track || arrived_.count(t.id) || nearestLocation(t.ellipsoid.center) > radius_) continue;
+    arrived_.insert(t.id);
+    if (lost_steps_ >= steps_ && unknown && (t.ellipsoid.center - hand->ellipsoid.center).norm() <= max_ && !to)
+      to = t.id;
+  }
+  if (to) lost_steps_ = 0;
+  return to;
+}
+
 RunResult RunController::run(const Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   const Sequence& seq = *sequence_;
@@ -59,6 +98,7 @@ RunResult RunController::run(const Progress& progress) {
   std::unique_ptr<Recogniser> recogniser;
   TrackPositionFeed feed;
   HandHandover handover(options_.hand_handover_steps);
+  std::optional<ArrivalHandover> arrival;
   if (model_) {
     if (!seq.hasTask()) throw Error(seq.path() + ": recognition needs task.yaml (the task's actions and their locations)");
     const Eigen::Vector3d up = -seq.rig().cam(0).R.row(1).transpose();  // cam0's image up, world
@@ -66,6 +106,9 @@ RunResult RunController::run(const Progress& progress) {
     result.classes = model_->classNames();
     result.window = model_->window;
     result.segment_task = segmentTask(*model_, seq.rig().frame_interval_ms);
+    std::vector<Eigen::Vector3d> locations;
+    for (const auto& a : seq.task().actions) locations.push_back(a.location);
+    arrival.emplace(options_, std::move(locations));
   }
   std::vector<int> frames = seq.frames();
   if (options_.max_frames > 0 && frames.size() > static_cast<size_t>(options_.max_frames))
@@ -96,6 +139,8 @@ RunResult RunController::run(const Progress& progress) {
       const std::vector<TrackPosition> positions = feed.next(rows + first_row, rows + result.tracks.size());
       result.recognition.push_back(recogniser->step(frame, seq.timeMs(frame) / 1000.0, positions));
       if (const auto to = handover.update(result.recognition.back(), tf.hand_track)) tracker.handOver(*to);
+      else if (const auto at = arrival->update(tf.tracks, tf.hand_track, result.recognition.back()))
+        tracker.handOver(*at);
     }
     ++result.frames;
     if (frame_callback_) frame_callback_(result);
@@ -264,7 +309,10 @@ std::string runOptionsYaml(const RunResult& result, const PipelineOptions& o, co
       << "\n   reinit_distance_mm: " << o.tracker.reinit_distance_mm
       << "\n   hand_rebirth_mm: " << o.tracker.hand_rebirth_mm
       << "\n   hand_rebirth_steps: " << o.tracker.hand_rebirth_steps
-      << "\n   hand_handover_steps: " << o.hand_handover_steps
+      << "\n   hand_handover_steps: " << o.hand_handover_steps << "\n   arrival_handover_mm: " << o.arrival_handover_mm
+      << "\n   arrival_handover_far_mm: " << o.arrival_handover_far_mm
+      << "\n   arrival_handover_max_mm: " << o.arrival_handover_max_mm
+      << "\n   arrival_handover_steps: " << o.arrival_handover_steps
       << "\n   handover_min_distance_mm: " << o.tracker.handover_min_distance_mm << "\n   wrist_model: \""
       << (o.wrist_model ? o.wrist_model_path : std::string("none")) << "\"\n";
   if (!result.classes.empty())

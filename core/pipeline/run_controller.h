@@ -5,9 +5,11 @@
 // writes") into a folder of their own, each file atomically, and only when the run finished.
 
 #include <Eigen/Core>
+#include <deque>
 #include <functional>
 #include <memory>
 #include <optional>
+#include <set>
 #include <string>
 #include <vector>
 
@@ -41,6 +43,33 @@ struct PipelineOptions {
   // steps: 32 (both without the distance; 8 steps without it: 26). The 9 tracking sequences have
   // no hand-over. See HandHandover.
   int hand_handover_steps = 8;
+  // [ours] ... and to a track that comes, for the first time, within arrival_handover_mm of one
+  // of the task's action locations while the hand looks lost: for the last
+  // arrival_handover_steps frames its track has stayed farther than arrival_handover_far_mm
+  // from every action location with stage 3 in safety mode, and in at least half of them
+  // recognised no known action (unknown); the track lies at most arrival_handover_max_mm from
+  // the hand's, and farther than TrackerOptions::handover_min_distance_mm (0: off). See
+  // ArrivalHandover. A hand raised fast to the face is left behind on the other arm (test_10,
+  // test_11), and the working-action hand-over above comes only after the next action has
+  // been read for 8 steps on another track, in regular mode: the plug after the interruption
+  // was lost by then. A hand that comes back to work arrives at an action location first:
+  // over the base runs of the 20 test sequences, of the tracks that first came within 120 mm of
+  // a location while the hand's track was over 150 mm off the true hand, 13 of 14 lay on the
+  // hand; while it was on the hand, 29 of 94 (the others: the other arm at rest, a
+  // distractor). The 20 test sequences (triact run, seed 1): tracked S + D + I 11 -> 8, plug 27
+  // -> 29 of 30, the unknown segments' end offset std 946 -> 621 ms, tracking 41.3 -> 35.9
+  // mm (test_10 128 -> 75, test_11 147 -> 102, test_02 51 -> 40), frame accuracy 89.4 -> 89.6 %, edit score
+  // 96.8 -> 97.8; seeds 2 and 3 (stage 3 again over those tracks): 13 / 10 -> 9 / 7; the 10
+  // validation sequences (val_*): 12 -> 7, tracking 42.0 -> 36.7 mm. Hand-overs on 3 of the
+  // 20 (test_02, test_12, test_19) besides test_10 and test_11, all to a track on the hand.
+  // Without the unknown half (safety mode alone): test_02's hand, plugging in safety mode,
+  // went to a track 350 mm away (S + D + I 9, plug 28); 150 mm instead of 120: 16 (the hand
+  // handed to pieces of the other arm on test_06, test_09, test_14); a hand-over distance of
+  // 150 mm instead of 200: as 200.
+  double arrival_handover_mm = 120.0;
+  double arrival_handover_far_mm = 175.0;
+  double arrival_handover_max_mm = 600.0;
+  int arrival_handover_steps = 16;
   // The wrist estimate's learned correction (see WristModel; null: none), and its file for
   // options.yaml.
   std::shared_ptr<const WristModel> wrist_model;
@@ -53,6 +82,9 @@ struct PipelineOptions {
     recognition.check();
     if (max_frames < 0) throw Error("run option max_frames: expected a count >= 0");
     if (hand_handover_steps < 0) throw Error("run option hand_handover_steps: expected a count >= 0 (0: off)");
+    if (!(arrival_handover_mm >= 0.0) || !(arrival_handover_far_mm >= 0.0) || !(arrival_handover_max_mm >= 0.0) ||
+        arrival_handover_steps < 1)
+      throw Error("run options arrival_handover_*: expected distances >= 0 (0: off) and at least 1 step");
   }
 };
 
@@ -69,6 +101,25 @@ class HandHandover {
   int steps_ = 0;
   int track_ = -1;  // the other track stage 3 works on, -1: none
   int count_ = 0;   // steps in a row on it
+};
+
+// Which track the hand should be handed over to when it looks lost and a track arrives at an
+// action location (see PipelineOptions::arrival_handover_mm).
+class ArrivalHandover {
+ public:
+  ArrivalHandover(const PipelineOptions& options, std::vector<Eigen::Vector3d> locations);
+  // After a frame's recognition, with that frame's tracks and the hand's track (-1: none).
+  std::optional<int> update(const std::vector<Track>& tracks, int hand_track, const RecognitionFrame& frame);
+
+ private:
+  double nearestLocation(const Eigen::Vector3d& point) const;
+
+  double radius_ = 0.0, far_ = 0.0, max_ = 0.0;
+  int steps_ = 0;
+  std::vector<Eigen::Vector3d> locations_;
+  int lost_steps_ = 0;        // frames in a row with the hand far from every location, in safety mode
+  std::deque<bool> unknown_;  // of the last steps_ frames: whether stage 3 recognised unknown
+  std::set<int> arrived_;     // tracks that have come within radius_ of a location
 };
 
 // How the working hand is chosen in the first frame.

@@ -50,6 +50,83 @@ TEST(HandHandover, ZeroStepsIsOff) {
   for (int i = 0; i < 20; ++i) EXPECT_FALSE(handover.update(recognised("screw", 7), 1));
 }
 
+Track trackAt(int id, double x, double y = 0.0) {
+  Track t;
+  t.id = id;
+  t.ellipsoid.center = Eigen::Vector3d(x, y, 3000.0);
+  return t;
+}
+
+// Action locations at x = 0 and x = 1000 (z = 3000). The hand (track 1) sits at x = 500, 500 mm
+// from both, with stage 3 in safety mode: after 3 such frames it looks lost, and the next track
+// to come within 100 mm of a location for the first time gets it.
+TEST(ArrivalHandover, ToATrackFirstArrivingAtAnActionLocationWhileTheHandLooksLost) {
+  PipelineOptions options;
+  options.arrival_handover_mm = 100.0;
+  options.arrival_handover_far_mm = 200.0;
+  options.arrival_handover_max_mm = 600.0;
+  options.arrival_handover_steps = 3;
+  ArrivalHandover arrival(options, {Eigen::Vector3d(0, 0, 3000), Eigen::Vector3d(1000, 0, 3000)});
+  const RecognitionFrame safety = recognised("unknown", 1, true);
+  // Track 5 is at a location from the start: it never "arrives" (the other hand at rest there).
+  for (int i = 0; i < 3; ++i) EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(5, 1000)}, 1, safety));
+  // Track 7 comes towards location 0: at 150 mm not yet, at 50 mm it has arrived.
+  EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(5, 1000), trackAt(7, 150)}, 1, safety));
+  EXPECT_EQ(arrival.update({trackAt(1, 500), trackAt(5, 1000), trackAt(7, 50)}, 1, safety), 7);
+  // It counts afresh: track 8 arrives one frame later, too soon, and does not arrive again;
+  // track 9, after 3 more frames, does.
+  EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(8, 40)}, 1, safety));
+  EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(8, 300)}, 1, safety));
+  EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(8, 40)}, 1, safety));
+  EXPECT_EQ(arrival.update({trackAt(1, 500), trackAt(8, 40), trackAt(9, 960)}, 1, safety), 9);
+}
+
+TEST(ArrivalHandover, NotWhileTheHandIsNearALocationInRegularModeOrTheArrivalIsTooFar) {
+  PipelineOptions options;
+  options.arrival_handover_mm = 100.0;
+  options.arrival_handover_far_mm = 200.0;
+  options.arrival_handover_max_mm = 600.0;
+  options.arrival_handover_steps = 2;
+  const std::vector<Eigen::Vector3d> locations{Eigen::Vector3d(0, 0, 3000), Eigen::Vector3d(1000, 0, 3000)};
+  const RecognitionFrame safety = recognised("unknown", 1, true);
+  {  // The hand 150 mm from a location: not lost, however long.
+    ArrivalHandover arrival(options, locations);
+    for (int i = 0; i < 5; ++i) EXPECT_FALSE(arrival.update({trackAt(1, 850)}, 1, safety));
+    EXPECT_FALSE(arrival.update({trackAt(1, 850), trackAt(7, 30)}, 1, safety));
+  }
+  {  // Regular mode: stage 3 recognises an action, the hand is not lost.
+    ArrivalHandover arrival(options, locations);
+    for (int i = 0; i < 5; ++i) EXPECT_FALSE(arrival.update({trackAt(1, 500)}, 1, recognised("screw", 1)));
+    EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(7, 30)}, 1, recognised("screw", 1)));
+  }
+  {  // Safety mode with a known action recognised (the class not clearly ahead): not lost.
+    ArrivalHandover arrival(options, locations);
+    for (int i = 0; i < 5; ++i) EXPECT_FALSE(arrival.update({trackAt(1, 500)}, 1, recognised("plug", 1, true)));
+    EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(7, 30)}, 1, recognised("plug", 1, true)));
+  }
+  {  // One regular frame starts the count over.
+    ArrivalHandover arrival(options, locations);
+    EXPECT_FALSE(arrival.update({trackAt(1, 500)}, 1, safety));
+    EXPECT_FALSE(arrival.update({trackAt(1, 500)}, 1, recognised("screw", 1)));
+    EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(7, 30)}, 1, safety));
+  }
+  {  // The arrival 700 mm from the hand: farther than arrival_handover_max_mm.
+    ArrivalHandover arrival(options, locations);
+    for (int i = 0; i < 3; ++i) EXPECT_FALSE(arrival.update({trackAt(1, 500, 500)}, 1, safety));
+    EXPECT_FALSE(arrival.update({trackAt(1, 500, 500), trackAt(7, 1000)}, 1, safety));
+  }
+  {  // Off (0), and without a hand.
+    PipelineOptions off = options;
+    off.arrival_handover_mm = 0.0;
+    ArrivalHandover arrival(off, locations);
+    for (int i = 0; i < 3; ++i) EXPECT_FALSE(arrival.update({trackAt(1, 500)}, 1, safety));
+    EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(7, 30)}, 1, safety));
+    ArrivalHandover no_hand(options, locations);
+    for (int i = 0; i < 3; ++i) EXPECT_FALSE(no_hand.update({}, -1, safety));
+    EXPECT_FALSE(no_hand.update({trackAt(7, 30)}, -1, safety));
+  }
+}
+
 // A run's options.yaml against the options a run would track with now: each stage 1-2 option
 // it has otherwise is named; one it does not have (the run is older than the option) counts
 // as what runs did before the option existed: its default, or for an option whose default
