@@ -122,7 +122,13 @@ struct RecognitionOptions {
   // the face, no longer ends its interruption's first 20 frames (the unknown segments' begin
   // offset std 648 -> 129 ms), but a clean on another track, in safety mode throughout, takes
   // their end: 13 / 13 / 12 (with regular_after_lost_track 8: 19 / 11 / 11). 6 or 8 steps for
-  // regular_after_lost_track alone: 13 / 13 / 10, 15 / 13 / 10.
+  // regular_after_lost_track alone: 13 / 13 / 10, 15 / 13 / 10. With the arrival hand-over
+  // (PipelineOptions::arrival_handover_mm; 8 / 9 / 7 before), on its tracks: the
+  // regular_after_other_track steps counted on the other track itself whenever the working
+  // hand's is seen: test_01's plug on track 168 is gone (the unknown segments' begin offset std
+  // 648 -> 129 ms, plug's end 541 -> 356), but 11 / 11 / 7 (unknown insertions 1 -> 3, within a
+  // clean on test_09); only after a step reported in safety mode: 12 / 11 / 7; the count of
+  // evidence started afresh whenever the relevant track changes to another one: 12 / 10 / 10.
   int regular_after_other_track = 8;
   int regular_after_lost_track = 4;
   // [ours] A transfer just begun cannot be told from the way out of an interruption: both leave
