@@ -50,6 +50,16 @@ TEST(HandHandover, ZeroStepsIsOff) {
   for (int i = 0; i < 20; ++i) EXPECT_FALSE(handover.update(recognised("screw", 7), 1));
 }
 
+// Within 100 mm of a location, the hand over 200 mm from all for `steps` frames, at most 600 mm.
+PipelineOptions arrivalOptions(int steps) {
+  PipelineOptions options;
+  options.arrival_handover_mm = 100.0;
+  options.arrival_handover_far_mm = 200.0;
+  options.arrival_handover_max_mm = 600.0;
+  options.arrival_handover_steps = steps;
+  return options;
+}
+
 Track trackAt(int id, double x, double y = 0.0) {
   Track t;
   t.id = id;
@@ -61,12 +71,7 @@ Track trackAt(int id, double x, double y = 0.0) {
 // from both, with stage 3 in safety mode: after 3 such frames it looks lost, and the next track
 // to come within 100 mm of a location for the first time gets it.
 TEST(ArrivalHandover, ToATrackFirstArrivingAtAnActionLocationWhileTheHandLooksLost) {
-  PipelineOptions options;
-  options.arrival_handover_mm = 100.0;
-  options.arrival_handover_far_mm = 200.0;
-  options.arrival_handover_max_mm = 600.0;
-  options.arrival_handover_steps = 3;
-  ArrivalHandover arrival(options, {Eigen::Vector3d(0, 0, 3000), Eigen::Vector3d(1000, 0, 3000)});
+  ArrivalHandover arrival(arrivalOptions(3), {Eigen::Vector3d(0, 0, 3000), Eigen::Vector3d(1000, 0, 3000)});
   const RecognitionFrame safety = recognised("unknown", 1, true);
   // Track 5 is at a location from the start: it never "arrives" (the other hand at rest there).
   for (int i = 0; i < 3; ++i) EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(5, 1000)}, 1, safety));
@@ -82,11 +87,7 @@ TEST(ArrivalHandover, ToATrackFirstArrivingAtAnActionLocationWhileTheHandLooksLo
 }
 
 TEST(ArrivalHandover, NotWhileTheHandIsNearALocationInRegularModeOrTheArrivalIsTooFar) {
-  PipelineOptions options;
-  options.arrival_handover_mm = 100.0;
-  options.arrival_handover_far_mm = 200.0;
-  options.arrival_handover_max_mm = 600.0;
-  options.arrival_handover_steps = 2;
+  const PipelineOptions options = arrivalOptions(2);
   const std::vector<Eigen::Vector3d> locations{Eigen::Vector3d(0, 0, 3000), Eigen::Vector3d(1000, 0, 3000)};
   const RecognitionFrame safety = recognised("unknown", 1, true);
   {  // The hand 150 mm from a location: not lost, however long.
