@@ -60,8 +60,11 @@ struct PipelineOptions {
   // -> 29 of 30, the unknown segments' end offset std 946 -> 621 ms, tracking 41.3 -> 35.9
   // mm (test_10 128 -> 75, test_11 147 -> 102, test_02 51 -> 40), frame accuracy 89.4 -> 89.6 %, edit score
   // 96.8 -> 97.8; seeds 2 and 3 (stage 3 again over those tracks): 13 / 10 -> 9 / 7; the 10
-  // validation sequences (val_*): 12 -> 7, tracking 42.0 -> 36.7 mm. Hand-overs on 3 of the
-  // 20 (test_02, test_12, test_19) besides test_10 and test_11, all to a track on the hand.
+  // validation sequences (val_*): 12 -> 7, tracking 42.0 -> 36.7 mm; 20 fresh ones (val_11 -
+  // val_30 of scripts/make-validation-set.sh): 32 -> 32, tracking 43.9 -> 38.8 mm (hand-overs
+  // on 7, each of them tracked better: val_18 86 -> 47, val_29 121 -> 82). Hand-overs on 3 of
+  // the 20 tests (test_02, test_12, test_19) besides test_10 and test_11, all to a track on
+  // the hand.
   // Without the unknown half (safety mode alone): test_02's hand, plugging in safety mode,
   // went to a track 350 mm away (S + D + I 9, plug 28); 150 mm instead of 120: 16 (the hand
   // handed to pieces of the other arm on test_06, test_09, test_14); a hand-over distance of
