@@ -68,7 +68,9 @@ struct PipelineOptions {
   // Without the unknown half (safety mode alone): test_02's hand, plugging in safety mode,
   // went to a track 350 mm away (S + D + I 9, plug 28); 150 mm instead of 120: 16 (the hand
   // handed to pieces of the other arm on test_06, test_09, test_14); a hand-over distance of
-  // 150 mm instead of 200: as 200.
+  // 150 mm instead of 200: as 200; 10 steps instead of 16: 9, tracking 41.8 mm (test_17 and
+  // test_18 handed to tracks off the hand; test_12's hand found 12 frames sooner, its plug
+  // still missed).
   double arrival_handover_mm = 120.0;
   double arrival_handover_far_mm = 175.0;
   double arrival_handover_max_mm = 600.0;
