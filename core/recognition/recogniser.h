@@ -128,7 +128,10 @@ struct RecognitionOptions {
   // hand's is seen: test_01's plug on track 168 is gone (the unknown segments' begin offset std
   // 648 -> 129 ms, plug's end 541 -> 356), but 11 / 11 / 7 (unknown insertions 1 -> 3, within a
   // clean on test_09); only after a step reported in safety mode: 12 / 11 / 7; the count of
-  // evidence started afresh whenever the relevant track changes to another one: 12 / 10 / 10.
+  // evidence started afresh whenever the relevant track changes to another one: 12 / 10 / 10;
+  // the count on the other track only when it lies over 250 or 350 mm from the working hand's
+  // (not a piece of its arm): 11 / 11 / 7 either way, all of it in test_01 (its plug is gone, a
+  // clean, an unknown and a transfer are read in the screw1 after the interruption).
   int regular_after_other_track = 8;
   int regular_after_lost_track = 4;
   // [ours] A transfer just begun cannot be told from the way out of an interruption: both leave
