@@ -130,8 +130,10 @@ struct RecognitionOptions {
   // clean on test_09); only after a step reported in safety mode: 12 / 11 / 7; the count of
   // evidence started afresh whenever the relevant track changes to another one: 12 / 10 / 10;
   // the count on the other track only when it lies over 250 or 350 mm from the working hand's
-  // (not a piece of its arm): 11 / 11 / 7 either way, all of it in test_01 (its plug is gone, a
-  // clean, an unknown and a transfer are read in the screw1 after the interruption).
+  // (not a piece of its arm): 11 / 11 / 7 either way, all of it in test_01 (1 -> 4 edits: its
+  // plug on track 168 is gone, but a transfer is read in the interruption's last frames, and
+  // the clean, unknown and transfer read early in the screw1 after it, as before, count as
+  // three insertions then).
   int regular_after_other_track = 8;
   int regular_after_lost_track = 4;
   // [ours] A transfer just begun cannot be told from the way out of an interruption: both leave
