@@ -31,7 +31,7 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    Kind::kDouble, 0, 10000, tracker.handover_min_distance_mm),
       TRIACT_FIELD("arrival-handover", "Hand",
                    "... and to a track that first comes this near an action location while the hand looks lost "
-                   "(far from every location, stage 3 in safety mode), mm (0: off)",
+                   "(far from every location, stage 3 in safety mode, mostly recognising unknown), mm (0: off)",
                    Kind::kDouble, 0, 1000, arrival_handover_mm),
       TRIACT_FIELD("arrival-handover-far", "Hand",
                    "... the hand looks lost when its track stays farther than this from every action location, mm",
@@ -39,8 +39,9 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
       TRIACT_FIELD("arrival-handover-max", "Hand", "... to a track at most this far from the hand's, mm", Kind::kDouble,
                    0, 10000, arrival_handover_max_mm),
       TRIACT_FIELD("arrival-handover-steps", "Hand",
-                   "... for this many frames in a row (far from every location, in safety mode)", Kind::kInt, 1, 10000,
-                   arrival_handover_steps),
+                   "... for this many frames in a row (far from every location, in safety mode; unknown in at least "
+                   "half of them)",
+                   Kind::kInt, 1, 10000, arrival_handover_steps),
       TRIACT_FIELD("cluster-min-change", "Scene flow",
                    "Moving points whose cam0 image changed less than this (times the noise) lie on a still surface "
                    "the flow bled onto: they form no objects (0: off)",

@@ -58,8 +58,8 @@ struct PipelineOptions {
   // hand; while it was on the hand, 29 of 94 (the others: the other arm at rest, a
   // distractor). The 20 test sequences (triact run, seed 1): tracked S + D + I 11 -> 8, plug 27
   // -> 29 of 30, the unknown segments' end offset std 946 -> 621 ms, tracking 41.3 -> 35.9
-  // mm (test_10 128 -> 75, test_11 147 -> 102, test_02 51 -> 40), frame accuracy 89.4 -> 89.6 %, edit score
-  // 96.8 -> 97.8; seeds 2 and 3 (stage 3 again over those tracks): 13 / 10 -> 9 / 7; the 10
+  // mm (test_10 128 -> 75, test_11 147 -> 102, test_02 51 -> 40), frame accuracy 89.4 ->
+  // 89.6 %, edit score 96.8 -> 97.8; seeds 2 and 3 (stage 3 again over those tracks): 13 / 10 -> 9 / 7; the 10
   // validation sequences (val_*): 12 -> 7, tracking 42.0 -> 36.7 mm; 20 fresh ones (val_11 -
   // val_30 of scripts/make-validation-set.sh): 32 -> 32, tracking 43.9 -> 38.8 mm (hand-overs
   // on 7, each of them tracked better: val_18 86 -> 47, val_29 121 -> 82). Hand-overs on 3 of
@@ -122,7 +122,7 @@ class ArrivalHandover {
   double radius_ = 0.0, far_ = 0.0, max_ = 0.0;
   int steps_ = 0;
   std::vector<Eigen::Vector3d> locations_;
-  int lost_steps_ = 0;        // frames in a row with the hand far from every location, in safety mode
+  int lost_steps_ = 0;        // frames in a row: the hand far from every location, in safety mode
   std::deque<bool> unknown_;  // of the last steps_ frames: whether stage 3 recognised unknown
   std::set<int> arrived_;     // tracks that have come within radius_ of a location
 };
