@@ -187,6 +187,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
       TRIACT_FIELD("reach-softness", "Recognition",
                    "... with a soft edge this wide, mm (0: actions are not checked for where they are done)",
                    Kind::kDouble, 0, 1000, recognition.reach_softness_mm),
+      TRIACT_FIELD("unknown-hand-distance", "Recognition",
+                   "While the tracked hand reads as unknown, a track farther than this from it is no evidence for a "
+                   "known action, mm (0: off)",
+                   Kind::kDouble, 0, 10000, recognition.unknown_hand_mm),
       TRIACT_FIELD("regular-after-other-track", "Recognition",
                    "Steps with evidence before safety mode is left for another track than the working hand's (the "
                    "track of the last working action in regular mode; 2 for that one), while that one is still seen",

@@ -240,6 +240,8 @@ std::vector<RecognitionFrame> recogniseTracks(const Sequence& seq, const RunResu
                                               const RecognitionModel& model, const RecognitionOptions& options,
                                               const Progress& progress) {
   const std::map<int, std::vector<TrackPosition>> by_frame = trackPositionsByFrame(results);
+  std::map<int, int> hand_by_frame;  // stage 2's hand track (hand.csv), as the run gave it
+  for (const auto& h : results.hand) hand_by_frame[h.frame] = h.track_id;
   Recogniser recogniser(model, seq.task(), -seq.rig().cam(0).R.row(1).transpose(), options);
   std::vector<RecognitionFrame> frames;
   std::vector<int> all = seq.frames();
@@ -249,7 +251,10 @@ std::vector<RecognitionFrame> recogniseTracks(const Sequence& seq, const RunResu
     if (progress.stopRequested()) throw Error("recognise: stopped; nothing written for " + seq.path());
     const int f = all[i];
     auto it = by_frame.find(f);
-    frames.push_back(recogniser.step(f, seq.timeMs(f) / 1000.0, it == by_frame.end() ? std::vector<TrackPosition>{} : it->second));
+    const auto hand = hand_by_frame.find(f);
+    frames.push_back(recogniser.step(f, seq.timeMs(f) / 1000.0,
+                                     it == by_frame.end() ? std::vector<TrackPosition>{} : it->second,
+                                     hand == hand_by_frame.end() ? -1 : hand->second));
     progress.report(i + 1, all.size(), "recognising " + seq.path());
   }
   return frames;

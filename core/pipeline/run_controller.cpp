@@ -137,7 +137,8 @@ RunResult RunController::run(const Progress& progress) {
     if (recogniser) {
       const TrackRecord* rows = result.tracks.data();
       const std::vector<TrackPosition> positions = feed.next(rows + first_row, rows + result.tracks.size());
-      result.recognition.push_back(recogniser->step(frame, seq.timeMs(frame) / 1000.0, positions));
+      result.recognition.push_back(
+          recogniser->step(frame, seq.timeMs(frame) / 1000.0, positions, tf.hand ? tf.hand_track : -1));
       if (const auto to = handover.update(result.recognition.back(), tf.hand_track)) tracker.handOver(*to);
       else if (const auto at = arrival->update(tf.tracks, tf.hand_track, result.recognition.back()))
         tracker.handOver(*at);
@@ -331,7 +332,7 @@ std::string runOptionsYaml(const RunResult& result, const PipelineOptions& o, co
         << "\n   regular_after: " << o.recognition.regular_after
         << "\n   regular_after_other_track: " << o.recognition.regular_after_other_track
         << "\n   regular_after_lost_track: " << o.recognition.regular_after_lost_track
-        << "\n   seed: " << o.recognition.seed << "\n";
+        << "\n   unknown_hand_mm: " << o.recognition.unknown_hand_mm << "\n   seed: " << o.recognition.seed << "\n";
   return opt.str();
 }
 

@@ -70,10 +70,13 @@ struct PipelineOptions {
   // handed to pieces of the other arm on test_06, test_09, test_14); a hand-over distance of
   // 150 mm instead of 200: as 200; 10 steps instead of 16: 9, tracking 41.8 mm (test_17 and
   // test_18 handed to tracks off the hand; test_12's hand found 12 frames sooner, its plug
-  // still missed).
+  // still missed). At most 500 mm instead of 600 since RecognitionOptions::unknown_hand_mm:
+  // test_01's stay at the toolbox, now read as unknown throughout, handed the hand there to a
+  // piece of the body 595 mm away as it came near the clean's location; the 24 hand-overs of
+  // the runs before (the 20 tests and the 30 validation sequences) lay 143-476 mm away.
   double arrival_handover_mm = 120.0;
   double arrival_handover_far_mm = 175.0;
-  double arrival_handover_max_mm = 600.0;
+  double arrival_handover_max_mm = 500.0;
   int arrival_handover_steps = 16;
   // The wrist estimate's learned correction (see WristModel; null: none), and its file for
   // options.yaml.

@@ -36,6 +36,7 @@ void RecognitionOptions::check() const {
   if (confirm_transfer_steps < -1)
     throw Error("recognition option confirm_transfer_steps: expected >= 0, or -1 (the whole transfer)");
   if (max_frame_gap < 1) throw Error("recognition option max_frame_gap: expected >= 1");
+  if (!(unknown_hand_mm >= 0.0)) throw Error("recognition option unknown_hand_mm: expected a distance >= 0 (0: off)");
 }
 
 Recogniser::Recogniser(const RecognitionModel& model, const Task& task, const Eigen::Vector3d& up,
@@ -127,7 +128,11 @@ double Recogniser::match(int track, const Trajectory& window, int state, double 
   return best;
 }
 
-RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<TrackPosition>& tracks) {
+RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<TrackPosition>& tracks, int hand_track) {
+  if (hand_track >= 0) {
+    if (hand_track_ >= 0 && hand_track != hand_track_) working_track_ = hand_track;
+    hand_track_ = hand_track;
+  }
   RecognitionFrame out;
   out.frame = frame;
   const auto classes = model_.classNames();
@@ -273,8 +278,15 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   double state_likelihood = 0.0;  // the best match of the recognised state and track
   for (const auto& p : particles_)
     if (p.state == best && p.track == relevant) state_likelihood = std::max(state_likelihood, p.likelihood);
-  const bool evidence =
-      !dropped && unknown <= options_.unknown_threshold && state_likelihood >= options_.min_likelihood;
+  // No evidence either on a track far from stage 2's hand while that reads as unknown (see
+  // unknown_hand_mm).
+  const bool far_from_unknown_hand =
+      options_.unknown_hand_mm > 0.0 && hand_track >= 0 && relevant != hand_track && discriminant.count(hand_track) &&
+      discriminant.at(hand_track)[0] > options_.unknown_threshold &&
+      (newestPosition(windows.at(relevant).points) - newestPosition(windows.at(hand_track).points)).norm() >
+          options_.unknown_hand_mm;
+  const bool evidence = !dropped && unknown <= options_.unknown_threshold &&
+                        state_likelihood >= options_.min_likelihood && !far_from_unknown_hand;
   evidence_steps_ = evidence ? evidence_steps_ + 1 : 0;
   int needed = options_.regular_after;
   if (safety_ && working_track_ >= 0 && relevant != working_track_)

@@ -435,6 +435,53 @@ TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
   sameModes(seen6, run(6, 6, 9, true));
 }
 
+// While stage 2's hand (the hand track given to step) reads as unknown, a track far from it is
+// no evidence for a known action: the hand away at the toolbox, a piece of the body near an
+// action's location read as that action.
+TEST(Recogniser, WhileTheHandReadsUnknownAFarTrackIsNoEvidence) {
+  const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
+  const TrainingSequence s = test::scriptedSequence(3, 1, 42);
+  const Segment& fasten = s.labels[2];
+  const Segment& interruption = s.labels[7];
+  ASSERT_EQ(fasten.action, "fasten");
+  ASSERT_EQ(interruption.action, "unknown");
+  // Over the interruption, track 9 does the first fasten again at its location, 600 mm and
+  // more from the hand (track 7) far above.
+  auto run = [&](double distance_mm, bool hand_given) {
+    RecognitionOptions o;
+    o.unknown_hand_mm = distance_mm;
+    Recogniser r(model, model.task, s.up, o);
+    std::vector<RecognitionFrame> out;
+    for (size_t i = 0; i < s.frames.size(); ++i) {
+      const int f = s.frames[i];
+      std::vector<TrackPosition> tracks{{7, s.points[i]}};
+      if (f >= interruption.begin_frame && f <= interruption.end_frame)
+        tracks.push_back({9, s.points[static_cast<size_t>(fasten.begin_frame + f - interruption.begin_frame)]});
+      out.push_back(r.step(f, s.times_s[i], tracks, hand_given ? 7 : -1));
+    }
+    return out;
+  };
+  auto regularOn9 = [](const std::vector<RecognitionFrame>& frames) {
+    int n = 0;
+    for (const auto& f : frames) n += !f.safety && f.track_id == 9;
+    return n;
+  };
+  // Without the rule (off, no hand given, or track 9 nearer than the distance), track 9's
+  // fasten takes the mode back to regular during the interruption.
+  EXPECT_GT(regularOn9(run(0.0, true)), 0);
+  EXPECT_GT(regularOn9(run(250.0, false)), 0);
+  EXPECT_GT(regularOn9(run(1000.0, true)), 0);
+  const auto with = run(250.0, true);
+  EXPECT_EQ(regularOn9(with), 0);
+  // The hand coming back is regular again.
+  const RecognitionFrame& back = with[static_cast<size_t>(interruption.end_frame + 30)];
+  EXPECT_FALSE(back.safety);
+  EXPECT_EQ(back.track_id, 7);
+  RecognitionOptions bad;
+  bad.unknown_hand_mm = -1.0;
+  EXPECT_THROW(bad.check(), triact::Error);
+}
+
 // While the recognised class has less than min_class_share of the class likelihoods the system
 // cannot decide: safety mode, the recognised actions and tracks as without. Regular mode comes
 // back only after regular_after (2) steps in a row that have the share: the step after an
