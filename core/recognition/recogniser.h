@@ -161,7 +161,12 @@ struct RecognitionOptions {
   // track" for the rest of test_01's plug, seed 2). The working hand following stage 2's
   // hand-overs (see step) alone: 8 / 9 / 7 as before, frame accuracy 89.6 -> 90.0 % (seed 1);
   // the distance without it: 7 / 9 / 7, frame accuracy 90.5 / 90.4 / 90.3 % instead of 90.9 /
-  // 90.6 / 90.6 %.
+  // 90.6 / 90.6 %. Tried and left out (seeds 1-3 over this run's tracks, 7 / 9 / 7): its
+  // converse, a track within the distance of stage 2's hand reading as unknown taken for the
+  // hand itself (regular_after steps instead of regular_after_other_track, 2 or 4): 7 / 9 / 7
+  // either way; with 2, test_12's plug on track 207, 170-200 mm from a stage 2 hand that had
+  // slipped off, is found (plug 29 -> 30 of 30), but the frames around it, the hand lost to
+  // another track again, are unknown segments of their own (unknown insertions 2 -> 4).
   double unknown_hand_mm = 250.0;
   int regular_after_other_track = 8;
   int regular_after_lost_track = 4;
