@@ -20,7 +20,7 @@ void BM_RecogniserStep6Tracks(benchmark::State& state) {
     std::vector<TrackPosition> tracks = {{1, s.points[k]}};
     for (int t = 2; t <= 6; ++t)
       tracks.push_back({t, s.points[(k + 37 * t) % s.points.size()] + Eigen::Vector3d(0, -200.0 * t, 100.0 * t)});
-    benchmark::DoNotOptimize(recogniser.step(static_cast<int>(i), i / 14.0, tracks));
+    benchmark::DoNotOptimize(recogniser.step(static_cast<int>(i), i / 14.0, tracks, 1));  // track 1 is stage 2's hand
     ++i;
   }
 }
