@@ -386,7 +386,8 @@ TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
   // Until frame 40 the hand is track 7; from 44 on it is track `after`. Frames [40, 44) have no
   // track, unless track 7 stays: then it moves about elsewhere from frame 40 on.
   constexpr size_t kGapBegin = 40, kGapEnd = 44;
-  auto run = [&](int other_track_steps, int lost_track_steps, int after, bool stays) {
+  // With `hand_given`, stage 2's hand track is given to each step: 7, then `after` from frame 44.
+  auto run = [&](int other_track_steps, int lost_track_steps, int after, bool stays, bool hand_given = false) {
     RecognitionOptions o;
     o.regular_after_other_track = other_track_steps;
     o.regular_after_lost_track = lost_track_steps;
@@ -399,7 +400,8 @@ TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
       if (i < kGapBegin || i >= kGapEnd) tracks.push_back({i < kGapBegin ? 7 : after, s.points[i]});
       if (stays && i >= kGapBegin)
         tracks.push_back({7, Eigen::Vector3d(800 + 100 * std::sin(s.times_s[i]), -300, 3200)});
-      out.push_back(r.step(s.frames[i], s.times_s[i], tracks));
+      const int hand = !hand_given ? -1 : i < kGapEnd ? 7 : after;
+      out.push_back(r.step(s.frames[i], s.times_s[i], tracks, hand));
     }
     return out;
   };
@@ -433,6 +435,14 @@ TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
   const auto seen6 = run(6, 2, 9, true);
   expectLater(run(2, 2, 9, true), seen6);
   sameModes(seen6, run(6, 6, 9, true));
+  // Stage 2 handing the hand over to track 9: that is the working hand's track then, and
+  // regular_after counts, not regular_after_other_track (new particles favour it too, so the
+  // frames are not those of the 2-step rule exactly).
+  const auto handed = run(6, 6, 9, true, true);
+  const int first_handed = firstRegularAfterGap(handed);
+  ASSERT_GE(first_handed, 0);
+  EXPECT_EQ(handed[first_handed].track_id, 9);
+  EXPECT_LE(first_handed, firstRegularAfterGap(seen6) - 4);
 }
 
 // While stage 2's hand (the hand track given to step) reads as unknown, a track far from it is
