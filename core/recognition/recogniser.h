@@ -67,6 +67,12 @@ struct RecognitionOptions {
   // that matched by chance kept the mode regular: 20 test sequences, safety on interruptions
   // after 820 -> 663 ms on average, with the true hand 813 -> 682 ms. Higher values enter it
   // sooner still and take more short transfers for unknown: 0.15 gives 548 ms, transfer RR 80 %.)
+  // Tried and left out, since unknown_hand_mm: 0.02 (test_20's transfer after the clean,
+  // tracked 60-110 mm off the hand and matching poorly for 6 frames, was an unknown segment of
+  // its own). 20 test sequences (triact run, seed 1): unknown WER 10 -> 5 % but transfer 1.9 ->
+  // 2.5 % (that transfer went to the clean instead), S + D + I 7 -> 7, seeds 2 and 3 9 / 7 -> 6
+  // / 6, safety as before; but validation val_01-10 7 -> 11 (unknown insertions 3 -> 5),
+  // val_11-30 27 -> 28. (0.03 on the tests: 7 / 8 / 6.)
   double min_likelihood = 0.05;
   // [ours] Safety mode while the recognised class has less than this share of the class
   // likelihoods (the system cannot decide between it and another, or unknown), the recognised
