@@ -4,7 +4,6 @@
 #include <chrono>
 #include <filesystem>
 #include <future>
-#include <limits>
 #include <map>
 #include <sstream>
 
@@ -12,6 +11,7 @@
 #include "core/io/labels.h"
 #include "core/io/yaml.h"
 #include "core/pipeline/recognition_run.h"
+#include "core/recognition/features.h"
 #include "core/recognition/segments.h"
 #include "core/util/error.h"
 
@@ -41,26 +41,20 @@ std::optional<int> HandHandover::update(const RecognitionFrame& frame, int hand_
   return frame.track_id;
 }
 
-ArrivalHandover::ArrivalHandover(const PipelineOptions& options, std::vector<Eigen::Vector3d> locations)
+ArrivalHandover::ArrivalHandover(const PipelineOptions& options, Task task)
     : radius_(options.arrival_handover_mm),
       far_(options.arrival_handover_far_mm),
       max_(options.arrival_handover_max_mm),
       steps_(options.arrival_handover_steps),
-      locations_(std::move(locations)) {}
-
-double ArrivalHandover::nearestLocation(const Eigen::Vector3d& point) const {
-  double best = std::numeric_limits<double>::infinity();
-  for (const auto& l : locations_) best = std::min(best, (point - l).norm());
-  return best;
-}
+      task_(std::move(task)) {}
 
 std::optional<int> ArrivalHandover::update(const std::vector<Track>& tracks, int hand_track,
                                            const RecognitionFrame& frame) {
-  if (!(radius_ > 0.0) || locations_.empty()) return std::nullopt;
+  if (!(radius_ > 0.0) || task_.actions.empty()) return std::nullopt;
   const Track* hand = nullptr;
   for (const auto& t : tracks)
     if (t.id == hand_track) hand = &t;
-  const bool lost = hand && frame.safety && nearestLocation(hand->ellipsoid.center) > far_;
+  const bool lost = hand && frame.safety && nearestLocationDistance(hand->ellipsoid.center, task_) > far_;
   lost_steps_ = lost ? lost_steps_ + 1 : 0;
   unknown_.push_back(frame.action == kUnknown);
   if (static_cast<int>(unknown_.size()) > steps_) unknown_.pop_front();
@@ -69,7 +63,8 @@ std::optional<int> ArrivalHandover::update(const std::vector<Track>& tracks, int
   const bool unknown = 2 * std::count(unknown_.begin(), unknown_.end(), true) >= steps_;
   std::optional<int> to;
   for (const auto& t : tracks) {
-    if (t.id == hand_track || arrived_.count(t.id) || nearestLocation(t.ellipsoid.center) > radius_) continue;
+    if (t.id == hand_track || arrived_.count(t.id) || nearestLocationDistance(t.ellipsoid.center, task_) > radius_)
+      continue;
     arrived_.insert(t.id);
     if (lost_steps_ >= steps_ && unknown && (t.ellipsoid.center - hand->ellipsoid.center).norm() <= max_ && !to)
       to = t.id;
@@ -106,9 +101,7 @@ RunResult RunController::run(const Progress& progress) {
     result.classes = model_->classNames();
     result.window = model_->window;
     result.segment_task = segmentTask(*model_, seq.rig().frame_interval_ms);
-    std::vector<Eigen::Vector3d> locations;
-    for (const auto& a : seq.task().actions) locations.push_back(a.location);
-    arrival.emplace(options_, std::move(locations));
+    arrival.emplace(options_, seq.task());
   }
   std::vector<int> frames = seq.frames();
   if (options_.max_frames > 0 && frames.size() > static_cast<size_t>(options_.max_frames))

@@ -15,6 +15,7 @@
 
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
+#include "core/io/task.h"
 #include "core/recognition/model.h"
 #include "core/recognition/recogniser.h"
 #include "core/recognition/segments.h"
@@ -115,16 +116,14 @@ class HandHandover {
 // action location (see PipelineOptions::arrival_handover_mm).
 class ArrivalHandover {
  public:
-  ArrivalHandover(const PipelineOptions& options, std::vector<Eigen::Vector3d> locations);
+  ArrivalHandover(const PipelineOptions& options, Task task);
   // After a frame's recognition, with that frame's tracks and the hand's track (-1: none).
   std::optional<int> update(const std::vector<Track>& tracks, int hand_track, const RecognitionFrame& frame);
 
  private:
-  double nearestLocation(const Eigen::Vector3d& point) const;
-
   double radius_ = 0.0, far_ = 0.0, max_ = 0.0;
   int steps_ = 0;
-  std::vector<Eigen::Vector3d> locations_;
+  Task task_;                 // its action locations
   int lost_steps_ = 0;        // frames in a row: the hand far from every location, in safety mode
   std::deque<bool> unknown_;  // of the last steps_ frames: whether stage 3 recognised unknown
   std::set<int> arrived_;     // tracks that have come within radius_ of a location

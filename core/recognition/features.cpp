@@ -69,14 +69,13 @@ Eigen::Vector3d workpiece(const Task& task) {
   return task.actions.empty() ? c : Eigen::Vector3d(c / static_cast<double>(task.actions.size()));
 }
 
-// The distance to the nearest action location (0 for a task without actions).
+}  // namespace
+
 double nearestLocationDistance(const Eigen::Vector3d& p, const Task& task) {
   double nearest = task.actions.empty() ? 0.0 : std::numeric_limits<double>::max();
   for (const auto& a : task.actions) nearest = std::min(nearest, (p - a.location).norm());
   return nearest;
 }
-
-}  // namespace
 
 Eigen::Vector3d newestPosition(const Trajectory& t) {
   const size_t n = t.size();

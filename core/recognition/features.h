@@ -31,6 +31,10 @@ enum class FeatureSet {
 // its only one, or zero when it is empty.
 Eigen::Vector3d newestPosition(const Trajectory& trajectory);
 
+// The distance from `p` to the nearest of the task's action locations (0 for a task without
+// actions).
+double nearestLocationDistance(const Eigen::Vector3d& p, const Task& task);
+
 // The features as one row (CV_32F-ready). `up` is the world direction of height (unit).
 std::vector<float> windowFeatures(const Window& window, const Task& task, const Eigen::Vector3d& up, FeatureSet set);
 int featureCount(const Task& task, FeatureSet set);

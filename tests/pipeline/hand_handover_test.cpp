@@ -60,6 +60,14 @@ PipelineOptions arrivalOptions(int steps) {
   return options;
 }
 
+// Action locations at x = 0 and x = 1000 (z = 3000).
+Task arrivalTask() {
+  Task task;
+  task.actions = {{"screw", Eigen::Vector3d(0, 0, 3000)}, {"plug", Eigen::Vector3d(1000, 0, 3000)}};
+  task.cycle = {"screw", "plug"};
+  return task;
+}
+
 Track trackAt(int id, double x, double y = 0.0) {
   Track t;
   t.id = id;
@@ -71,7 +79,7 @@ Track trackAt(int id, double x, double y = 0.0) {
 // from both, with stage 3 in safety mode: after 3 such frames it looks lost, and the next track
 // to come within 100 mm of a location for the first time gets it.
 TEST(ArrivalHandover, ToATrackFirstArrivingAtAnActionLocationWhileTheHandLooksLost) {
-  ArrivalHandover arrival(arrivalOptions(3), {Eigen::Vector3d(0, 0, 3000), Eigen::Vector3d(1000, 0, 3000)});
+  ArrivalHandover arrival(arrivalOptions(3), arrivalTask());
   const RecognitionFrame safety = recognised("unknown", 1, true);
   // Track 5 is at a location from the start: it never "arrives" (the other hand at rest there).
   for (int i = 0; i < 3; ++i) EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(5, 1000)}, 1, safety));
@@ -88,7 +96,7 @@ TEST(ArrivalHandover, ToATrackFirstArrivingAtAnActionLocationWhileTheHandLooksLo
 
 TEST(ArrivalHandover, NotWhileTheHandIsNearALocationInRegularModeOrTheArrivalIsTooFar) {
   const PipelineOptions options = arrivalOptions(2);
-  const std::vector<Eigen::Vector3d> locations{Eigen::Vector3d(0, 0, 3000), Eigen::Vector3d(1000, 0, 3000)};
+  const Task locations = arrivalTask();
   const RecognitionFrame safety = recognised("unknown", 1, true);
   {  // The hand 150 mm from a location: not lost, however long.
     ArrivalHandover arrival(options, locations);
