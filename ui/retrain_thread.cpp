@@ -48,8 +48,9 @@ void RetrainThread::run() {
     }
     // Both written only when both are done: a stopped retrain changes nothing on disk.
     saveModel(project_.model, model_);
-    writeRecognitionResult(results_dir_, model_.classNames(), frames, model_.window,
-                           segmentTask(model_, sequence_->rig().frame_interval_ms));
+    writeRecognitionResult(
+        results_dir_, model_.classNames(), frames, model_.window,
+        segmentTask(model_, sequence_->rig().frame_interval_ms, options_.recognition.min_interruption_s));
     emit succeeded();
   } catch (const std::exception& e) {
     if (stop_)

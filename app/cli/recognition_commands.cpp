@@ -78,7 +78,7 @@ int runRecognise(const RecogniseCommand& cmd, bool progress, std::ostream& out, 
       writeHandCsv((written / "hand.csv").string(), tracks.hand);
     }
     writeRecognitionResult(written.string(), model.classNames(), frames, model.window,
-                           segmentTask(model, seq->rig().frame_interval_ms));
+                           segmentTask(model, seq->rig().frame_interval_ms, cmd.options.min_interruption_s));
     int safety = 0;
     for (const auto& r : frames) safety += r.safety;
     out << "wrote " << written.string() << ": " << frames.size() << " frames, safety mode in " << safety << "\n";

@@ -191,6 +191,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    "While the tracked hand reads as unknown, a track farther than this from it is no evidence for a "
                    "known action, mm (0: off)",
                    Kind::kDouble, 0, 10000, recognition.unknown_hand_mm),
+      TRIACT_FIELD("min-interruption", "Recognition",
+                   "An interruption (unknown motion) is reported as a segment of its own only when it lasts this long, "
+                   "s (shorter: it joins the segment before it; its frames stay in safety mode; 0: off)",
+                   Kind::kDouble, 0, 60, recognition.min_interruption_s),
       TRIACT_FIELD("regular-after-other-track", "Recognition",
                    "Steps with evidence before safety mode is left for another track than the working hand's (the "
                    "track of the last working action in regular mode; 2 for that one), while that one is still seen",

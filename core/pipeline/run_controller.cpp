@@ -69,7 +69,9 @@ std::optional<int> ArrivalHandover::update(const std::vector<Track>& tracks, int
     if (lost_steps_ >= steps_ && unknown && (t.ellipsoid.center - hand->ellipsoid.center).norm() <= max_ && !to)
       to = t.id;
   }
-  if (to) lost_steps_ = 0;
+  // The spell goes on after a hand-over: one taken puts the hand at a location, which ends it;
+  // one the tracker declines (a track too near the palm, handover_min_distance_mm) leaves the
+  // hand lost, and the next arrival may still find it.
   return to;
 }
 
@@ -100,7 +102,7 @@ RunResult RunController::run(const Progress& progress) {
     recogniser = std::make_unique<Recogniser>(*model_, seq.task(), up, options_.recognition);
     result.classes = model_->classNames();
     result.window = model_->window;
-    result.segment_task = segmentTask(*model_, seq.rig().frame_interval_ms);
+    result.segment_task = segmentTask(*model_, seq.rig().frame_interval_ms, options_.recognition.min_interruption_s);
     arrival.emplace(options_, seq.task());
   }
   std::vector<int> frames = seq.frames();
@@ -325,7 +327,9 @@ std::string runOptionsYaml(const RunResult& result, const PipelineOptions& o, co
         << "\n   regular_after: " << o.recognition.regular_after
         << "\n   regular_after_other_track: " << o.recognition.regular_after_other_track
         << "\n   regular_after_lost_track: " << o.recognition.regular_after_lost_track
-        << "\n   unknown_hand_mm: " << o.recognition.unknown_hand_mm << "\n   seed: " << o.recognition.seed << "\n";
+        << "\n   unknown_hand_mm: " << o.recognition.unknown_hand_mm
+        << "\n   min_interruption_s: " << o.recognition.min_interruption_s << "\n   seed: " << o.recognition.seed
+        << "\n";
   return opt.str();
 }
 

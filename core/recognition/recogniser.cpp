@@ -37,6 +37,8 @@ void RecognitionOptions::check() const {
     throw Error("recognition option confirm_transfer_steps: expected >= 0, or -1 (the whole transfer)");
   if (max_frame_gap < 1) throw Error("recognition option max_frame_gap: expected >= 1");
   if (!(unknown_hand_mm >= 0.0)) throw Error("recognition option unknown_hand_mm: expected a distance >= 0 (0: off)");
+  if (!(min_interruption_s >= 0.0))
+    throw Error("recognition option min_interruption_s: expected a duration >= 0 s (0: off)");
 }
 
 Recogniser::Recogniser(const RecognitionModel& model, const Task& task, const Eigen::Vector3d& up,

@@ -196,6 +196,20 @@ struct RecognitionOptions {
   // of 20, known frames in safety 5.8 -> 12.3 %; seed 1, 10 or 15 steps: 19 of 20 as with all,
   // S + D + I 12 instead of 9.)
   int confirm_transfer_steps = -1;
+  // [ours] An interruption is reported (an unknown segment of segments.csv) only when it lasts
+  // this long: a shorter run of unknown joins the segment before it (SegmentTask::
+  // min_unknown_frames; 0: the segments' min_frames alone). The frames keep their safety mode:
+  // recognition.csv, and the safety figures of triact eval, are as before. Shorter runs were a
+  // tracked hand slipping off the hand for a few frames, mostly in a fast transfer (test_12
+  // 355-360 and test_20 340-345, 6 frames each: the palm on the forearm, 100-200 mm off); every
+  // unknown segment that overlapped a true interruption was 27 frames (1.9 s) or longer, over
+  // the 20 tests and the 30 validation sequences (the benchmark's interruptions last 1.8 s or
+  // more; the teacher sequences' 3.0 and 3.2 s). Over the tracks of triact run (seed 1): the 20
+  // tests S + D + I 7 -> 6 (seeds 2 and 3: 9 -> 6, 7 -> 5), unknown WER 10 -> 0 % (seed 2: 5
+  // %); validation val_01-10 8 -> 7, val_11-30 30 -> 19; the true hand unchanged (2). 0.7 s
+  // (10 frames) 6 / 7 / 22, 1.4 s (20) 6 / 7 / 17: 1 s, a third of the teacher sequences'
+  // shortest interruption, is the shortest stop of the cycle worth a segment of its own.
+  double min_interruption_s = 1.0;
   int max_frame_gap = 1;           // a larger jump of the frame index is a dropped frame: safety
   unsigned seed = 1;
   void check() const;

@@ -69,7 +69,7 @@ bool followsItself(const std::vector<std::string>& cycle, const std::string& act
 }
 }  // namespace
 
-SegmentTask segmentTask(const RecognitionModel& model, double frame_interval_ms) {
+SegmentTask segmentTask(const RecognitionModel& model, double frame_interval_ms, double min_interruption_s) {
   SegmentTask t;
   t.cycle = model.task.cycle;
   const auto names = model.task.classNames();
@@ -79,6 +79,8 @@ SegmentTask segmentTask(const RecognitionModel& model, double frame_interval_ms)
     t.arrival_frames[model.states[static_cast<size_t>(s.next)].name] =
         frame_interval_ms > 0.0 ? static_cast<int>(std::lround(s.duration_s * 1000.0 / frame_interval_ms)) : 0;
   }
+  if (frame_interval_ms > 0.0)
+    t.min_unknown_frames = static_cast<int>(std::lround(min_interruption_s * 1000.0 / frame_interval_ms));
   return t;
 }
 
@@ -131,7 +133,8 @@ std::vector<Segment> segmentsFromFrames(const std::vector<RecognitionFrame>& fra
     // 1-3, S + D + I was one more at every seed, tracked and true hand (test_07, test_13: the
     // last frame's window the first to read the transfer the recording ends 6-8 frames into).
     const bool last = k + 1 == runs.size();
-    const bool short_run = !last && length(r) < min_frames && !returning;
+    const int shortest = r.action == kUnknown ? std::max(min_frames, task.min_unknown_frames) : min_frames;
+    const bool short_run = !last && length(r) < shortest && !returning;
     if (!out.empty() && (short_run || out.back().action == r.action)) {
       out.back().end_frame = r.end_frame;
     } else if (out.size() == 1 && length(out.back()) < min_frames) {

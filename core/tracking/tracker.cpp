@@ -454,6 +454,10 @@ Track& Tracker::startTrack(const Ellipsoid& e, const std::array<cv::Mat, 3>& ima
 }
 
 void Tracker::adoptHand(Track& t, bool reinitialised, TrackerFrame& out) {
+  // Another track (handed over, or re-initialised from a moving one): its axis is not the lost
+  // palm's, which had often turned round on the forearm (see AHandHandedOverStartsWithItsAxis-
+  // UpTheArm); the hand's own track found again (hand_rebirth_mm) keeps it.
+  if (reinitialised && t.id != hand_id_) hand_axis_ = upTheArm().normalized();
   hand_id_ = t.id;
   hand_step_.reset();  // that step was not the hand's
   t.ellipsoid.axes = options_.hand_axes_mm;

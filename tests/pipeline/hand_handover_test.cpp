@@ -86,12 +86,16 @@ TEST(ArrivalHandover, ToATrackFirstArrivingAtAnActionLocationWhileTheHandLooksLo
   // Track 7 comes towards location 0: at 150 mm not yet, at 50 mm it has arrived.
   EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(5, 1000), trackAt(7, 150)}, 1, safety));
   EXPECT_EQ(arrival.update({trackAt(1, 500), trackAt(5, 1000), trackAt(7, 50)}, 1, safety), 7);
-  // It counts afresh: track 8 arrives one frame later, too soon, and does not arrive again;
-  // track 9, after 3 more frames, does.
-  EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(8, 40)}, 1, safety));
-  EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(8, 300)}, 1, safety));
-  EXPECT_FALSE(arrival.update({trackAt(1, 500), trackAt(8, 40)}, 1, safety));
-  EXPECT_EQ(arrival.update({trackAt(1, 500), trackAt(8, 40), trackAt(9, 960)}, 1, safety), 9);
+  // The tracker did not take it (the hand is still track 1: 7 was too near its palm): the hand
+  // still looks lost, and the next track to arrive gets it at once.
+  EXPECT_EQ(arrival.update({trackAt(1, 500), trackAt(8, 40)}, 1, safety), 8);
+  // Taken: the hand's track (8) at a location is not lost. Lost again, it counts afresh: track
+  // 9 arrives too soon and does not arrive again; track 10, after 3 frames, does.
+  EXPECT_FALSE(arrival.update({trackAt(8, 40)}, 8, recognised("screw", 8)));
+  EXPECT_FALSE(arrival.update({trackAt(8, 500), trackAt(9, 960)}, 8, safety));
+  EXPECT_FALSE(arrival.update({trackAt(8, 500), trackAt(9, 300)}, 8, safety));
+  EXPECT_FALSE(arrival.update({trackAt(8, 500), trackAt(9, 960)}, 8, safety));
+  EXPECT_EQ(arrival.update({trackAt(8, 500), trackAt(9, 960), trackAt(10, 40)}, 8, safety), 10);
 }
 
 TEST(ArrivalHandover, NotWhileTheHandIsNearALocationInRegularModeOrTheArrivalIsTooFar) {

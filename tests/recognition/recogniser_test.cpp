@@ -299,6 +299,48 @@ TEST(Segments, AnUnconfirmedTransferIntoAnInterruptionBelongsToIt) {
             "screw 0-9, unknown 10-32, clean 33-42");
 }
 
+// An interruption shorter than SegmentTask::min_unknown_frames is no segment: its unknown run
+// joins the segment before it (a hand slipping off for a few frames of a transfer), however
+// long min_frames is; one that lasts that long is an unknown segment. segmentTask gives it from
+// the interruption's shortest duration in seconds.
+TEST(Segments, AnInterruptionShorterThanTheShortestOneReportedJoinsTheSegmentBefore) {
+  auto actions = [](int unknown) {
+    auto a = repeat("clean", 20);
+    for (const auto& s : repeat("unknown", unknown)) a.push_back(s);
+    for (const auto& s : repeat("transfer", 10)) a.push_back(s);
+    for (const auto& s : repeat("plug", 20)) a.push_back(s);
+    return a;
+  };
+  auto names = [](const std::vector<Segment>& segments) {
+    std::vector<std::string> out;
+    for (const auto& s : segments) out.push_back(s.action);
+    return out;
+  };
+  SegmentTask task;
+  task.min_unknown_frames = 14;
+  using Names = std::vector<std::string>;
+  // Without the minimum, 6 frames of unknown (min_frames) are an interruption.
+  EXPECT_EQ(names(segmentsFromFrames(framesOf(actions(6)), 6)), (Names{"clean", "unknown", "transfer", "plug"}));
+  const auto joined = segmentsFromFrames(framesOf(actions(13)), 6, 0, 0, task);
+  EXPECT_EQ(names(joined), (Names{"clean", "transfer", "plug"}));
+  ASSERT_EQ(joined.size(), 3u);
+  EXPECT_EQ(joined[0].end_frame, 20 + 13 - 1);  // the clean goes on over the unknown frames
+  EXPECT_EQ(names(segmentsFromFrames(framesOf(actions(14)), 6, 0, 0, task)),
+            (Names{"clean", "unknown", "transfer", "plug"}));
+  // The transfers and actions keep min_frames: a 6-frame transfer is still a segment.
+  auto transfer6 = repeat("clean", 20);
+  for (const auto& s : repeat("transfer", 6)) transfer6.push_back(s);
+  for (const auto& s : repeat("plug", 20)) transfer6.push_back(s);
+  EXPECT_EQ(names(segmentsFromFrames(framesOf(transfer6), 6, 0, 0, task)), (Names{"clean", "transfer", "plug"}));
+  // 1 s at 14 frames per second is 14 frames; 0 s is off.
+  RecognitionModel m;
+  m.task = Task::defaultTask();
+  m.states = taskStates(m.task);
+  EXPECT_EQ(segmentTask(m, 1000.0 / 14.0, 1.0).min_unknown_frames, 14);
+  EXPECT_EQ(segmentTask(m, 1000.0 / 14.0, 0.0).min_unknown_frames, 0);
+  EXPECT_EQ(segmentTask(m, 1000.0 / 14.0).min_unknown_frames, 0);
+}
+
 // The run a recording ends in is the recogniser's present, not flicker: no action follows
 // it to show that it was one. It is a segment however short, a single last frame too.
 TEST(Segments, TheRunTheRecordingEndsInIsASegmentHoweverShort) {

@@ -573,6 +573,42 @@ const Track& handTrack(const TrackerFrame& f) {
   throw std::runtime_error("no hand track");
 }
 
+// A hand re-initialised on another track starts with the axis the method assumes (up the arm,
+// see hand_axis_prior), not with the lost hand's: a palm lost on the forearm had turned its axis
+// round, and with that axis the hand's distal end (hand_tip_mm) drew the new palm up the arm
+// again (test_12, frames 201-209: 25 -> 112 mm off).
+TEST(Tracker, AHandHandedOverStartsWithItsAxisUpTheArm) {
+  TrackerOptions o;
+  o.hand_shift_gain = 0.0;  // the palm stays where it is seeded: only the axis changes
+  o.hand_tip_mm = 0.0;
+  o.hand_flow = false;
+  o.hand_axis_prior = -1.0;  // the arm's points alone sign the axis (below the palm: down)
+  Tracker tracker(idealRig(), o);
+  const Eigen::Vector3d wrist(0, 0, 2500), palm = wrist + Eigen::Vector3d(0, 75, 0);
+  tracker.setHandSeed(wrist);
+  const auto images = test::uniformImages(128);
+  TrackerFrame f;
+  const int steps = 3 * o.hand_axis_flip_steps;
+  for (int step = 0; step < steps; ++step) {
+    SceneFlowFrame sf = frameWithObjects(
+        step, step + 1 == steps ? std::vector<Eigen::Vector3d>{{600, 0, 2500}} : std::vector<Eigen::Vector3d>{});
+    addArmReversed(sf, palm);
+    f = tracker.step(sf, images);
+  }
+  ASSERT_TRUE(f.hand.has_value());
+  EXPECT_GT((*f.hand - palm).dot(Eigen::Vector3d(0, 1, 0)) / o.wrist_offset_mm, 0.9) << "the axis turned down";
+  int other = -1;
+  for (const auto& t : f.tracks)
+    if (t.id != f.hand_track) other = t.id;
+  ASSERT_GE(other, 0);
+  tracker.handOver(other);
+  f = tracker.step(frameWithObjects(steps, {}), images);
+  ASSERT_EQ(f.hand_track, other);
+  ASSERT_TRUE(f.hand.has_value());
+  const Eigen::Vector3d up_the_arm = Eigen::Vector3d(0, -1, 0.5).normalized();  // cam0's R = I
+  EXPECT_GT((*f.hand - handTrack(f).ellipsoid.center).dot(up_the_arm) / o.wrist_offset_mm, 0.99);
+}
+
 // A hand that stops has no moving points of its own, and an arm swinging past 100-150 mm from
 // its palm is all that moves under its kernel: the mean shift would follow it from the
 // kernel's edge. With hand_start_radius_mm the hand's own cells, which still see it, hold it,
