@@ -191,6 +191,10 @@ const std::vector<PipelineOptionField>& pipelineOptionFields() {
                    "While the tracked hand reads as unknown, a track farther than this from it is no evidence for a "
                    "known action, mm (0: off)",
                    Kind::kDouble, 0, 10000, recognition.unknown_hand_mm),
+      TRIACT_FIELD("handover-frames", "Recognition",
+                   "After stage 2 hands the hand over to a track too young for a full window, that track's window "
+                   "is taken once it has this many frames, at its first position before them (0: off)",
+                   Kind::kInt, 0, 1000, recognition.handover_frames),
       TRIACT_FIELD("min-interruption", "Recognition",
                    "An interruption (unknown motion) is reported as a segment of its own only when it lasts this long, "
                    "s (shorter: it joins the segment before it; its frames stay in safety mode; 0: off)",

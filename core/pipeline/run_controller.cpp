@@ -328,6 +328,7 @@ std::string runOptionsYaml(const RunResult& result, const PipelineOptions& o, co
         << "\n   regular_after_other_track: " << o.recognition.regular_after_other_track
         << "\n   regular_after_lost_track: " << o.recognition.regular_after_lost_track
         << "\n   unknown_hand_mm: " << o.recognition.unknown_hand_mm
+        << "\n   handover_frames: " << o.recognition.handover_frames
         << "\n   min_interruption_s: " << o.recognition.min_interruption_s << "\n   seed: " << o.recognition.seed
         << "\n";
   return opt.str();

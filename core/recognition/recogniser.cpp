@@ -37,6 +37,7 @@ void RecognitionOptions::check() const {
     throw Error("recognition option confirm_transfer_steps: expected >= 0, or -1 (the whole transfer)");
   if (max_frame_gap < 1) throw Error("recognition option max_frame_gap: expected >= 1");
   if (!(unknown_hand_mm >= 0.0)) throw Error("recognition option unknown_hand_mm: expected a distance >= 0 (0: off)");
+  if (handover_frames < 0) throw Error("recognition option handover_frames: expected a count >= 0 (0: off)");
   if (!(min_interruption_s >= 0.0))
     throw Error("recognition option min_interruption_s: expected a duration >= 0 s (0: off)");
 }
@@ -131,8 +132,9 @@ double Recogniser::match(int track, const Trajectory& window, int state, double 
 }
 
 RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<TrackPosition>& tracks, int hand_track) {
+  const bool handed_over = hand_track >= 0 && hand_track_ >= 0 && hand_track != hand_track_;
   if (hand_track >= 0) {
-    if (hand_track_ >= 0 && hand_track != hand_track_) working_track_ = hand_track;
+    if (handed_over) working_track_ = hand_track;
     hand_track_ = hand_track;
   }
   RecognitionFrame out;
@@ -165,6 +167,34 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   }
   for (auto it = histories_.begin(); it != histories_.end();)
     it = present.count(it->first) ? std::next(it) : histories_.erase(it);
+  if (dropped) recent_.clear();
+  recent_.push_back({frame, time_s});
+  if (recent_.size() > static_cast<size_t>(model_.window)) recent_.pop_front();
+  // Stage 2 handed the hand over to a track too young for a full window (see handover_frames):
+  // once it has handover_frames of its own, its window begins at its first position.
+  if (handed_over) pad_track_ = hand_track;
+  if (options_.handover_frames > 0 && pad_track_ >= 0 && histories_.count(pad_track_)) {
+    History& h = histories_[pad_track_];
+    const size_t real = h.points.size();
+    if (real >= static_cast<size_t>(model_.window)) {
+      pad_track_ = -1;
+    } else if (real >= static_cast<size_t>(options_.handover_frames)) {
+      pad_track_ = -1;
+      History padded;
+      for (const auto& [f, t] : recent_) {
+        if (f >= h.frames.front()) break;
+        padded.frames.push_back(f);
+        padded.times.push_back(t);
+        padded.points.push_back(h.points.front());
+        padded.observed.push_back(false);
+      }
+      padded.frames.insert(padded.frames.end(), h.frames.begin(), h.frames.end());
+      padded.times.insert(padded.times.end(), h.times.begin(), h.times.end());
+      padded.points.insert(padded.points.end(), h.points.begin(), h.points.end());
+      padded.observed.insert(padded.observed.end(), h.observed.begin(), h.observed.end());
+      h = std::move(padded);
+    }
+  }
   // Candidates: tracks with a full window; their discriminants.
   std::vector<int> candidates;
   std::map<int, std::vector<double>> discriminant;

@@ -13,6 +13,7 @@
 // `regular_after` steps in a row with evidence for a known action.
 
 #include <Eigen/Core>
+#include <deque>
 #include <map>
 #include <optional>
 #include <random>
@@ -174,6 +175,20 @@ struct RecognitionOptions {
   // slipped off, is found (plug 29 -> 30 of 30), but the frames around it, the hand lost to
   // another track again, are unknown segments of their own (unknown insertions 2 -> 4).
   double unknown_hand_mm = 250.0;
+  // [ours] Stage 2 hands the hand over to another track (PipelineOptions::hand_handover_steps,
+  // arrival_handover_mm) where it finds the hand again, mostly a track born there a frame or two
+  // before, which had no full window for W - 1 more steps: the hand plugging at the location it
+  // was found at went unread (test_12: track 225, on the hand from frame 205, read as plug only
+  // from 213, after the plug had ended). Once that track has this many frames of its own, its
+  // window is taken with its first position for the frames before it was born (as if the hand
+  // had been there; the padded steps count as unobserved); 0: off, a full window of its own.
+  // Regular mode still needs regular_after steps of evidence. Over the tracks of triact run: the
+  // 20 tests S + D + I 6 / 6 / 5 -> 5 / 5 / 4 (seeds 1-3), test_12's plug found (29 -> 30 of
+  // 30; the unknown segment before it became an insertion: the way back from it is now read);
+  // validation val_01-10 7 -> 5, val_11-30 19 -> 20; the true hand, one track throughout,
+  // unchanged. With 1 frame: the same counts at every seed (frame accuracy 0.1-0.4 points
+  // higher on the tests and val_01-10, 0.4 lower on val_11-30); half a window is observed.
+  int handover_frames = 4;
   int regular_after_other_track = 8;
   int regular_after_lost_track = 4;
   // [ours] A transfer just begun cannot be told from the way out of an interruption: both leave
@@ -300,6 +315,8 @@ class Recogniser {
   int last_class_ = -1, last_relevant_ = -1, class_steps_ = 0;
   int working_track_ = -1;  // the working hand's: see regular_after_other_track; -1: none yet
   int hand_track_ = -1;     // stage 2's hand track at the last step that had one
+  std::deque<std::pair<int, double>> recent_;  // the last W steps' frames and times
+  int pad_track_ = -1;  // the hand's new track, until its window is taken (handover_frames)
   bool safety_ = true;
 };
 

@@ -297,6 +297,7 @@ TEST(Cli, RunWritesTracksAndHandAndEvalScoresThem) {
   EXPECT_NE(options.find("regular_after_lost_track: 4"), std::string::npos) << options;
   EXPECT_NE(options.find("unknown_hand_mm: 250"), std::string::npos) << options;
   EXPECT_NE(options.find("min_interruption_s: 1"), std::string::npos) << options;
+  EXPECT_NE(options.find("handover_frames: 4"), std::string::npos) << options;
   EXPECT_NE(options.find("hand_handover_steps: 8"), std::string::npos) << options;
   EXPECT_NE(options.find("handover_min_distance_mm: 200"), std::string::npos) << options;
   const auto sequence = Sequence::open(seq);

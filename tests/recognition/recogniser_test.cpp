@@ -3,10 +3,11 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <functional>
 
 #include "core/recognition/segments.h"
-#include "core/util/error.h"
 #include "core/recognition/training.h"
+#include "core/util/error.h"
 #include "tests/recognition/scripted_task.h"
 #include "tests/support/temp_dir.h"
 
@@ -485,6 +486,58 @@ TEST(Recogniser, AnotherTrackLeavesSafetyModeOnlyOnLongerEvidence) {
   ASSERT_GE(first_handed, 0);
   EXPECT_EQ(handed[first_handed].track_id, 9);
   EXPECT_LE(first_handed, firstRegularAfterGap(seen6) - 4);
+}
+
+// Stage 2 hands the hand over to a track born a step before (it found the hand again there):
+// with handover_frames, once that track has that many frames its window is read (its first
+// position before them), and regular mode comes sooner than after a full window of its own;
+// without a hand-over (no hand given) the option changes nothing.
+TEST(Recogniser, AHandHandedOverToAYoungTrackIsReadBeforeItHasAFullWindow) {
+  const RecognitionModel model = trainModel({test::scriptedSequence(4, 1, 1)}, TrainingOptions{});
+  const TrainingSequence s = test::scriptedSequence(3, -1, 42);
+  constexpr int kBorn = 44;  // track 9, on the hand from here; track 7 elsewhere from 40
+  const int w = model.window;
+  auto run = [&](int handover_frames, bool hand_given) {
+    RecognitionOptions o;
+    o.handover_frames = handover_frames;
+    o.confirm_transfer_steps = 0;
+    o.min_class_share = 0.0;
+    Recogniser r(model, model.task, s.up, o);
+    std::vector<RecognitionFrame> out;
+    for (size_t i = 0; i < s.frames.size(); ++i) {
+      const int f = static_cast<int>(i);
+      std::vector<TrackPosition> tracks;
+      if (f < 40)
+        tracks.push_back({7, s.points[i]});
+      else
+        tracks.push_back({7, Eigen::Vector3d(800 + 100 * std::sin(s.times_s[i]), -300, 3200)});
+      if (f >= kBorn) tracks.push_back({9, s.points[i]});
+      out.push_back(r.step(s.frames[i], s.times_s[i], tracks, !hand_given ? -1 : f < kBorn ? 7 : 9));
+    }
+    return out;
+  };
+  auto first = [&](const std::vector<RecognitionFrame>& frames,
+                   const std::function<bool(const RecognitionFrame&)>& is) {
+    for (size_t i = kBorn; i < frames.size(); ++i)
+      if (is(frames[i])) return static_cast<int>(i);
+    return -1;
+  };
+  auto on9 = [](const RecognitionFrame& f) { return f.track_id == 9; };
+  auto regular9 = [](const RecognitionFrame& f) { return f.track_id == 9 && !f.safety; };
+  const auto off = run(0, true), four = run(4, true);
+  EXPECT_EQ(first(off, on9), kBorn + w - 1);  // a full window of its own
+  EXPECT_EQ(first(four, on9), kBorn + 3);     // its 4th frame
+  ASSERT_GE(first(off, regular9), 0);
+  ASSERT_GE(first(four, regular9), 0);
+  EXPECT_LE(first(four, regular9), first(off, regular9) - 2);
+  const auto plain_off = run(0, false), plain_four = run(4, false);
+  for (size_t i = 0; i < plain_off.size(); ++i) {
+    EXPECT_EQ(plain_off[i].safety, plain_four[i].safety) << "frame " << i;
+    EXPECT_EQ(plain_off[i].track_id, plain_four[i].track_id) << "frame " << i;
+  }
+  RecognitionOptions bad;
+  bad.handover_frames = -1;
+  EXPECT_THROW(bad.check(), Error);
 }
 
 // While stage 2's hand (the hand track given to step) reads as unknown, a track far from it is
