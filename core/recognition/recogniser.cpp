@@ -180,19 +180,15 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
       pad_track_ = -1;
     } else if (real >= static_cast<size_t>(options_.handover_frames)) {
       pad_track_ = -1;
-      History padded;
-      for (const auto& [f, t] : recent_) {
-        if (f >= h.frames.front()) break;
-        padded.frames.push_back(f);
-        padded.times.push_back(t);
-        padded.points.push_back(h.points.front());
-        padded.observed.push_back(false);
-      }
-      padded.frames.insert(padded.frames.end(), h.frames.begin(), h.frames.end());
-      padded.times.insert(padded.times.end(), h.times.begin(), h.times.end());
-      padded.points.insert(padded.points.end(), h.points.begin(), h.points.end());
-      padded.observed.insert(padded.observed.end(), h.observed.begin(), h.observed.end());
-      h = std::move(padded);
+      std::vector<int> frames;
+      std::vector<double> times;
+      for (const auto& [f, t] : recent_)
+        if (f < h.frames.front()) frames.push_back(f), times.push_back(t);
+      const Eigen::Vector3d first = h.points.front();
+      h.frames.insert(h.frames.begin(), frames.begin(), frames.end());
+      h.times.insert(h.times.begin(), times.begin(), times.end());
+      h.points.insert(h.points.begin(), frames.size(), first);
+      h.observed.insert(h.observed.begin(), frames.size(), false);
     }
   }
   // Candidates: tracks with a full window; their discriminants.
