@@ -172,14 +172,14 @@ RecognitionFrame Recogniser::step(int frame, double time_s, const std::vector<Tr
   if (recent_.size() > static_cast<size_t>(model_.window)) recent_.pop_front();
   // Stage 2 handed the hand over to a track too young for a full window (see handover_frames):
   // once it has handover_frames of its own, its window begins at its first position.
-  if (handed_over) pad_track_ = hand_track;
-  if (options_.handover_frames > 0 && pad_track_ >= 0 && histories_.count(pad_track_)) {
-    History& h = histories_[pad_track_];
-    const size_t real = h.points.size();
-    if (real >= static_cast<size_t>(model_.window)) {
-      pad_track_ = -1;
-    } else if (real >= static_cast<size_t>(options_.handover_frames)) {
-      pad_track_ = -1;
+  if (handed_over) pad_track_ = options_.handover_frames > 0 ? hand_track : -1;
+  const auto padded = histories_.find(pad_track_);
+  if (padded == histories_.end()) {
+    pad_track_ = -1;  // none, or the track has gone
+  } else if (padded->second.points.size() >= static_cast<size_t>(std::min(options_.handover_frames, model_.window))) {
+    pad_track_ = -1;
+    History& h = padded->second;
+    if (h.points.size() < static_cast<size_t>(model_.window)) {
       std::vector<int> frames;
       std::vector<double> times;
       for (const auto& [f, t] : recent_)
