@@ -19,6 +19,7 @@
 #include "core/io/csv.h"
 #include "core/io/sequence.h"
 #include "core/pipeline/option_table.h"
+#include "core/pipeline/scene_up.h"
 #include "core/synth/generator.h"
 #include "core/util/error.h"
 
@@ -54,8 +55,18 @@ int runInfo(const std::string& dir, bool check_images, bool progress, std::ostre
         << fixed(cam.center().x(), 1) << ", " << fixed(cam.center().y(), 1) << ", " << fixed(cam.center().z(), 1)
         << "] mm\n";
   }
-  out << "baselines:  cam0-cam1 " << fixed(rig.baseline(0, 1), 1) << " mm, cam0-cam2 " << fixed(rig.baseline(0, 2), 1)
-      << " mm\n";
+  out << "baselines:  cam0-cam1 " << fixed(rig.baseline(0, 1), 1) << " mm (" << partnerDirection(rig, 1)
+      << " cam0), cam0-cam2 " << fixed(rig.baseline(0, 2), 1) << " mm (" << partnerDirection(rig, 2)
+      << " cam0)\n";
+  const SceneUp up = sceneUp(*seq);
+  Rig upright = rig;
+  upright.up = up.up;
+  out << "up:         [" << fixed(up.up.x(), 3) << ", " << fixed(up.up.y(), 3) << ", " << fixed(up.up.z(), 3) << "] ("
+      << (up.source == "rig.yaml"    ? "rig.yaml"
+          : up.source == "estimated" ? "estimated from the scene; set up in rig.yaml if it is wrong"
+                                     : "not found in the scene: cam0's image up; set up in rig.yaml")
+      << "), cam0's image turned " << fixed(uprightRoll(rig.cam(0), up.up) * 180.0 / 3.14159265358979323846, 1)
+      << " deg from upright\n";
   out << "task:       " << (seq->hasTask() ? "task.yaml" : "default (no task.yaml)") << ", cycle";
   for (const auto& a : seq->task().cycle) out << " " << a;
   out << "\n";
@@ -94,9 +105,27 @@ void addSynthOptions(CLI::App* cmd, synth::SynthOptions* o) {
   cmd->add_option("--yaw", o->yaw_deg, "Added yaw, degrees")->capture_default_str();
   cmd->add_option("--width", o->width, "Image width, px")->capture_default_str();
   cmd->add_option("--height", o->height, "Image height, px")->capture_default_str();
-  cmd->add_option("--focal", o->focal_px, "Focal length, px")->capture_default_str();
+  cmd->add_option("--focal", o->focal_px, "Focal length, px (default: 800 per 640 px of width)");
   cmd->add_option("--baseline", o->baseline_mm, "Baselines cam0-cam1 and cam0-cam2, mm")->capture_default_str();
-  cmd->add_option("--interval", o->frame_interval_ms, "Time between frames, ms")->capture_default_str();
+  cmd->add_option("--interval", o->frame_interval_ms, "Time between frames, ms (10-1000)")->capture_default_str();
+  cmd->add_option_function<double>(
+         "--fps", [o](const double& fps) { o->frame_interval_ms = fps > 0.0 ? 1000.0 / fps : 0.0; },
+         "Frame rate, frames per second (instead of --interval)")
+      ->excludes("--interval");
+  cmd->add_option_function<std::string>(
+         "--partner-side",
+         [o](const std::string& side) { o->partner_left = side == "left"; }, "Where cam1 lies in cam0's image")
+      ->check(CLI::IsMember({"right", "left"}))
+      ->default_str("right");
+  cmd->add_option_function<std::string>(
+         "--vertical-partner",
+         [o](const std::string& side) { o->partner_above = side == "above"; }, "Where cam2 lies in cam0's image")
+      ->check(CLI::IsMember({"below", "above"}))
+      ->default_str("below");
+  cmd->add_option("--roll", o->roll_deg,
+                  "The rig turned about cam0's optical axis, degrees (180: upside down; the image turns clockwise)")
+      ->capture_default_str();
+  cmd->add_flag("--no-up{false}", o->write_up, "Leave the world's up direction out of rig.yaml (estimated from the scene)");
   cmd->add_option("--noise", o->noise_sigma, "Sensor noise sigma, grey levels")->capture_default_str();
   cmd->add_option("--contrast", o->contrast, "Contrast factor (< 1 is harder)")->capture_default_str();
   cmd->add_option("--interruptions", o->interruptions,
@@ -173,7 +202,7 @@ int runCommandLine(const std::vector<std::string>& args, std::ostream& out, std:
 
   std::string set_dir;
   double set_scale = 1.0;
-  auto* set = app.add_subcommand("synth-set", "Generate the benchmark set: OUT/track_* (9), OUT/train_* (2), OUT/test_* (20)");
+  auto* set = app.add_subcommand("synth-set", "Generate the benchmark set: OUT/track_* (9), OUT/train_* (2), OUT/test_* (20), OUT/rig_* (6)");
   set->add_option("OUT", set_dir, "Output folder")->required();
   set->add_option("--scale", set_scale, "Shorten every sequence by this factor (0-1], for quick runs")->capture_default_str();
   set->add_flag("--progress", progress, "Show progress on stderr");

@@ -15,6 +15,55 @@ double rmsError(const Rig& rig, const std::vector<PixelObservation>& obs, const 
 
 }  // namespace
 
+namespace {
+
+// `up` in the camera's image plane (x, y of the camera), unit; none when it lies along the axis.
+std::optional<Eigen::Vector2d> upInImage(const Camera& cam, const Eigen::Vector3d& up) {
+  const Eigen::Vector3d c = cam.R * up.normalized();
+  const Eigen::Vector2d p(c.x(), c.y());
+  if (!(p.norm() > 1e-9)) return std::nullopt;
+  return p.normalized();
+}
+
+}  // namespace
+
+double uprightRoll(const Camera& cam, const Eigen::Vector3d& up) {
+  const auto p = upInImage(cam, up);
+  return p ? std::atan2(p->x(), -p->y()) : 0.0;
+}
+
+Eigen::Matrix3d uprightAxes(const Camera& cam, const Eigen::Vector3d& up) {
+  const auto p = upInImage(cam, up);
+  if (!p || std::abs(uprightRoll(cam, up)) < 1e-9) return cam.R;
+  const Eigen::Vector3d z = cam.R.row(2).transpose();
+  const Eigen::Vector3d y = -(cam.R.transpose() * Eigen::Vector3d(p->x(), p->y(), 0.0)).normalized();
+  Eigen::Matrix3d axes;
+  axes.row(0) = y.cross(z).transpose();
+  axes.row(1) = y.transpose();
+  axes.row(2) = z.transpose();
+  return axes;
+}
+
+Camera Rig::uprightCam0() const {
+  Camera c = cam(0);
+  if (!up) return c;
+  const Eigen::Matrix3d axes = uprightAxes(c, *up);
+  if (axes == c.R) return c;
+  const Eigen::Vector3d centre = c.center();
+  c.R = axes;
+  c.t = -axes * centre;
+  return c;
+}
+
+std::string partnerDirection(const Rig& rig, int partner) {
+  const Eigen::Vector3d d = rig.cam(0).toCamera(rig.cam(partner).center());
+  const std::string h = d.x() >= 0.0 ? "right of" : "left of", v = d.y() >= 0.0 ? "below" : "above";
+  const double ax = std::abs(d.x()), ay = std::abs(d.y());
+  if (ax >= 3.0 * ay) return h;
+  if (ay >= 3.0 * ax) return v;
+  return h + " and " + v;
+}
+
 std::optional<Triangulation> triangulate(const Rig& rig, const std::vector<PixelObservation>& obs) {
   if (obs.size() < 2) return std::nullopt;
   // Linear estimate: each undistorted ray gives two rows of A [X;1] = 0.

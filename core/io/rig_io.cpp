@@ -39,6 +39,12 @@ cv::Mat readMatrix(const cv::FileNode& parent, const std::string& key, int rows,
   try {
     if (!node.isMap() || node["rows"].empty() || node["cols"].empty() || node["data"].empty())
       throw keyError(path, full_key, "expected an !!opencv-matrix with rows, cols, dt and data");
+    const cv::FileNode data = node["data"];
+    if (node["rows"].isInt() && node["cols"].isInt() && data.isSeq() &&
+        data.size() != static_cast<size_t>(static_cast<int>(node["rows"]) * static_cast<int>(node["cols"])))
+      throw keyError(path, full_key,
+                     "expected " + std::to_string(static_cast<int>(node["rows"]) * static_cast<int>(node["cols"])) +
+                         " values in data (rows x cols), found " + std::to_string(data.size()));
     node >> m;
   } catch (const cv::Exception& e) {
     throw keyError(path, full_key, "is not a valid !!opencv-matrix (" + std::string(e.err) + ")");
@@ -76,7 +82,11 @@ void checkRig(const Rig& rig, const std::string& source) {
       throw keyError(source, name + ".R",
                      "is not orthonormal (max |R^T R - I| = " + formatNumber(orth) + ", allowed 1e-6)");
     if (cam.R.determinant() < 0.0) throw keyError(source, name + ".R", "is a reflection (det R = -1), not a rotation");
+    if (c > 0 && !(rig.baseline(0, c) > 1e-6))
+      throw keyError(source, name + ".t", "puts " + name + " at cam0's optical centre (no baseline for stereo)");
   }
+  if (rig.up && (!rig.up->allFinite() || !(rig.up->norm() > 0.0)))
+    throw keyError(source, "up", "expected a non-zero finite 3-vector (the world's up direction)");
 }
 
 Rig readRig(const std::string& path) {
@@ -102,6 +112,12 @@ Rig readRig(const std::string& path) {
     cv::Mat t = readMatrix(node, "t", 3, 1, path, name + ".t");
     for (int i = 0; i < 3; ++i) cam.t[i] = t.at<double>(i);
   }
+  if (!root["up"].empty() && !root["up"].isNone()) {
+    const cv::Mat up = readMatrix(root, "up", 3, 1, path, "up");
+    const Eigen::Vector3d u(up.at<double>(0), up.at<double>(1), up.at<double>(2));
+    if (!(u.norm() > 0.0)) throw keyError(path, "up", "expected a non-zero finite 3-vector (the world's up direction)");
+    rig.up = u.normalized();
+  }
   checkRig(rig, path);
   return rig;
 }
@@ -124,6 +140,11 @@ void writeRig(const std::string& path, const Rig& rig) {
       fs << "image_width" << cam.width << "image_height" << cam.height;
       fs << "K" << K << "dist" << dist << "R" << R << "t" << t;
       fs << "}";
+    }
+    if (rig.up) {
+      cv::Mat up(3, 1, CV_64F);
+      for (int i = 0; i < 3; ++i) up.at<double>(i) = (*rig.up)[i];
+      fs << "up" << up;
     }
   }
   std::error_code ec;

@@ -1,2 +1,2 @@
-triact_core_library(triact_pipeline run_controller.cpp recognition_run.cpp project.cpp option_table.cpp)
+triact_core_library(triact_pipeline run_controller.cpp recognition_run.cpp project.cpp option_table.cpp scene_up.cpp)
 target_link_libraries(triact_pipeline PUBLIC triact_tracking triact_recognition triact_io nlohmann_json::nlohmann_json)

@@ -1,5 +1,7 @@
 #include "core/pipeline/recognition_run.h"
 
+#include "core/pipeline/scene_up.h"
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
@@ -9,6 +11,7 @@
 #include "core/io/csv.h"
 #include "core/io/sequence.h"
 #include "core/pipeline/run_controller.h"
+#include "core/pipeline/scene_up.h"
 #include "core/util/error.h"
 
 namespace fs = std::filesystem;
@@ -24,7 +27,7 @@ TrainingSequence labelledSequence(const Sequence& seq, const std::string& name) 
   t.name = name;
   t.task = seq.task();
   t.labels = seq.labels();
-  t.up = -seq.rig().cam(0).R.row(1).transpose();
+  t.up = uprightRig(seq).imageUp();
   return t;
 }
 
@@ -242,7 +245,7 @@ std::vector<RecognitionFrame> recogniseTracks(const Sequence& seq, const RunResu
   const std::map<int, std::vector<TrackPosition>> by_frame = trackPositionsByFrame(results);
   std::map<int, int> hand_by_frame;  // stage 2's hand track (hand.csv), as the run gave it
   for (const auto& h : results.hand) hand_by_frame[h.frame] = h.track_id;
-  Recogniser recogniser(model, seq.task(), -seq.rig().cam(0).R.row(1).transpose(), options);
+  Recogniser recogniser(model, seq.task(), uprightRig(seq).imageUp(), options);
   std::vector<RecognitionFrame> frames;
   std::vector<int> all = seq.frames();
   all.erase(std::upper_bound(all.begin(), all.end(), lastRunFrame(results.frames, all)), all.end());  // the run's

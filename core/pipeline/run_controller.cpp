@@ -11,6 +11,7 @@
 #include "core/io/labels.h"
 #include "core/io/yaml.h"
 #include "core/pipeline/recognition_run.h"
+#include "core/pipeline/scene_up.h"
 #include "core/recognition/features.h"
 #include "core/recognition/segments.h"
 #include "core/util/error.h"
@@ -78,8 +79,11 @@ std::optional<int> ArrivalHandover::update(const std::vector<Track>& tracks, int
 RunResult RunController::run(const Progress& progress) {
   const auto start = std::chrono::steady_clock::now();
   const Sequence& seq = *sequence_;
-  SceneFlow sceneflow(seq.rig(), options_.sceneflow);
-  Tracker tracker(seq.rig(), options_.tracker);
+  const SceneUp up = sceneUp(seq);
+  Rig rig = seq.rig();
+  rig.up = up.up;
+  SceneFlow sceneflow(rig, options_.sceneflow);
+  Tracker tracker(rig, options_.tracker);
   tracker.setWristModel(options_.wrist_model);
   tracker.setRecordWristFeatures(options_.wrist_samples);
   if (hand_.mode == HandSelection::Mode::kPoint) {
@@ -92,14 +96,15 @@ RunResult RunController::run(const Progress& progress) {
     tracker.setHandSeed(first->second.wrist);
   }
   RunResult result;
+  result.up = up.up;
+  result.up_source = up.source;
   std::unique_ptr<Recogniser> recogniser;
   TrackPositionFeed feed;
   HandHandover handover(options_.hand_handover_steps);
   std::optional<ArrivalHandover> arrival;
   if (model_) {
     if (!seq.hasTask()) throw Error(seq.path() + ": recognition needs task.yaml (the task's actions and their locations)");
-    const Eigen::Vector3d up = -seq.rig().cam(0).R.row(1).transpose();  // cam0's image up, world
-    recogniser = std::make_unique<Recogniser>(*model_, seq.task(), up, options_.recognition);
+    recogniser = std::make_unique<Recogniser>(*model_, seq.task(), rig.imageUp(), options_.recognition);
     result.classes = model_->classNames();
     result.window = model_->window;
     result.segment_task = segmentTask(*model_, seq.rig().frame_interval_ms, options_.recognition.min_interruption_s);
@@ -192,7 +197,9 @@ std::map<std::string, std::string> trackingEntries(const cv::FileStorage& yaml) 
   for (auto it = root.begin(); it != root.end(); ++it) {
     const cv::FileNode node = *it;
     const std::string name = node.name();
-    if (name == "sequence" || name == "frames" || name == "seconds" || name == "recognition") continue;
+    if (name == "sequence" || name == "frames" || name == "seconds" || name == "recognition" || name == "up" ||
+        name == "up_source")
+      continue;
     if (!node.isMap()) {
       entries[name] = entryText(node);
       continue;
@@ -257,6 +264,9 @@ std::string runOptionsYaml(const RunResult& result, const PipelineOptions& o, co
       << "sequence: \"" << sequence_path << "\"\n"
       << "frames: " << result.frames << "\n"
       << "seconds: " << formatRounded(result.seconds, 100) << "\n"
+      << "up: [ " << formatRounded(result.up.x(), 1e6) << ", " << formatRounded(result.up.y(), 1e6) << ", "
+      << formatRounded(result.up.z(), 1e6) << " ]\n"
+      << "up_source: \"" << (result.up_source.empty() ? "unknown" : result.up_source) << "\"\n"
       << "stereo:\n   downsample: " << o.sceneflow.stereo.downsample
       << "\n   min_depth_mm: " << o.sceneflow.stereo.min_depth_mm
       << "\n   max_depth_mm: " << o.sceneflow.stereo.max_depth_mm

@@ -158,6 +158,8 @@ struct RunResult {
   SegmentTask segment_task;                   // of the model, for segments.csv
   int frames = 0;
   double seconds = 0.0;
+  Eigen::Vector3d up = Eigen::Vector3d::Zero();  // the world's up the run used (SceneUp), zero: not known
+  std::string up_source;                         // SceneUp::source
 };
 
 class RunController {

@@ -20,7 +20,7 @@ struct TrainingSequence {
   std::vector<int> frames;      // frames with a position, ascending
   std::vector<double> times_s;  // one per frame
   Trajectory points;            // world, mm, one per frame
-  Eigen::Vector3d up = Eigen::Vector3d(0, -1, 0);  // world direction of height (cam0's image up)
+  Eigen::Vector3d up = Eigen::Vector3d(0, -1, 0);  // world direction of height (Rig::imageUp)
   // Windows of the other tracked objects (body parts, passers-by), away from the relevant
   // one: examples of motion that is none of the task's, so that the recogniser learns to
   // find the relevant object among all tracks.

@@ -1,8 +1,10 @@
 #pragma once
 // Rectification of one camera pair of the rig (method.md, stage 1: cv::stereoRectify), for
 // any rig the format allows: lens distortion, mis-aligned cameras, a horizontal or a
-// vertical baseline. The matcher always sees a left/right pair with horizontal epipolar
-// lines and positive disparities: a vertical pair is transposed (rows become columns).
+// vertical or a diagonal baseline, the partner on either side of the reference. The matcher
+// always sees a left/right pair with horizontal epipolar lines and positive disparities: a
+// vertical pair is transposed (rows become columns), and a pair whose partner lies left of
+// (or above) the reference is mirrored (columns reversed).
 
 #include <Eigen/Core>
 #include <opencv2/core.hpp>
@@ -17,6 +19,8 @@ class RectifiedPair {
   RectifiedPair(const Rig& rig, int a, int b);
 
   bool vertical() const { return vertical_; }
+  // The partner lies left of (vertical: above) the reference in the rectified images.
+  bool mirrored() const { return mirrored_; }
   int reference() const { return a_; }
   int partner() const { return b_; }
   // Size of the matcher's images (transposed for a vertical pair).
@@ -36,6 +40,7 @@ class RectifiedPair {
  private:
   int a_, b_;
   bool vertical_ = false;
+  bool mirrored_ = false;
   cv::Size size_;
   cv::Mat map_a1_, map_a2_, map_b1_, map_b2_;
   double f_ = 0.0, cx_ = 0.0, cy_ = 0.0, baseline_ = 0.0;

@@ -32,7 +32,7 @@ Camera makeCamera(const SynthOptions& o, const Eigen::Vector3d& position, std::m
   cam.width = o.width;
   cam.height = o.height;
   const double cx = (o.width - 1) / 2.0, cy = (o.height - 1) / 2.0;
-  cam.K << o.focal_px, 0.0, cx, 0.0, o.focal_px, cy, 0.0, 0.0, 1.0;
+  cam.K << o.focal(), 0.0, cx, 0.0, o.focal(), cy, 0.0, 0.0, 1.0;
   if (!o.ideal_rig) {
     cam.K(0, 0) *= 1.0 + 0.004 * U(rng);
     cam.K(1, 1) = cam.K(0, 0) * (1.0 + 0.001 * U(rng));
@@ -57,9 +57,11 @@ void SynthOptions::check() const {
   require(frames >= 1 && frames <= 999999, "--frames", "1 to 999999 frames");
   require(first_frame >= 0 && first_frame + frames <= 1000000, "first_frame", "frame numbers of 6 digits");
   require(width >= 32 && width <= 4096 && height >= 32 && height <= 4096, "--width/--height", "32 to 4096 px");
-  require(focal_px > 0.0, "--focal", "a positive focal length");
+  require(focal_px >= 0.0 && std::isfinite(focal_px), "--focal", "a positive focal length, or 0 for the default");
+  require(std::isfinite(roll_deg) && std::abs(roll_deg) <= 360.0, "--roll", "-360 to 360 degrees");
   require(baseline_mm > 0.0 && baseline_mm <= 1000.0, "--baseline", "0 to 1000 mm");
-  require(frame_interval_ms > 0.0, "--interval", "a positive frame interval");
+  require(frame_interval_ms >= 10.0 && frame_interval_ms <= 1000.0, "--interval/--fps",
+          "a frame interval of 10 to 1000 ms (1 to 100 fps)");
   require(noise_sigma >= 0.0 && noise_sigma <= 50.0, "--noise", "0 to 50 grey levels");
   require(contrast > 0.0 && contrast <= 2.0, "--contrast", "a factor in (0, 2]");
   require(interruptions >= -1, "--interruptions", "a count, or -1 for automatic");
@@ -86,14 +88,20 @@ SyntheticSequence::SyntheticSequence(const SynthOptions& options) : options_(opt
   if (o.distance_mm > 0.0) vp.distance_mm = o.distance_mm;
   vp.yaw_deg += o.yaw_deg;
   cam0Pose(vp, &R_, &C_);
+  // The rig rolled: cam0's axes turned about its optical axis (world = cam0's frame).
+  if (o.roll_deg != 0.0)
+    R_ = Eigen::AngleAxisd(o.roll_deg * kPi / 180.0, Eigen::Vector3d::UnitZ()).toRotationMatrix() * R_;
 
   std::mt19937 rng(o.seed * 747796405u + 11u);
   rig_.frame_interval_ms = o.frame_interval_ms;
   rig_.cameras[0] = makeCamera(o, Eigen::Vector3d::Zero(), rng);
   rig_.cameras[0].R.setIdentity();  // world = cam0 frame
   rig_.cameras[0].t.setZero();
-  rig_.cameras[1] = makeCamera(o, Eigen::Vector3d(o.baseline_mm, 0.0, 0.0), rng);   // beside cam0
-  rig_.cameras[2] = makeCamera(o, Eigen::Vector3d(0.0, o.baseline_mm, 0.0), rng);   // below cam0
+  const double side = o.partner_left ? -o.baseline_mm : o.baseline_mm;
+  const double below = o.partner_above ? -o.baseline_mm : o.baseline_mm;
+  rig_.cameras[1] = makeCamera(o, Eigen::Vector3d(side, 0.0, 0.0), rng);   // beside cam0
+  rig_.cameras[2] = makeCamera(o, Eigen::Vector3d(0.0, below, 0.0), rng);  // below or above cam0
+  if (o.write_up) rig_.up = up();
   if (!o.ideal_rig) {
     std::uniform_real_distribution<double> U(-1.0, 1.0);
     for (int c = 1; c < 3; ++c) {
@@ -230,7 +238,11 @@ nlohmann::json optionsJson(const SynthOptions& o) {
           {"interruptions", o.interruptions},
           {"distractors", o.distractors},
           {"drop_rate", o.drop_rate},
-          {"write_depth", o.write_depth}};
+          {"write_depth", o.write_depth},
+          {"partner_left", o.partner_left},
+          {"partner_above", o.partner_above},
+          {"roll_deg", o.roll_deg},
+          {"write_up", o.write_up}};
 }
 
 }  // namespace
@@ -312,6 +324,22 @@ std::vector<BenchmarkEntry> benchmarkSet(double length_scale) {
     o.interruptions = 1;
     set.push_back({name("test", i + 1), o});
   }
+  // Rigs: the scenes of test_01-06 seen by rigs mounted otherwise, at other frame rates and
+  // image sizes; the same scene upright is the test sequence of the same number.
+  for (int i = 0; i < 6; ++i) {
+    SynthOptions o = set[11 + static_cast<size_t>(i)].options;
+    switch (i) {
+      case 0: o.partner_left = true; break;
+      case 1: o.partner_above = true; break;
+      case 2: o.roll_deg = 180.0; break;
+      case 3: o.roll_deg = 90.0, o.partner_left = true, o.partner_above = true; break;
+      case 4: o.frame_interval_ms = 100.0, o.width = 1280, o.height = 960; break;
+      default: o.frame_interval_ms = 1000.0 / 30.0, o.width = 752, o.height = 480; break;
+    }
+    // The same duration as the upright scene, at the rig's frame rate.
+    o.frames = std::max(10, static_cast<int>(std::lround(o.frames * 71.0 / o.frame_interval_ms)));
+    set.push_back({name("rig", i + 1), o});
+  }
   return set;
 }
 
@@ -343,7 +371,13 @@ void generateBenchmarkSet(const std::string& dir, double length_scale, const Pro
                                      {"yaw_deg", vp.yaw_deg},
                                      {"elevation_deg", vp.elevation_deg},
                                      {"frames", e.options.frames},
-                                     {"interruptions", e.options.interruptions}});
+                                     {"interruptions", e.options.interruptions},
+                                     {"roll_deg", e.options.roll_deg},
+                                     {"partner_left", e.options.partner_left},
+                                     {"partner_above", e.options.partner_above},
+                                     {"frame_interval_ms", e.options.frame_interval_ms},
+                                     {"width", e.options.width},
+                                     {"height", e.options.height}});
   }
   manifest["complete"] = true;
   writeFileAtomic(manifest_path, manifest.dump(2) + "\n");

@@ -30,8 +30,13 @@ struct SynthOptions {
   double yaw_deg = 0.0;             // added to the viewpoint's yaw
   int width = 640;                  // image width, px
   int height = 480;                 // image height, px
-  double focal_px = 800.0;          // focal length, px
+  double focal_px = 0.0;            // focal length, px; 0: 800 px per 640 px of image width
   double baseline_mm = 150.0;       // cam0-cam1 and cam0-cam2 baselines
+  bool partner_left = false;        // cam1 left of cam0 (in cam0's image) instead of right
+  bool partner_above = false;       // cam2 above cam0 instead of below
+  double roll_deg = 0.0;            // the rig turned about cam0's optical axis (180: upside down);
+                                    // the image content turns clockwise by this angle
+  bool write_up = true;             // write the world's up direction into rig.yaml
   double frame_interval_ms = 71.0;  // time between frame triples
   bool ideal_rig = false;           // true: no lens distortion, no mis-alignment, equal gains
   double noise_sigma = 2.5;         // sensor noise, grey levels (the paper's sensor: 2-3)
@@ -45,6 +50,8 @@ struct SynthOptions {
   void check() const;
   // How long the worker's motion is planned for: the frames and one interval either side.
   double motionSeconds() const { return (frames + 2) * frame_interval_ms / 1000.0; }
+  // The focal length used: focal_px, or its default for the image width.
+  double focal() const { return focal_px > 0.0 ? focal_px : 800.0 * width / 640.0; }
 };
 
 // One rendered frame triple with its ground truth.
@@ -79,6 +86,8 @@ class SyntheticSequence {
   FrameTriple render(int frame) const;
   // All primitives that move at a frame number, in world coordinates.
   std::vector<Primitive> dynamicPrimitives(int frame) const;
+  // The world's up direction (world coordinates, unit).
+  Eigen::Vector3d up() const { return R_ * Eigen::Vector3d::UnitZ(); }
   // Scene coordinates -> world (cam0) coordinates.
   Eigen::Vector3d toWorld(const Eigen::Vector3d& scene) const { return R_ * (scene - C_); }
 

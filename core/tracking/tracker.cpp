@@ -52,7 +52,11 @@ void TrackerOptions::check() const {
     throw Error("tracker option handover_min_distance_mm: expected a distance >= 0");
 }
 
-Tracker::Tracker(const Rig& rig, const TrackerOptions& options) : rig_(rig), options_(options) {
+Tracker::Tracker(const Rig& rig, const TrackerOptions& options)
+    : rig_(rig),
+      upright_(rig.uprightCam0()),
+      options_(options),
+      hand_axis_(upright_.R.transpose() * Eigen::Vector3d(0.0, -1.0, 0.0)) {
   options_.check();
   if (options_.hand_fine_flow) {
     OpticalFlowOptions flow;
@@ -98,7 +102,7 @@ int Tracker::nearestTrack(const Eigen::Vector3d& point, double max_distance,
 HandShift Tracker::handMeanShift(const Eigen::Vector3d& start, const TargetModel& model, const MovingPoints& moving,
                                  const std::optional<Eigen::Vector3d>& velocity) const {
   // [ours] Equation (1) at the scale of a hand, from the hand's last palm position, with a
-  // mild preference for the distal end of the arm: lower in cam0's image and nearer to it, as
+  // mild preference for the distal end of the arm: lower in the upright cam0's image and nearer to it, as
   // the hand reaches down and forward to the workpiece. With the ellipsoid of the cluster the
   // hand's track was born from as kernel (often hand and forearm), or without the
   // preference, it slid up the forearm, 150-400 mm off after a few transfers.
@@ -603,7 +607,7 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
     if (wrist_model_ || record_wrist_features_) {
       const WristGrid grid = wrist_model_ ? wrist_model_->grid() : WristGrid{};
       out.wrist_features = wristFeatures(grid, {palm_, hand_axis_, hidden_steps_, shift_residual_mm_}, sf.points,
-                                         options_.hand_halo_change, rig_.cam(0));
+                                         options_.hand_halo_change, upright_);
     }
     if (wrist_model_) {
       const Eigen::Vector3d now = wrist_model_->correction(out.wrist_features);
@@ -611,7 +615,7 @@ TrackerFrame Tracker::step(const SceneFlowFrame& sf, const std::array<cv::Mat, 3
           wrist_correction_
               ? Eigen::Vector3d(*wrist_correction_ + options_.wrist_smoothing * (now - *wrist_correction_))
               : now;
-      *out.hand += rig_.cam(0).R.transpose() * *wrist_correction_;
+      *out.hand += upright_.R.transpose() * *wrist_correction_;
     }
   }
   out.tracks = tracks_;

@@ -437,11 +437,12 @@ class Tracker {
   double maxHandStep(double dt_s) const { return options_.hand_max_speed_mm_s * dt_s; }
   // Turns hand_axis_ towards a measured axis (unit, palm towards wrist), see hand_axis_rate.
   void updateHandAxis(const Eigen::Vector3d& measured);
-  // From the hand up the arm, as the method assumes it (see hand_axis_prior): up in cam0's
-  // image and away from it; world axes, not normalised.
-  Eigen::Vector3d upTheArm() const { return rig_.cam(0).R.transpose() * Eigen::Vector3d(0.0, -1.0, 0.5); }
+  // From the hand up the arm, as the method assumes it (see hand_axis_prior): up in the
+  // upright cam0's image and away from it; world axes, not normalised.
+  Eigen::Vector3d upTheArm() const { return upright_.R.transpose() * Eigen::Vector3d(0.0, -1.0, 0.5); }
 
   Rig rig_;
+  Camera upright_;  // cam0 as if mounted upright (Rig::uprightCam0): its axes for "up" and the wrist model
   TrackerOptions options_;
   std::vector<Track> tracks_;
   int next_id_ = 1;
@@ -449,7 +450,7 @@ class Tracker {
   int hand_id_ = -1;
   int pending_handover_ = -1;
   Eigen::Vector3d palm_ = Eigen::Vector3d::Zero();                // the hand's position
-  Eigen::Vector3d hand_axis_ = Eigen::Vector3d(0.0, -1.0, 0.0);  // unit, palm towards wrist
+  Eigen::Vector3d hand_axis_;  // unit, palm towards wrist (at first up the upright cam0's image)
   double last_time_ms_ = -1.0;
   int axis_reversed_steps_ = 0;  // steps in a row whose measured axis pointed against hand_axis_
   int hidden_steps_ = 0;                                          // steps without points under the hand's kernel
@@ -467,7 +468,7 @@ class Tracker {
   double still_change_ = 0.0;
   std::shared_ptr<const WristModel> wrist_model_;
   Eigen::Vector3d hand_correction_ = Eigen::Vector3d::Zero();  // the reported hand track's (hand_track_corrected)
-  std::optional<Eigen::Vector3d> wrist_correction_;            // the smoothed correction (wrist_smoothing), cam0's axes
+  std::optional<Eigen::Vector3d> wrist_correction_;            // the smoothed correction (wrist_smoothing), upright_'s axes
   bool record_wrist_features_ = false;
   std::optional<HandStep> hand_step_;       // this step's, from moveHand
   std::shared_ptr<OpticalFlow> hand_flow_;  // hand_fine_flow's

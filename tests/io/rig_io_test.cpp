@@ -111,6 +111,46 @@ TEST(RigIo, BadIntrinsicsAndSizes) {
                     "cam0.dist", "1x5", "found 1x4");
 }
 
+TEST(RigIo, UpIsOptionalReadNormalisedAndWritten) {
+  TempDir dir;
+  rigText(dir);
+  EXPECT_FALSE(readRig(dir.file("rig.yaml")).up);
+  const std::string up = "up: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: d\n   data: [ 0., -2., 0.5 ]\n";
+  const Rig rig = readEdited(dir, "frame_interval_ms:", up + "frame_interval_ms:");
+  ASSERT_TRUE(rig.up);
+  EXPECT_TRUE(rig.up->isApprox(Eigen::Vector3d(0.0, -2.0, 0.5).normalized(), 1e-12));
+  writeRig(dir.file("again.yaml"), rig);
+  const Rig back = readRig(dir.file("again.yaml"));
+  ASSERT_TRUE(back.up);
+  EXPECT_TRUE(back.up->isApprox(*rig.up, 1e-12));
+  // A row vector is accepted as well.
+  EXPECT_TRUE(readEdited(dir, "frame_interval_ms:",
+                         "up: !!opencv-matrix\n   rows: 1\n   cols: 3\n   dt: d\n   data: [ 0., 0., 1. ]\n"
+                         "frame_interval_ms:").up);
+}
+
+TEST(RigIo, BadUpIsRejectedNamingTheFile) {
+  TempDir dir;
+  auto withUp = [&](const std::string& data) {
+    return readEdited(dir, "frame_interval_ms:",
+                      "up: !!opencv-matrix\n   rows: 3\n   cols: 1\n   dt: d\n   data: " + data +
+                          "\nframe_interval_ms:");
+  };
+  EXPECT_ERROR_WITH(withUp("[ 0., 0., 0. ]"), "edited.yaml", "key 'up'", "non-zero");
+  EXPECT_ERROR_WITH(withUp("[ .nan, 0., 1. ]"), "edited.yaml", "key 'up'", "not finite");
+  EXPECT_ERROR_WITH(withUp("[ .inf, 0., 1. ]"), "edited.yaml", "key 'up'", "not finite");
+  EXPECT_ERROR_WITH(withUp("[ 0., 1. ]"), "edited.yaml", "key 'up'", "expected 3 values", "found 2");
+  EXPECT_ERROR_WITH(readEdited(dir, "frame_interval_ms:", "up: [ 0., 1., 0. ]\nframe_interval_ms:"), "edited.yaml",
+                    "key 'up'", "opencv-matrix");
+}
+
+TEST(RigIo, PartnerAtCam0sCentreIsRejected) {
+  TempDir dir;
+  Rig rig = test::tinyRig();
+  rig.cameras[2].t = rig.cameras[2].R * -rig.cam(0).center();
+  EXPECT_ERROR_WITH(writeRig(dir.file("rig.yaml"), rig), "rig.yaml", "cam2.t", "no baseline");
+}
+
 TEST(RigIo, MalformedYamlAndMissingFile) {
   TempDir dir;
   test::writeText(dir.file("bad.yaml"), "%YAML:1.0\n---\ncam0: [ {\n");

@@ -247,7 +247,8 @@ TEST(Generator, BadOptionsAreRejected) {
 TEST(BenchmarkSet, FollowsThePapersProtocol) {
   const auto set = benchmarkSet();
   std::set<int> track_persons, train_persons, test_persons, test_viewpoints;
-  int tracks = 0, trains = 0, tests = 0;
+  int tracks = 0, trains = 0, tests = 0, rigs = 0;
+  std::set<std::string> mountings;
   for (const auto& e : set) {
     const std::string kind = e.name.substr(0, e.name.find('_'));
     if (kind == "track") {
@@ -261,8 +262,15 @@ TEST(BenchmarkSet, FollowsThePapersProtocol) {
       ++tests;
       test_persons.insert(e.options.person);
       test_viewpoints.insert(e.options.viewpoint);
+    } else if (kind == "rig") {
+      ++rigs;
+      const auto& o = e.options;
+      mountings.insert(std::to_string(o.partner_left) + std::to_string(o.partner_above) + std::to_string(o.roll_deg) +
+                       std::to_string(o.frame_interval_ms) + std::to_string(o.width));
     }
   }
+  EXPECT_EQ(rigs, 6);
+  EXPECT_EQ(mountings.size(), 6u);  // each of its own kind
   EXPECT_EQ(tracks, 9);
   EXPECT_EQ(trains, 2);
   EXPECT_EQ(tests, 20);
