@@ -32,7 +32,7 @@ if(TRIACT_BUILD_GUI)
 endif()
 triact_test(sceneflow_test SOURCES sceneflow/rectification_test.cpp sceneflow/block_matcher_test.cpp
             sceneflow/stereo_test.cpp sceneflow/optical_flow_test.cpp sceneflow/clustering_test.cpp
-            sceneflow/scene_flow_test.cpp
+            sceneflow/scene_flow_test.cpp sceneflow/mounting_test.cpp
             LIBS triact_sceneflow triact_synth triact_test_support)
 triact_test(tracking_test SOURCES tracking/target_model_test.cpp tracking/mean_shift_test.cpp tracking/tracker_test.cpp
             tracking/wrist_model_test.cpp
@@ -41,5 +41,5 @@ triact_test(recognition_test SOURCES recognition/ldt_test.cpp recognition/classi
             recognition/recogniser_test.cpp recognition/recognition_eval_test.cpp recognition/training_test.cpp
             LIBS triact_recognition triact_eval triact_test_support)
 triact_test(pipeline_test SOURCES pipeline/project_test.cpp pipeline/recognition_run_test.cpp pipeline/option_table_test.cpp
-            pipeline/hand_handover_test.cpp
-            LIBS triact_pipeline triact_test_support)
+            pipeline/hand_handover_test.cpp pipeline/mounting_run_test.cpp
+            LIBS triact_pipeline triact_synth triact_test_support)

@@ -4,6 +4,7 @@
 #include <QMouseEvent>
 #include <QPaintEvent>
 #include <QPainter>
+#include <QTransform>
 #include <QPainterPath>
 #include <cmath>
 
@@ -43,6 +44,7 @@ void CameraView::setImage(const cv::Mat& grey, int frame) {
   }
   // QImage would only wrap the Mat's buffer, which the sequence's cache may drop: copy.
   image_ = QImage(grey.data, grey.cols, grey.rows, static_cast<int>(grey.step), QImage::Format_Grayscale8).copy();
+  updateShown();
   frame_ = frame;
   message_.clear();
   update();
@@ -50,6 +52,7 @@ void CameraView::setImage(const cv::Mat& grey, int frame) {
 
 void CameraView::setMessage(const QString& message, int frame) {
   image_ = QImage();
+  shown_ = QImage();
   frame_ = frame;
   message_ = message;
   overlay_ = {};
@@ -73,11 +76,42 @@ QString CameraView::caption() const {
 
 int CameraView::captionHeight() const { return fontMetrics().height() + 2 * kMargin; }
 
+void CameraView::setQuarterTurns(int turns) {
+  quarter_turns_ = ((turns % 4) + 4) % 4;
+  updateShown();
+  update();
+}
+
+void CameraView::updateShown() {
+  shown_ = quarter_turns_ == 0 || image_.isNull() ? image_
+                                                  : image_.transformed(QTransform().rotate(-90.0 * quarter_turns_));
+}
+
+Eigen::Vector2d CameraView::toShown(const Eigen::Vector2d& p) const {
+  const double w = image_.width() - 1, h = image_.height() - 1;
+  switch (quarter_turns_) {
+    case 1: return {p.y(), w - p.x()};
+    case 2: return {w - p.x(), h - p.y()};
+    case 3: return {h - p.y(), p.x()};
+    default: return p;
+  }
+}
+
+Eigen::Vector2d CameraView::fromShown(const Eigen::Vector2d& q) const {
+  const double w = image_.width() - 1, h = image_.height() - 1;
+  switch (quarter_turns_) {
+    case 1: return {w - q.y(), q.x()};
+    case 2: return {w - q.x(), h - q.y()};
+    case 3: return {q.y(), h - q.x()};
+    default: return q;
+  }
+}
+
 QRect CameraView::imageRect() const {
-  if (image_.isNull()) return {};
+  if (shown_.isNull()) return {};
   const QRect area(kMargin, captionHeight(), width() - 2 * kMargin, height() - captionHeight() - kMargin);
   if (area.width() <= 0 || area.height() <= 0) return {};
-  const QSize size = image_.size().scaled(area.size(), Qt::KeepAspectRatio);
+  const QSize size = shown_.size().scaled(area.size(), Qt::KeepAspectRatio);
   return QRect(area.x() + (area.width() - size.width()) / 2, area.y() + (area.height() - size.height()) / 2,
                size.width(), size.height());
 }
@@ -85,13 +119,15 @@ QRect CameraView::imageRect() const {
 QPointF CameraView::toWidget(const Eigen::Vector2d& pixel) const {
   const QRect r = imageRect();
   if (r.isEmpty()) return {};
-  return {r.x() + (pixel.x() + 0.5) * r.width() / image_.width(), r.y() + (pixel.y() + 0.5) * r.height() / image_.height()};
+  const Eigen::Vector2d q = toShown(pixel);
+  return {r.x() + (q.x() + 0.5) * r.width() / shown_.width(), r.y() + (q.y() + 0.5) * r.height() / shown_.height()};
 }
 
 Eigen::Vector2d CameraView::toImage(const QPointF& point) const {
   const QRect r = imageRect();
   if (r.isEmpty()) return Eigen::Vector2d::Constant(-1e9);
-  return {(point.x() - r.x()) * image_.width() / r.width() - 0.5, (point.y() - r.y()) * image_.height() / r.height() - 0.5};
+  return fromShown({(point.x() - r.x()) * shown_.width() / r.width() - 0.5,
+                    (point.y() - r.y()) * shown_.height() / r.height() - 0.5});
 }
 
 int CameraView::trackAt(const QPointF& point) const {
@@ -147,8 +183,8 @@ void CameraView::paintEvent(QPaintEvent* /*event*/) {
   }
   const QRect target = imageRect();
   // Smooth when shrinking (no aliasing); when enlarging, nearest shows the pixels as they are.
-  painter.setRenderHint(QPainter::SmoothPixmapTransform, target.width() < image_.width());
-  painter.drawImage(target, image_);
+  painter.setRenderHint(QPainter::SmoothPixmapTransform, target.width() < shown_.width());
+  painter.drawImage(target, shown_);
   paintOverlay(painter, target);
 }
 
@@ -158,7 +194,8 @@ void CameraView::paintOverlay(QPainter& painter, const QRect& target) const {
   painter.setClipRect(target);
   painter.setRenderHint(QPainter::Antialiasing, true);
   painter.setBrush(Qt::NoBrush);
-  const double scale = double(target.width()) / image_.width();
+  const double scale = double(target.width()) / shown_.width();
+  const double turn = -quarter_turns_ * M_PI / 2.0;  // an image angle as shown (clockwise on screen)
   // The scene-flow dots first, under everything else.
   for (const CameraOverlay::Dot& d : overlay_.flow) {
     painter.setPen(Qt::NoPen);
@@ -176,7 +213,7 @@ void CameraView::paintOverlay(QPainter& painter, const QRect& target) const {
       const QPointF centre = toWidget(t.ellipse.center);
       painter.save();
       painter.translate(centre);
-      painter.rotate(t.ellipse.angle * 180.0 / M_PI);
+      painter.rotate((t.ellipse.angle + turn) * 180.0 / M_PI);
       painter.setPen(QPen(colour, highlighted ? kHandPen : kTrackPen));
       painter.drawEllipse(QPointF(0, 0), t.ellipse.major * scale, t.ellipse.minor * scale);
       if (t.track_id == selected_track_) {
@@ -185,7 +222,7 @@ void CameraView::paintOverlay(QPainter& painter, const QRect& target) const {
       }
       painter.restore();
       // The id above the outline: the ellipse's half height is where its top lies.
-      const double s = std::sin(t.ellipse.angle), c = std::cos(t.ellipse.angle);
+      const double s = std::sin(t.ellipse.angle + turn), c = std::cos(t.ellipse.angle + turn);
       const double half_height = std::hypot(t.ellipse.major * s, t.ellipse.minor * c) * scale;
       const QString label = QString::number(t.track_id);
       drawLabel(painter, centre + QPointF(-painter.fontMetrics().horizontalAdvance(label) / 2.0, -half_height - 4),

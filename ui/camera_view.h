@@ -52,6 +52,10 @@ class CameraView : public QWidget {
   // The id of the track whose outline holds widget point `point` (the smallest outline
   // when several do), or -1. Only tracks that are drawn count.
   int trackAt(const QPointF& point) const;
+  // The image shown turned by this many quarter turns counter-clockwise (0-3; View > Upright
+  // cameras); overlays, picking and toImage/toWidget turn with it.
+  void setQuarterTurns(int turns);
+  int quarterTurns() const { return quarter_turns_; }
   // The track a user picked, outlined in white dashes in every frame it is in (-1: none).
   void setSelectedTrack(int track_id);
   int selectedTrack() const { return selected_track_; }
@@ -72,11 +76,17 @@ class CameraView : public QWidget {
 
  private:
   int captionHeight() const;
+  // An image pixel in the turned image shown, and back.
+  Eigen::Vector2d toShown(const Eigen::Vector2d& pixel) const;
+  Eigen::Vector2d fromShown(const Eigen::Vector2d& shown) const;
+  void updateShown();
   void paintOverlay(QPainter& painter, const QRect& target) const;
 
   QString camera_name_;
   int frame_ = -1;
   QImage image_;
+  QImage shown_;  // image_ turned by quarter_turns_
+  int quarter_turns_ = 0;
   QString message_;
   CameraOverlay overlay_;
   int selected_track_ = -1;

@@ -1,5 +1,7 @@
 #include "ui/main_window.h"
 
+#include <cmath>
+
 #include <QAction>
 #include <QActionGroup>
 #include <QApplication>
@@ -47,6 +49,7 @@
 #include "core/io/ply.h"
 #include "core/io/run_results.h"
 #include "core/io/sequence.h"
+#include "core/pipeline/scene_up.h"
 #include "ui/agreement_view.h"
 #include "ui/camera_view.h"
 #include "ui/depth_cloud_view.h"
@@ -347,6 +350,15 @@ void MainWindow::createMenus() {
   view->addAction(options);
 
   // Stage 1 of the frame shown, on demand.
+  upright_action_ = view->addAction(tr("&Upright cameras"));
+  upright_action_->setCheckable(true);
+  upright_action_->setShortcut(Qt::Key_U);
+  upright_action_->setToolTip(tr("Turn each camera view by the quarter turn that puts the world's up at its top"));
+  upright_action_->setChecked(QSettings().value("view/upright", false).toBool());
+  connect(upright_action_, &QAction::toggled, this, [this](bool on) {
+    QSettings().setValue("view/upright", on);
+    applyUprightCameras();
+  });
   flow_points_action_ = view->addAction(tr("&Moving points (stage 1)"));
   flow_points_action_->setCheckable(true);
   flow_points_action_->setShortcut(Qt::Key_F);
@@ -695,6 +707,8 @@ bool MainWindow::openSequence(const QString& path) {
     times_[frame] = frame_times_.back();
   }
   navigator_->setFrames(sequence_->frames(), frame_times_);
+  sequence_up_.reset();
+  applyUprightCameras();
   depth_view_->setCamera(sequence_->rig().cam(0));
   depth_view_->setRig(sequence_->rig());
   depth_view_->clearPicks();
@@ -1467,6 +1481,24 @@ void MainWindow::reportError(const QString& title, const QString& message) {
   statusBar()->showMessage(title + ": " + message);
   emit errorReported(title, message);
   if (error_dialogs_) QMessageBox::critical(this, title, title + "\n\n" + message);
+}
+
+void MainWindow::applyUprightCameras() {
+  const bool on = upright_action_ && upright_action_->isChecked() && sequence_;
+  if (on && !sequence_up_) {
+    // rig.yaml's up, or estimated from the first frame's static scene (as triact run does).
+    try {
+      sequence_up_ = sceneUp(*sequence_).up;
+    } catch (const std::exception& e) {
+      sequence_up_ = -sequence_->rig().cam(0).R.row(1).transpose();
+      statusBar()->showMessage(tr("Upright cameras: %1").arg(QString::fromStdString(e.what())), 5000);
+    }
+  }
+  for (int c = 0; c < kNumCameras; ++c) {
+    const int turns = on ? static_cast<int>(std::lround(uprightRoll(sequence_->rig().cam(c), *sequence_up_) / (M_PI / 2.0)))
+                         : 0;
+    camera_views_[c]->setQuarterTurns(turns);
+  }
 }
 
 }  // namespace triact

@@ -1,4 +1,7 @@
 #pragma once
+
+#include <Eigen/Core>
+#include <optional>
 // The main window of triact-gui: the three camera images of the current frame side by
 // side, cam0's depth as a point cloud below them, and a frame navigator. Under the
 // navigator the label lanes (LabelLanes: the labels being edited, the run's segments) and,
@@ -105,6 +108,8 @@ class MainWindow : public QMainWindow {
   void setCloudColours(CloudColours colours);
   CloudColours cloudColours() const { return cloud_colours_; }
   void setFlowPointsShown(bool shown);
+  // View > Upright cameras: each camera view turned so that the sequence's up is at its top.
+  void applyUprightCameras();
   // Stage 1's result for frame index `index` (with the frame before it for velocities);
   // nullptr when it cannot be computed (the error is reported).
   const SceneFlowFrame* sceneFlowAt(int index);
@@ -221,6 +226,7 @@ class MainWindow : public QMainWindow {
   // The View menu's checkable action that shows or hides one kind of overlay.
   QAction* overlayAction(OverlayKind kind) const { return overlay_actions_.at(static_cast<int>(kind)); }
   QAction* nextFrameAction() const { return next_frame_; }
+  QAction* uprightAction() const { return upright_action_; }
   QAction* previousFrameAction() const { return previous_frame_; }
   QAction* nextEventAction() const { return next_event_; }
   QAction* previousEventAction() const { return previous_event_; }
@@ -360,6 +366,8 @@ class MainWindow : public QMainWindow {
   CloudColours cloud_colours_ = CloudColours::kDepth;
   bool flow_points_ = false;
   QAction* flow_points_action_ = nullptr;
+  QAction* upright_action_ = nullptr;
+  std::optional<Eigen::Vector3d> sequence_up_;  // the sequence's up, once View > Upright cameras asked for it
   std::unique_ptr<SceneFlowFrame> flow_;  // the last computed, of frame flow_frame_
   int flow_frame_ = -1;  // the frame index shown before, for the prefetch direction
   bool keep_layout_ = false;

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <cmath>
 #include <random>
+#include <cstdlib>
 
 namespace triact {
 
@@ -11,61 +12,70 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 
-// The least-squares plane through `points` at `indices`, its normal towards `centre`.
-ScenePlane fitPlane(const std::vector<Eigen::Vector3d>& points, const std::vector<size_t>& indices,
-                    const Eigen::Vector3d& centre) {
-  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-  for (size_t i : indices) mean += points[i];
-  mean /= static_cast<double>(indices.size());
-  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
-  for (size_t i : indices) cov += (points[i] - mean) * (points[i] - mean).transpose();
-  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
-  ScenePlane plane;
-  plane.normal = eig.eigenvectors().col(0).normalized();
-  if (plane.normal.dot(centre - mean) < 0.0) plane.normal = -plane.normal;
-  plane.offset = plane.normal.dot(mean);
-  plane.points = indices.size();
-  return plane;
-}
-
 }  // namespace
 
-std::optional<UpEstimate> estimateUp(const std::vector<Eigen::Vector3d>& all, const Eigen::Vector3d& centre,
-                                     const UpEstimateOptions& o) {
-  std::vector<Eigen::Vector3d> points;
-  for (const auto& p : all)
-    if (p.allFinite()) points.push_back(p);
-  const size_t min_points = std::max<size_t>(30, static_cast<size_t>(o.min_fraction * static_cast<double>(points.size())));
+std::optional<UpEstimate> estimateUp(const std::vector<Eigen::Vector3d>& all, const Camera& camera,
+                                     double focal_baseline, const UpEstimateOptions& o) {
+  const Eigen::Vector3d axis = camera.opticalAxis(), centre = camera.center();
+  // Planes are fitted where stereo's noise is even: a plane X . n = d in the camera is the
+  // plane w = (n / d) . (a, b, 1) in (a, b, w) = (x / z, y / z, 1 / z), and a disparity's
+  // error is the same everywhere in w (a depth's grows with the square of the depth).
+  std::vector<Eigen::Vector3d> abw;
+  for (const auto& p : all) {
+    const Eigen::Vector3d c = camera.toCamera(p);
+    if (c.allFinite() && c.z() > 1.0) abw.emplace_back(c.x() / c.z(), c.y() / c.z(), 1.0 / c.z());
+  }
+  const double tolerance = o.inlier_px / focal_baseline;
+  const size_t min_points = std::max<size_t>(30, static_cast<size_t>(o.min_fraction * static_cast<double>(abw.size())));
+  auto residual = [&](const Eigen::Vector3d& g, const Eigen::Vector3d& q) {
+    return std::abs(q.z() - (g.x() * q.x() + g.y() * q.y() + g.z()));
+  };
   std::mt19937 rng(o.seed);
-  std::vector<char> used(points.size(), 0);
+  std::vector<char> used(abw.size(), 0);
   std::vector<ScenePlane> planes;
   for (int k = 0; k < o.max_planes; ++k) {
     std::vector<size_t> left;
-    for (size_t i = 0; i < points.size(); ++i)
+    for (size_t i = 0; i < abw.size(); ++i)
       if (!used[i]) left.push_back(i);
     if (left.size() < min_points) break;
     std::uniform_int_distribution<size_t> pick(0, left.size() - 1);
-    Eigen::Vector3d best_n = Eigen::Vector3d::Zero();
-    double best_d = 0.0;
+    Eigen::Vector3d best_g = Eigen::Vector3d::Zero();
     size_t best_count = 0;
     for (int it = 0; it < o.iterations; ++it) {
-      const Eigen::Vector3d& a = points[left[pick(rng)]];
-      const Eigen::Vector3d& b = points[left[pick(rng)]];
-      const Eigen::Vector3d& c = points[left[pick(rng)]];
-      const Eigen::Vector3d n = (b - a).cross(c - a);
-      if (!(n.norm() > 1e-6)) continue;
-      const Eigen::Vector3d u = n.normalized();
-      const double d = u.dot(a);
+      Eigen::Matrix3d A;
+      Eigen::Vector3d w;
+      for (int r = 0; r < 3; ++r) {
+        const Eigen::Vector3d& q = abw[left[pick(rng)]];
+        A.row(r) << q.x(), q.y(), 1.0;
+        w[r] = q.z();
+      }
+      if (std::abs(A.determinant()) < 1e-12) continue;
+      const Eigen::Vector3d g = A.partialPivLu().solve(w);
       size_t count = 0;
-      for (size_t i : left) count += std::abs(u.dot(points[i]) - d) < o.inlier_mm;
-      if (count > best_count) best_count = count, best_n = u, best_d = d;
+      for (size_t i : left) count += residual(g, abw[i]) < tolerance;
+      if (count > best_count) best_count = count, best_g = g;
     }
     if (best_count < min_points) break;
-    std::vector<size_t> inliers;
-    for (size_t i : left)
-      if (std::abs(best_n.dot(points[i]) - best_d) < o.inlier_mm) inliers.push_back(i);
-    for (size_t i : inliers) used[i] = 1;
-    planes.push_back(fitPlane(points, inliers, centre));
+    // Least squares over the inliers.
+    Eigen::Matrix3d AtA = Eigen::Matrix3d::Zero();
+    Eigen::Vector3d Atw = Eigen::Vector3d::Zero();
+    size_t count = 0;
+    for (size_t i : left) {
+      if (residual(best_g, abw[i]) >= tolerance) continue;
+      const Eigen::Vector3d row(abw[i].x(), abw[i].y(), 1.0);
+      AtA += row * row.transpose();
+      Atw += row * abw[i].z();
+      used[i] = 1;
+      ++count;
+    }
+    const Eigen::Vector3d g = AtA.ldlt().solve(Atw);
+    if (!g.allFinite() || !(g.norm() > 0.0)) continue;
+    // n / d = g: the unit normal towards the camera is -g / |g| (camera coordinates).
+    ScenePlane plane;
+    plane.normal = camera.R.transpose() * (-g.normalized());
+    plane.offset = plane.normal.dot(centre) - 1.0 / g.norm();
+    plane.points = count;
+    planes.push_back(plane);
   }
   // Each plane's direction as a candidate for up: the structure perpendicular to it (walls,
   // if it is up) and parallel to it (floor, bench, shelves).
@@ -88,8 +98,9 @@ std::optional<UpEstimate> estimateUp(const std::vector<Eigen::Vector3d>& all, co
         if (!wall || p.points > wall->points) wall = &p;
       }
     }
-    if (perpendicular < best_perpendicular || (perpendicular == best_perpendicular && parallel <= best_parallel)) continue;
-    if (!wall) continue;
+    // A plane seen face on is a wall facing the camera, not the floor (see the header).
+    if (!wall || std::abs(candidate.normal.dot(axis)) > o.max_face_on) continue;
+    if (perpendicular + parallel <= best_perpendicular + best_parallel) continue;
     // The horizontal planes' normal, made exactly perpendicular to the largest wall (seen
     // face on, its normal is the better measured).
     Eigen::Vector3d up = mean.normalized();

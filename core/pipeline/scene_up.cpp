@@ -1,5 +1,6 @@
 #include "core/pipeline/scene_up.h"
 
+#include <algorithm>
 #include <vector>
 
 #include "core/geometry/up_estimate.h"
@@ -18,7 +19,7 @@ SceneUp sceneUp(const Sequence& seq) {
   std::vector<Eigen::Vector3d> points;
   points.reserve(result.points.size());
   for (const auto& p : result.points) points.push_back(p.world.cast<double>());
-  const auto estimate = estimateUp(points, cam0.center());
+  const auto estimate = estimateUp(points, cam0, cam0.fx() * std::min(rig.baseline(0, 1), rig.baseline(0, 2)));
   if (!estimate) return fallback;
   return {estimate->up, "estimated"};
 }

@@ -127,6 +127,39 @@ TEST(Cli, InfoAcceptsAGeneratedSequence) {
   EXPECT_TRUE(r.err.empty()) << r.err;
 }
 
+TEST(Cli, RunAcceptsEveryRigTheGeneratorMakes) {
+  // Each of the generator's rig options, as `triact info` accepts it, runs through all three
+  // stages (the built-in models) and says where the partners lie.
+  test::TempDir dir;
+  const std::vector<std::pair<std::vector<std::string>, std::string>> rigs = {
+      {{"--partner-side", "left"}, "(left of cam0), cam0-cam2 150.0 mm (below cam0)"},
+      {{"--vertical-partner", "above"}, "(right of cam0), cam0-cam2 150.0 mm (above cam0)"},
+      {{"--roll", "180"}, "turned 180.0 deg from upright"},
+      {{"--roll", "90", "--partner-side", "left", "--vertical-partner", "above"}, "turned 90.0 deg"},
+      {{"--roll", "-35", "--no-up"}, "estimated from the scene"},
+      {{"--fps", "10"}, "0.40 s, times from frames.csv"},
+      {{"--fps", "30", "--width", "752", "--height", "480"}, "752x480"},
+      {{"--width", "1280", "--height", "960"}, "1280x960, f = 1"},
+  };
+  int n = 0;
+  for (const auto& [flags, expected] : rigs) {
+    const std::string seq = dir.file("rig" + std::to_string(n++));
+    std::vector<std::string> synth = {"synth", seq, "--frames", "5", "--distractors", "0"};
+    synth.insert(synth.end(), flags.begin(), flags.end());
+    ASSERT_EQ(run(synth).status, 0) << flags.front();
+    const Result info = run({"info", seq});
+    ASSERT_EQ(info.status, 0) << info.err;
+    EXPECT_NE(info.out.find(expected), std::string::npos) << info.out;
+    const Result r = run({"run", seq});
+    EXPECT_EQ(r.status, 0) << flags.front() << ": " << r.err;
+    EXPECT_TRUE(fs::exists(seq + "/triact/segments.csv")) << flags.front();
+    const std::string options = test::readText(seq + "/triact/options.yaml");
+    EXPECT_NE(options.find(flags.back() == "--no-up" ? "up_source: \"estimated\"" : "up_source: \"rig.yaml\""),
+              std::string::npos)
+        << options;
+  }
+}
+
 TEST(Cli, SynthRejectsBadOptions) {
   test::TempDir dir;
   const Result r = run({"synth", dir.file("x"), "--frames", "0"});

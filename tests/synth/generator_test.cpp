@@ -4,6 +4,8 @@
 
 #include <algorithm>
 #include <filesystem>
+#include <cmath>
+#include <opencv2/core.hpp>
 #include <set>
 
 #include "core/io/sequence.h"
@@ -230,6 +232,86 @@ TEST(Generator, NeverWritesOverAFolderItDidNotMake) {
   const std::string info = test::readText(dir.file("seq/synth.json"));
   EXPECT_NE(info.find("\"complete\": true"), std::string::npos) << info;
   EXPECT_NE(info.find("\"seed\": 2"), std::string::npos) << info;
+}
+
+TEST(Generator, PartnersOnEitherSide) {
+  for (bool left : {false, true})
+    for (bool above : {false, true}) {
+      SynthOptions o = shortOptions(3, 2);
+      o.partner_left = left;
+      o.partner_above = above;
+      const Rig rig = SyntheticSequence(o).rig();
+      const Eigen::Vector3d c1 = rig.cam(0).toCamera(rig.cam(1).center()), c2 = rig.cam(0).toCamera(rig.cam(2).center());
+      EXPECT_NEAR(c1.x(), left ? -150.0 : 150.0, 1.0);
+      EXPECT_NEAR(c2.y(), above ? -150.0 : 150.0, 1.0);
+      EXPECT_EQ(partnerDirection(rig, 1), left ? "left of" : "right of");
+      EXPECT_EQ(partnerDirection(rig, 2), above ? "above" : "below");
+    }
+}
+
+TEST(Generator, RolledRigSeesTheSameSceneTurned) {
+  // An ideal rig without noise, rolled by 180 degrees: cam0's image is the upright one turned
+  // round, and the ground truth and task turn with the world (cam0's frame).
+  SynthOptions o = shortOptions(4, 2);
+  o.ideal_rig = true;
+  o.noise_sigma = 0.0;
+  const SyntheticSequence upright(o);
+  o.roll_deg = 180.0;
+  const SyntheticSequence rolled(o);
+  cv::Mat turned;
+  cv::rotate(upright.render(1).images[0], turned, cv::ROTATE_180);
+  cv::Mat diff;
+  cv::absdiff(turned, rolled.render(1).images[0], diff);
+  EXPECT_LT(cv::mean(diff)[0], 1.0);
+  const Eigen::Vector3d w = upright.handAt(1).wrist, wr = rolled.handAt(1).wrist;
+  EXPECT_TRUE(wr.isApprox(Eigen::Vector3d(-w.x(), -w.y(), w.z()), 1e-9));
+  EXPECT_TRUE(rolled.up().isApprox(Eigen::Vector3d(-upright.up().x(), -upright.up().y(), upright.up().z()), 1e-9));
+  ASSERT_TRUE(rolled.rig().up);
+  EXPECT_NEAR(uprightRoll(rolled.rig().cam(0), *rolled.rig().up), 3.14159265358979323846, 1e-9);
+  // A quarter turn: up points right in cam0's image (the content turned clockwise).
+  o.roll_deg = 90.0;
+  const Eigen::Vector3d up_in_cam0 = SyntheticSequence(o).up();
+  EXPECT_GT(up_in_cam0.x(), 0.9);
+}
+
+TEST(Generator, FrameRatesAndImageSizes) {
+  SynthOptions o = shortOptions(5, 4);
+  o.frame_interval_ms = 1000.0 / 30.0;
+  o.width = 1280;
+  o.height = 960;
+  const SyntheticSequence seq(o);
+  EXPECT_NEAR(seq.rig().cam(0).fx(), 1600.0, 1600.0 * 0.005);  // the same field of view as 640 x 480 at 800 px
+  EXPECT_EQ(seq.render(3).images[1].size(), cv::Size(1280, 960));
+  EXPECT_NEAR(seq.render(3).time_ms, 100.0, 1e-9);
+  // The worker moves as in real time: the hand's path over a second is the same at 10 fps.
+  SynthOptions slow = shortOptions(5, 11);
+  slow.frame_interval_ms = 100.0;
+  const SyntheticSequence ten(slow);
+  SynthOptions fast = shortOptions(5, 37);  // the same 1.3 s planned
+  fast.frame_interval_ms = 1000.0 / 30.0;
+  const SyntheticSequence thirty(fast);
+  EXPECT_LT((ten.handAt(10).wrist - thirty.handAt(30).wrist).norm(), 1e-6);
+  o = shortOptions(5, 4);
+  o.frame_interval_ms = 5.0;
+  EXPECT_THROW(o.check(), triact::Error);
+  o.frame_interval_ms = 71.0;
+  o.roll_deg = std::nan("");
+  EXPECT_THROW(o.check(), triact::Error);
+}
+
+TEST(Generator, UpIsWrittenUnlessAskedNot) {
+  test::TempDir dir;
+  SynthOptions o = shortOptions(6, 2);
+  o.width = 160;
+  o.height = 120;
+  o.roll_deg = 30.0;
+  generateSequence(dir.file("with"), o);
+  const auto with = Sequence::open(dir.file("with"));
+  ASSERT_TRUE(with->rig().up);
+  EXPECT_TRUE(with->rig().up->isApprox(SyntheticSequence(o).up(), 1e-9));
+  o.write_up = false;
+  generateSequence(dir.file("without"), o);
+  EXPECT_FALSE(Sequence::open(dir.file("without"))->rig().up);
 }
 
 TEST(Generator, BadOptionsAreRejected) {

@@ -197,3 +197,54 @@ TEST(CameraViewTest, AClickOnAnOutlinePicksItsTrackTheSmallestWhenNested) {
 
 }  // namespace
 }  // namespace triact
+
+namespace triact {
+namespace {
+
+TEST(CameraViewTest, QuarterTurnsShowTheImageTurnedWithItsOverlays) {
+  // A view turned by k quarter turns shows what an upright view shows of the image turned
+  // so: the same pixels on screen, and the same mapping of image points.
+  const cv::Mat image = testImage(64, 48, 7);
+  CameraOverlay overlay;
+  CameraOverlay::Track track;
+  track.track_id = 3;
+  track.ellipse.center = Eigen::Vector2d(20.0, 10.0);
+  track.ellipse.major = 9.0;
+  track.ellipse.minor = 4.0;
+  track.ellipse.angle = 0.4;
+  overlay.tracks.push_back(track);
+  for (int k = 1; k < 4; ++k) {
+    SCOPED_TRACE(k);
+    cv::Mat turned;
+    cv::rotate(image, turned, k == 1 ? cv::ROTATE_90_COUNTERCLOCKWISE : k == 2 ? cv::ROTATE_180 : cv::ROTATE_90_CLOCKWISE);
+    CameraView upright("cam0"), view("cam0");
+    for (CameraView* v : {&upright, &view}) v->resize(300, 300);
+    upright.setImage(turned, 5);
+    view.setImage(image, 5);
+    view.setQuarterTurns(k);
+    EXPECT_EQ(view.quarterTurns(), k);
+    EXPECT_EQ(view.imageRect(), upright.imageRect());
+    const QImage a = view.grab().toImage(), b = upright.grab().toImage();
+    const QRect r = view.imageRect().adjusted(2, 2, -2, -2);
+    int differing = 0;
+    for (int y = r.top(); y <= r.bottom(); y += 3)
+      for (int x = r.left(); x <= r.right(); x += 3) differing += a.pixel(x, y) != b.pixel(x, y);
+    EXPECT_EQ(differing, 0);
+    // An image point and back; the image's top-left corner where the turned image has it.
+    const Eigen::Vector2d p(13.0, 31.0);
+    EXPECT_LT((view.toImage(view.toWidget(p)) - p).norm(), 1e-9);
+    const QPointF corner = view.toWidget(Eigen::Vector2d(0.0, 0.0));
+    const QRect ir = view.imageRect();
+    EXPECT_EQ(corner.x() > ir.center().x(), k == 2 || k == 3);
+    EXPECT_EQ(corner.y() > ir.center().y(), k == 1 || k == 2);
+    // The track is picked where it is drawn.
+    view.setOverlay(overlay);
+    EXPECT_EQ(view.trackAt(view.toWidget(track.ellipse.center)), 3);
+  }
+  CameraView view("cam0");
+  view.setQuarterTurns(-1);
+  EXPECT_EQ(view.quarterTurns(), 3);
+}
+
+}  // namespace
+}  // namespace triact

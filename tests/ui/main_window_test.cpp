@@ -19,6 +19,7 @@
 #include <filesystem>
 
 #include "core/io/sequence.h"
+#include "core/synth/generator.h"
 #include "tests/support/pattern_sequence.h"
 #include "tests/support/temp_dir.h"
 #include "tests/ui/ui_test_util.h"
@@ -314,6 +315,45 @@ TEST(MainWindowScrubTest, WhileTheSliderIsDraggedThe3DViewFollowsAtItsRenderRate
   window.depthCloudView()->renderNow();
   window.setFrameIndex(3);
   EXPECT_EQ(window.depthCloudView()->frame(), 4);
+}
+
+}  // namespace
+}  // namespace triact
+
+namespace triact {
+namespace {
+
+TEST(MainWindowUprightTest, UprightCamerasTurnTheViewsOfARigUpsideDownOrOnItsSide) {
+  QSettings().remove("view/upright");
+  test::TempDir dir;
+  auto write = [&](const std::string& name, double roll, bool up) {
+    synth::SynthOptions o;
+    o.frames = 2;
+    o.width = 320;
+    o.height = 240;
+    o.roll_deg = roll;
+    o.write_up = up;
+    synth::generateSequence(dir.file(name), o);
+    return QString::fromStdString(dir.file(name));
+  };
+  MainWindow window;
+  ASSERT_TRUE(window.openSequence(write("down", 180.0, true)));
+  QAction* upright = window.uprightAction();
+  ASSERT_TRUE(upright);
+  EXPECT_FALSE(upright->isChecked());  // off by default: the images as recorded
+  EXPECT_EQ(window.cameraView(0)->quarterTurns(), 0);
+  upright->trigger();
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(window.cameraView(c)->quarterTurns(), 2) << c;
+  EXPECT_TRUE(QSettings().value("view/upright").toBool());  // kept for the next window
+  // Rolled a quarter turn (content clockwise), up estimated from the scene: turned back.
+  ASSERT_TRUE(window.openSequence(write("side", 90.0, false)));
+  for (int c = 0; c < 3; ++c) EXPECT_EQ(window.cameraView(c)->quarterTurns(), 1) << c;
+  ASSERT_TRUE(window.openSequence(write("level", 0.0, true)));
+  EXPECT_EQ(window.cameraView(0)->quarterTurns(), 0);
+  ASSERT_TRUE(window.openSequence(write("down2", 180.0, true)));
+  upright->trigger();
+  EXPECT_EQ(window.cameraView(0)->quarterTurns(), 0);
+  QSettings().remove("view/upright");
 }
 
 }  // namespace
