@@ -59,8 +59,6 @@ int runInfo(const std::string& dir, bool check_images, bool progress, std::ostre
       << " cam0), cam0-cam2 " << fixed(rig.baseline(0, 2), 1) << " mm (" << partnerDirection(rig, 2)
       << " cam0)\n";
   const SceneUp up = sceneUp(*seq);
-  Rig upright = rig;
-  upright.up = up.up;
   out << "up:         [" << fixed(up.up.x(), 3) << ", " << fixed(up.up.y(), 3) << ", " << fixed(up.up.z(), 3) << "] ("
       << (up.source == "rig.yaml"    ? "rig.yaml"
           : up.source == "estimated" ? "estimated from the scene; set up in rig.yaml if it is wrong"

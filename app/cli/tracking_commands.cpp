@@ -12,7 +12,6 @@
 #include "core/eval/tracking_events.h"
 #include "core/io/csv.h"
 #include "core/io/run_results.h"
-#include "core/pipeline/scene_up.h"
 #include "core/util/error.h"
 #include "core/util/strings.h"
 
@@ -69,7 +68,9 @@ int runTrainWrist(const TrainWristCommand& cmd, bool progress, std::ostream& out
     for (const auto& w : seq->warnings()) err << "triact: warning: " << w << "\n";
     if (!seq->hasGroundTruth()) throw Error(dir + ": has no groundtruth.csv with the wrist to learn from");
     const RunResult result = RunController(seq, options, HandSelection{}).run(p);
-    const Eigen::Matrix3d cam0_R = uprightRig(*seq).uprightCam0().R;  // the wrist model's axes
+    Rig rig = seq->rig();
+    rig.up = result.up;  // the up the run resolved: the wrist model's axes are its upright cam0's
+    const Eigen::Matrix3d cam0_R = rig.uprightCam0().R;
     const auto& truth = seq->groundTruth();
     size_t used = 0;
     for (const auto& s : result.wrist_samples) {

@@ -13,10 +13,6 @@ double rmsError(const Rig& rig, const std::vector<PixelObservation>& obs, const 
   return std::sqrt(sum / static_cast<double>(obs.size()));
 }
 
-}  // namespace
-
-namespace {
-
 // `up` in the camera's image plane (x, y of the camera), unit; none when it lies along the axis.
 std::optional<Eigen::Vector2d> upInImage(const Camera& cam, const Eigen::Vector3d& up) {
   const Eigen::Vector3d c = cam.R * up.normalized();
@@ -34,7 +30,7 @@ double uprightRoll(const Camera& cam, const Eigen::Vector3d& up) {
 
 Eigen::Matrix3d uprightAxes(const Camera& cam, const Eigen::Vector3d& up) {
   const auto p = upInImage(cam, up);
-  if (!p || std::abs(uprightRoll(cam, up)) < 1e-9) return cam.R;
+  if (!p || std::abs(std::atan2(p->x(), -p->y())) < 1e-9) return cam.R;
   const Eigen::Vector3d z = cam.R.row(2).transpose();
   const Eigen::Vector3d y = -(cam.R.transpose() * Eigen::Vector3d(p->x(), p->y(), 0.0)).normalized();
   Eigen::Matrix3d axes;
